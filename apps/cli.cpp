@@ -1,0 +1,81 @@
+#include "apps/cli.hpp"
+
+#include <exception>
+#include <ostream>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "base/error.hpp"
+#include "base/version.hpp"
+
+namespace brep::cli {
+
+namespace {
+
+using Args = std::span<const std::string_view>;
+
+struct Command {
+  std::string_view name;
+  std::string_view summary;
+  int (*run)(Args args, std::ostream& out, std::ostream& err);
+};
+
+// Subcommands arrive with the modules that implement them (DESIGN.md, "The command-line tool").
+constexpr Command kCommands[] = {
+    {"version", "print the version", [](Args, std::ostream& out, std::ostream&) {
+       out << "brep " << kVersion << "\n";
+       return kExitOk;
+     }},
+};
+
+void print_help(std::ostream& out) {
+  out << fmt::format(
+      "brep {}: solid modeling on trimmed NURBS surfaces\n"
+      "\n"
+      "usage: brep [--help] [--version] COMMAND [ARGS...]\n"
+      "\n"
+      "commands:\n",
+      kVersion);
+  for (const Command& c : kCommands) out << fmt::format("  {:<12} {}\n", c.name, c.summary);
+  out << "\nRun 'brep COMMAND --help' for a command's options.\n";
+}
+
+int usage_error(std::ostream& err, const std::string& message) {
+  err << "brep: " << message << " (see 'brep --help')\n";
+  return kExitUsage;
+}
+
+}  // namespace
+
+int run(Args args, std::ostream& out, std::ostream& err) {
+  if (args.empty()) {
+    print_help(err);
+    return kExitUsage;
+  }
+  const std::string_view first = args[0];
+  if (first == "--help" || first == "-h" || first == "help") {
+    print_help(out);
+    return kExitOk;
+  }
+  if (first == "--version") {
+    out << "brep " << kVersion << "\n";
+    return kExitOk;
+  }
+  if (first.starts_with("-")) return usage_error(err, fmt::format("unknown option '{}'", first));
+  for (const Command& c : kCommands) {
+    if (c.name != first) continue;
+    try {
+      return c.run(args.subspan(1), out, err);
+    } catch (const Error& e) {
+      err << "error: " << e.what() << "\n";
+      return kExitFailure;
+    } catch (const std::exception& e) {
+      err << "error: internal: " << e.what() << "\n";
+      return kExitFailure;
+    }
+  }
+  return usage_error(err, fmt::format("unknown command '{}'", first));
+}
+
+}  // namespace brep::cli

@@ -1,0 +1,2 @@
+configure_file(version.hpp.in ${PROJECT_BINARY_DIR}/generated/base/version.hpp @ONLY)
+brep_add_library(brep_base base SOURCES error.cpp)

@@ -1,0 +1,22 @@
+brep_add_library(brep_geom geom
+  SOURCES
+    arc_length.cpp
+    bezier_patch.cpp
+    bounds.cpp
+    circle.cpp
+    clamping.cpp
+    closest_point.cpp
+    degree_elevation.cpp
+    detail/collocation.cpp
+    fitting.cpp
+    gauss_legendre.cpp
+    interpolation.cpp
+    knot_insertion.cpp
+    knot_vector.cpp
+    nurbs_curve.cpp
+    nurbs_surface.cpp
+    reparametrization.cpp
+    revolution.cpp
+    splitting.cpp
+  DEPS brep::base Eigen3::Eigen
+  PRIVATE_DEPS fmt::fmt)

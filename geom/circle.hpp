@@ -1,0 +1,32 @@
+#pragma once
+// Exact rational quadratic circles and arcs (The NURBS Book, A7.1).
+
+#include <vector>
+
+#include "geom/nurbs_curve.hpp"
+
+namespace brep::geom {
+
+// An arc of the unit circle from angle `start` to `end` (radians, end > start, at most one
+// turn) as rational quadratic pieces of at most a quarter turn each: control point k is
+// (cos_k, sin_k) with weight w_k, the curve's parameter runs over [start, end] and agrees
+// with the angle at the knots.
+struct UnitArc {
+  std::vector<double> knots;
+  std::vector<Eigen::Vector2d> points;  // Euclidean
+  std::vector<double> weights;
+};
+UnitArc unit_arc(double start, double end);
+
+// The arc center + r (cos a * x_axis + sin a * y_axis), a in [start, end]; x_axis and
+// y_axis orthonormal (checked).
+template <int Dim>
+NurbsCurve<Dim> circle_arc(const typename NurbsCurve<Dim>::Point& center, const typename NurbsCurve<Dim>::Point& x_axis,
+                           const typename NurbsCurve<Dim>::Point& y_axis, double radius, double start, double end);
+
+// The full circle, parameter over [0, 2 pi].
+template <int Dim>
+NurbsCurve<Dim> circle(const typename NurbsCurve<Dim>::Point& center, const typename NurbsCurve<Dim>::Point& x_axis,
+                       const typename NurbsCurve<Dim>::Point& y_axis, double radius);
+
+}  // namespace brep::geom

@@ -1,0 +1,78 @@
+#include "geom/interpolation.hpp"
+
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "base/error.hpp"
+#include "geom/clamping.hpp"
+#include "geom/detail/collocation.hpp"
+#include "geom/detail/spline.hpp"
+
+namespace brep::geom {
+
+template <int Dim>
+std::vector<double> chordal_parameters(std::span<const typename NurbsCurve<Dim>::Point> points, bool closed,
+                                       double exponent) {
+  const std::size_t n = points.size();
+  const std::size_t gaps = closed ? n : n - 1;
+  std::vector<double> t(gaps + 1, 0.0);
+  for (std::size_t i = 0; i < gaps; ++i) {
+    const double chord = (points[(i + 1) % n] - points[i]).norm();
+    if (!(chord > 0.0)) {
+      throw Error(ErrorCode::kInvalidArgument,
+                  fmt::format("interpolation: points {} and {} coincide", i, (i + 1) % n));
+    }
+    t[i + 1] = t[i] + std::pow(chord, exponent);
+  }
+  const double total = t.back();
+  for (double& x : t) x /= total;
+  t.back() = 1.0;
+  return t;
+}
+
+template <int Dim>
+NurbsCurve<Dim> interpolate_cubic(std::span<const typename NurbsCurve<Dim>::Point> points, bool closed) {
+  using HPoint = typename NurbsCurve<Dim>::HPoint;
+  const std::size_t n = points.size();
+  if (n < (closed ? 3u : 2u)) {
+    throw Error(ErrorCode::kInvalidArgument,
+                fmt::format("interpolation: {} points are too few for a {} curve (need {})", n,
+                            closed ? "closed" : "open", closed ? 3 : 2));
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!points[i].allFinite()) {
+      throw Error(ErrorCode::kInvalidArgument, fmt::format("interpolation: point {} is not finite", i));
+    }
+  }
+  const std::vector<double> t = centripetal_parameters<Dim>(points, closed);
+  Eigen::MatrixXd values(static_cast<Eigen::Index>(n), Dim + 1);
+  for (std::size_t i = 0; i < n; ++i) {
+    values.row(static_cast<Eigen::Index>(i)) << points[i].transpose(), 1.0;
+  }
+  if (closed) {
+    // Periodic cubic with the parameters as its knots: n poles, period knots t_0..t_n.
+    constexpr int p = 3;
+    const std::vector<double> knots = detail::periodic_knot_vector(p, t);
+    const std::vector<double> at(t.begin(), t.end() - 1);
+    const Eigen::MatrixXd poles = detail::solve_collocation(p, knots, at, values, static_cast<int>(n));
+    return periodic_curve<Dim>(p, t, detail::from_rows<HPoint>(poles));
+  }
+  const int p = static_cast<int>(std::min<std::size_t>(3, n - 1));
+  std::vector<double> knots(static_cast<std::size_t>(p + 1), 0.0);
+  for (std::size_t j = 1; j + p < n; ++j) {
+    double sum = 0.0;
+    for (std::size_t i = j; i < j + static_cast<std::size_t>(p); ++i) sum += t[i];
+    knots.push_back(sum / p);
+  }
+  knots.insert(knots.end(), static_cast<std::size_t>(p + 1), 1.0);
+  const Eigen::MatrixXd poles = detail::solve_collocation(p, knots, t, values);
+  return NurbsCurve<Dim>::from_homogeneous(p, std::move(knots), detail::from_rows<HPoint>(poles));
+}
+
+template std::vector<double> chordal_parameters<2>(std::span<const NurbsCurve<2>::Point>, bool, double);
+template std::vector<double> chordal_parameters<3>(std::span<const NurbsCurve<3>::Point>, bool, double);
+template NurbsCurve<2> interpolate_cubic<2>(std::span<const NurbsCurve<2>::Point>, bool);
+template NurbsCurve<3> interpolate_cubic<3>(std::span<const NurbsCurve<3>::Point>, bool);
+
+}  // namespace brep::geom

@@ -1,0 +1,32 @@
+#pragma once
+// Cubic B-spline interpolation through points, open or closed, with centripetal
+// parametrisation (Lee 1989; the smooth-connection seed, eq. 2-3).
+
+#include <span>
+#include <vector>
+
+#include "geom/nurbs_curve.hpp"
+
+namespace brep::geom {
+
+// Parameters in [0, 1] with gaps proportional to the chord lengths raised to `exponent`
+// (1: chord length, 0.5: centripetal). With `closed`, one more gap (back to the first point)
+// and the last parameter 1 is that of the first point again: n + 1 values for n points.
+template <int Dim>
+std::vector<double> chordal_parameters(std::span<const typename NurbsCurve<Dim>::Point> points, bool closed,
+                                       double exponent);
+
+template <int Dim>
+std::vector<double> centripetal_parameters(std::span<const typename NurbsCurve<Dim>::Point> points, bool closed) {
+  return chordal_parameters<Dim>(points, closed, 0.5);
+}
+
+// The cubic through the points at centripetal parameters. Open: knots by averaging (The
+// NURBS Book, 9.8), at least 2 points (2 or 3 points give a curve of lower degree). Closed:
+// the periodic cubic with knots at the parameters, C2 everywhere, including where it closes;
+// at least 3 points; the first point is not repeated at the end. Throws brep::Error on
+// coincident consecutive points.
+template <int Dim>
+NurbsCurve<Dim> interpolate_cubic(std::span<const typename NurbsCurve<Dim>::Point> points, bool closed);
+
+}  // namespace brep::geom

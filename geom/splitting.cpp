@@ -1,0 +1,72 @@
+#include "geom/splitting.hpp"
+
+#include <fmt/format.h>
+
+#include "base/error.hpp"
+#include "geom/detail/spline_views.hpp"
+
+namespace brep::geom {
+
+namespace {
+
+void check_inside(double t, double a, double b, const char* what) {
+  if (!(t > a && t < b)) {
+    throw Error(ErrorCode::kInvalidArgument,
+                fmt::format("{}: parameter {} is not strictly inside the domain [{}, {}]", what, t, a, b));
+  }
+}
+
+}  // namespace
+
+template <int Dim>
+std::pair<NurbsCurve<Dim>, NurbsCurve<Dim>> split(const NurbsCurve<Dim>& c, double u) {
+  check_inside(u, c.first_param(), c.last_param(), "split (curve)");
+  auto [left, right] = detail::split(detail::as_spline(c), u);
+  return {detail::as_curve<Dim>(std::move(left)), detail::as_curve<Dim>(std::move(right))};
+}
+
+std::pair<NurbsSurface, NurbsSurface> split(const NurbsSurface& s, Direction d, double t) {
+  const auto& k = s.knots(d);
+  const int p = s.degree(d);
+  check_inside(t, k[static_cast<std::size_t>(p)], k[static_cast<std::size_t>(s.count(d))], "split (surface)");
+  auto [low, high] = detail::split(detail::as_spline(s, d), t);
+  return {detail::as_surface(s, d, std::move(low)), detail::as_surface(s, d, std::move(high))};
+}
+
+template <int Dim>
+std::vector<NurbsCurve<Dim>> bezier_segments(const NurbsCurve<Dim>& c) {
+  std::vector<NurbsCurve<Dim>> out;
+  for (auto& seg : detail::bezier_segments(detail::as_spline(c))) out.push_back(detail::as_curve<Dim>(std::move(seg)));
+  return out;
+}
+
+std::vector<BezierPatch> bezier_patches(const NurbsSurface& s) {
+  // Strips along u, then each strip cut along v.
+  std::vector<BezierPatch> out;
+  for (auto& strip_u : detail::bezier_segments(detail::as_spline(s, Direction::kU))) {
+    const double u0 = strip_u.knots.front();
+    const double u1 = strip_u.knots.back();
+    const NurbsSurface strip = detail::as_surface(s, Direction::kU, std::move(strip_u));
+    for (auto& piece : detail::bezier_segments(detail::as_spline(strip, Direction::kV))) {
+      const double v0 = piece.knots.front();
+      const double v1 = piece.knots.back();
+      const int nu = strip.degree_u() + 1;
+      const int nv = strip.degree_v() + 1;
+      std::vector<Vec4> net(static_cast<std::size_t>(nu * nv));
+      for (int j = 0; j < nv; ++j) {
+        for (int i = 0; i < nu; ++i) {
+          net[static_cast<std::size_t>(i * nv + j)] = piece.points[static_cast<std::size_t>(j)].segment<4>(4 * i);
+        }
+      }
+      out.emplace_back(strip.degree_u(), strip.degree_v(), std::move(net), u0, u1, v0, v1);
+    }
+  }
+  return out;
+}
+
+template std::pair<NurbsCurve<2>, NurbsCurve<2>> split(const NurbsCurve<2>&, double);
+template std::pair<NurbsCurve<3>, NurbsCurve<3>> split(const NurbsCurve<3>&, double);
+template std::vector<NurbsCurve<2>> bezier_segments(const NurbsCurve<2>&);
+template std::vector<NurbsCurve<3>> bezier_segments(const NurbsCurve<3>&);
+
+}  // namespace brep::geom

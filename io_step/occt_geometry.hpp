@@ -1,0 +1,24 @@
+#pragma once
+// INTERNAL to io_step/, tests/oracle and bench/: exact conversion between the engine's NURBS
+// and OCCT's B-spline geometry. This header includes OCCT; nothing else of the engine may.
+
+#include <Geom2d_BSplineCurve.hxx>
+#include <Geom_BSplineCurve.hxx>
+#include <Geom_BSplineSurface.hxx>
+
+#include "geom/nurbs_curve.hpp"
+#include "geom/nurbs_surface.hpp"
+
+namespace brep::io {
+
+Handle(Geom_BSplineCurve) to_occt(const geom::NurbsCurve3& c);
+Handle(Geom2d_BSplineCurve) to_occt(const geom::NurbsCurve2& c);
+Handle(Geom_BSplineSurface) to_occt(const geom::NurbsSurface& s);
+
+// Periodic and unclamped OCCT B-splines become clamped NURBS with the same shape on the same
+// parameter domain. Throws brep::Error on data the engine cannot hold (degree above its limit).
+geom::NurbsCurve3 from_occt(const Geom_BSplineCurve& c);
+geom::NurbsCurve2 from_occt(const Geom2d_BSplineCurve& c);
+geom::NurbsSurface from_occt(const Geom_BSplineSurface& s);
+
+}  // namespace brep::io

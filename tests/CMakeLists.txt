@@ -1,0 +1,37 @@
+include(GoogleTest)
+
+# Shared test helpers: random NURBS entities and shape comparisons.
+add_library(brep_test_support STATIC support/random_nurbs.cpp support/shape_compare.cpp)
+target_include_directories(brep_test_support PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(brep_test_support PUBLIC brep::geom GTest::gtest)
+target_compile_options(brep_test_support PRIVATE ${BREP_WARNINGS})
+
+# brep_add_test(NAME SOURCES... [DEPS ...]): one executable per area, registered with CTest.
+function(brep_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE brep_test_support GTest::gtest_main ${ARG_DEPS})
+  target_compile_options(${name} PRIVATE ${BREP_WARNINGS})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endfunction()
+
+brep_add_test(geom_test SOURCES
+  geom/knot_vector_test.cpp
+  geom/nurbs_curve_test.cpp
+  geom/nurbs_surface_test.cpp
+  geom/curve_operations_test.cpp
+  geom/surface_operations_test.cpp
+  geom/bezier_patch_test.cpp
+  geom/closest_point_test.cpp
+  geom/interpolation_test.cpp
+  geom/fitting_test.cpp
+  geom/arc_length_test.cpp
+  DEPS fmt::fmt)
+
+brep_add_test(apps_test SOURCES apps/cli_test.cpp)
+target_compile_definitions(apps_test PRIVATE BREP_CLI_PATH="$<TARGET_FILE:brep>")
+add_dependencies(apps_test brep)
+
+if(BREP_WITH_OCCT)
+  add_subdirectory(oracle)
+endif()

@@ -1,0 +1,161 @@
+// Operations that change a curve's representation but not its shape, checked by dense sampling
+// against the original on random rational curves of degrees 1-5 with multiple knots.
+#include <gtest/gtest.h>
+
+#include "base/error.hpp"
+#include "geom/clamping.hpp"
+#include "geom/degree_elevation.hpp"
+#include "geom/knot_insertion.hpp"
+#include "geom/knot_vector.hpp"
+#include "geom/reparametrization.hpp"
+#include "geom/splitting.hpp"
+#include "tests/support/random_nurbs.hpp"
+#include "tests/support/shape_compare.hpp"
+
+namespace brep::geom {
+namespace {
+
+constexpr double kShape = 1e-13;  // relative to the control net's size
+
+class CurveOperations : public ::testing::TestWithParam<int> {
+ protected:
+  NurbsCurve3 curve(int salt = 0) {
+    test::Rng rng(static_cast<unsigned>(100 * GetParam() + salt));
+    return test::random_curve<3>(rng, GetParam(), GetParam() + 8, true);
+  }
+};
+
+TEST_P(CurveOperations, KnotInsertionKeepsTheShape) {
+  const NurbsCurve3 c = curve();
+  for (double u : {0.1, 0.33, 0.5, 0.871}) {
+    const int room = c.degree() - multiplicity(c.knots(), u);
+    const NurbsCurve3 d = insert_knot(c, u, room);
+    EXPECT_EQ(d.size(), c.size() + room);
+    EXPECT_EQ(multiplicity(d.knots(), u), c.degree());
+    EXPECT_LE(test::max_curve_difference(c, d), kShape * test::net_size(c));
+  }
+  const std::vector<double> extra{0.05, 0.2, c.degree() > 1 ? 0.2 : 0.21, 0.61, 0.95};
+  const NurbsCurve3 r = refine_knots(c, extra);
+  EXPECT_EQ(r.size(), c.size() + 5);
+  EXPECT_LE(test::max_curve_difference(c, r), kShape * test::net_size(c));
+}
+
+TEST_P(CurveOperations, InsertionPastTheDegreeIsRefused) {
+  const NurbsCurve3 c = curve();
+  EXPECT_THROW(insert_knot(c, 0.5, c.degree() + 1), Error);
+  EXPECT_THROW(insert_knot(c, 1.5), Error);
+  EXPECT_THROW(insert_knot(c, 0.0), Error);
+}
+
+TEST_P(CurveOperations, SplittingKeepsTheShape) {
+  const NurbsCurve3 c = curve(1);
+  for (double u : {0.01, 0.4, 0.73}) {
+    const auto [left, right] = split(c, u);
+    EXPECT_DOUBLE_EQ(left.last_param(), u);
+    EXPECT_DOUBLE_EQ(right.first_param(), u);
+    EXPECT_LE(test::max_curve_difference(left, c), kShape * test::net_size(c));
+    EXPECT_LE(test::max_curve_difference(right, c), kShape * test::net_size(c));
+  }
+  EXPECT_THROW(split(c, 0.0), Error);
+}
+
+TEST_P(CurveOperations, BezierSegmentsCoverTheCurve) {
+  const NurbsCurve3 c = curve(2);
+  const auto segments = bezier_segments(c);
+  EXPECT_EQ(segments.size(), interior_breaks(c.knots(), c.degree()).size() + 1);
+  double expected_start = c.first_param();
+  for (const auto& s : segments) {
+    EXPECT_EQ(s.size(), c.degree() + 1);
+    EXPECT_EQ(s.first_param(), expected_start);
+    expected_start = s.last_param();
+    EXPECT_LE(test::max_curve_difference(s, c, 201), kShape * test::net_size(c));
+  }
+  EXPECT_EQ(expected_start, c.last_param());
+}
+
+TEST_P(CurveOperations, DegreeElevationKeepsShapeAndContinuity) {
+  const NurbsCurve3 c = curve(3);
+  for (int times : {1, 2}) {
+    const NurbsCurve3 e = elevate_degree(c, times);
+    EXPECT_EQ(e.degree(), c.degree() + times);
+    for (double b : interior_breaks(c.knots(), c.degree())) {
+      EXPECT_EQ(multiplicity(e.knots(), b), multiplicity(c.knots(), b) + times);
+    }
+    EXPECT_LE(test::max_curve_difference(c, e), kShape * test::net_size(c));
+  }
+}
+
+TEST_P(CurveOperations, ReversalAndReparametrisation) {
+  const NurbsCurve3 c = curve(4);
+  const NurbsCurve3 r = reversed(c);
+  EXPECT_LE(test::max_curve_difference(c, r, 1001, [&](double u) { return c.first_param() + c.last_param() - u; }),
+            kShape * test::net_size(c));
+  const NurbsCurve3 m = reparametrized(c, -3.0, 7.5);
+  EXPECT_EQ(m.first_param(), -3.0);
+  EXPECT_EQ(m.last_param(), 7.5);
+  EXPECT_LE(test::max_curve_difference(c, m, 1001, [](double u) { return -3.0 + 10.5 * u; }),
+            kShape * test::net_size(c));
+  EXPECT_THROW(reparametrized(c, 1.0, 1.0), Error);
+}
+
+TEST_P(CurveOperations, UnclampedBecomesClampedWithoutChange) {
+  // An unclamped curve: uniform knots 0..n+p; its domain is [p, n]. The clamped form must
+  // trace it there; compare against evaluating the unclamped form by hand (de Boor's sum).
+  const int p = GetParam();
+  const int n = p + 6;
+  test::Rng rng(static_cast<unsigned>(p));
+  std::uniform_real_distribution<double> coord(-1, 1), weight(0.5, 2);
+  std::vector<double> knots;
+  for (int i = 0; i < n + p + 1; ++i) knots.push_back(i + 0.3 * coord(rng));
+  std::sort(knots.begin(), knots.end());
+  std::vector<Vec4> pts;
+  for (int i = 0; i < n; ++i) {
+    const double w = weight(rng);
+    pts.emplace_back(w * coord(rng), w * coord(rng), w * coord(rng), w);
+  }
+  const NurbsCurve3 c = clamped_curve<3>(p, knots, pts);
+  EXPECT_DOUBLE_EQ(c.first_param(), knots[static_cast<std::size_t>(p)]);
+  EXPECT_DOUBLE_EQ(c.last_param(), knots[static_cast<std::size_t>(n)]);
+  double size = 0;
+  for (const auto& q : pts) size = std::max(size, (q.head<3>() / q[3]).norm());
+  for (int s = 0; s <= 500; ++s) {
+    const double u = c.first_param() + (c.last_param() - c.first_param()) * s / 500.0;
+    double basis[kMaxDegree + 1];
+    const int span = find_span(knots, p, u);
+    basis_functions(knots, span, p, u, basis);
+    Vec4 h = Vec4::Zero();
+    for (int j = 0; j <= p; ++j) h += basis[j] * pts[static_cast<std::size_t>(span - p + j)];
+    EXPECT_LE((c.evaluate(u) - h.head<3>() / h[3]).norm(), kShape * 2 * size);
+  }
+}
+
+TEST_P(CurveOperations, PeriodicBecomesClampedAndClosesSmoothly) {
+  const int p = GetParam();
+  const int n = p + 5;
+  test::Rng rng(static_cast<unsigned>(p + 50));
+  std::uniform_real_distribution<double> coord(-1, 1), weight(0.5, 2);
+  std::vector<double> t{0.0};
+  for (int i = 0; i < n; ++i) t.push_back(t.back() + 0.5 + weight(rng));
+  std::vector<Vec4> poles;
+  for (int i = 0; i < n; ++i) {
+    const double w = weight(rng);
+    poles.emplace_back(w * coord(rng), w * coord(rng), w * coord(rng), w);
+  }
+  const NurbsCurve3 c = periodic_curve<3>(p, t, poles);
+  EXPECT_DOUBLE_EQ(c.first_param(), t.front());
+  EXPECT_DOUBLE_EQ(c.last_param(), t.back());
+  // Closed with C^(p-1) continuity across the joint.
+  std::vector<Vec3> a(static_cast<std::size_t>(p)), b(static_cast<std::size_t>(p));
+  c.derivatives(c.first_param(), p - 1, a.data());
+  c.derivatives(c.last_param(), p - 1, b.data());
+  for (int k = 0; k < p; ++k) {
+    EXPECT_LE((a[static_cast<std::size_t>(k)] - b[static_cast<std::size_t>(k)]).norm(),
+              1e-11 * std::pow(10.0, k) * (1 + a[static_cast<std::size_t>(k)].norm()))
+        << "derivative " << k;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Degrees1To5, CurveOperations, ::testing::Range(1, 6));
+
+}  // namespace
+}  // namespace brep::geom

@@ -1,0 +1,76 @@
+#include "geom/interpolation.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include <gtest/gtest.h>
+
+#include "base/error.hpp"
+#include "geom/knot_vector.hpp"
+#include "tests/support/random_nurbs.hpp"
+
+namespace brep::geom {
+namespace {
+
+std::vector<Vec3> wobbly_loop(int n) {
+  std::vector<Vec3> pts;
+  for (int i = 0; i < n; ++i) {
+    const double a = 2 * std::numbers::pi * i / n + 0.1 * std::sin(5.0 * i);
+    pts.emplace_back((2 + 0.3 * std::cos(3 * a)) * std::cos(a), (1 + 0.2 * std::sin(2 * a)) * std::sin(a),
+                     0.4 * std::sin(a));
+  }
+  return pts;
+}
+
+TEST(Interpolation, CentripetalParametersFollowSquareRootChords) {
+  const std::vector<Vec2> pts{Vec2(0, 0), Vec2(1, 0), Vec2(1, 4), Vec2(1, 13)};
+  const auto t = centripetal_parameters<2>(pts, false);
+  ASSERT_EQ(t.size(), 4u);
+  EXPECT_DOUBLE_EQ(t[0], 0.0);
+  EXPECT_NEAR(t[1], 1.0 / 6.0, 1e-15);
+  EXPECT_NEAR(t[2], 3.0 / 6.0, 1e-15);
+  EXPECT_DOUBLE_EQ(t[3], 1.0);
+  const auto closed = centripetal_parameters<2>(pts, true);
+  EXPECT_EQ(closed.size(), 5u);
+}
+
+TEST(Interpolation, OpenCubicPassesThroughThePoints) {
+  const std::vector<Vec3> pts = wobbly_loop(17);
+  const NurbsCurve3 c = interpolate_cubic<3>(pts, false);
+  EXPECT_EQ(c.degree(), 3);
+  EXPECT_EQ(c.size(), 17);
+  const auto t = centripetal_parameters<3>(pts, false);
+  for (std::size_t i = 0; i < pts.size(); ++i) EXPECT_LE((c.evaluate(t[i]) - pts[i]).norm(), 1e-13);
+}
+
+TEST(Interpolation, ClosedCubicIsC2AcrossItsJoint) {
+  const std::vector<Vec3> pts = wobbly_loop(11);
+  const NurbsCurve3 c = interpolate_cubic<3>(pts, true);
+  const auto t = centripetal_parameters<3>(pts, true);
+  ASSERT_EQ(t.size(), pts.size() + 1);
+  for (std::size_t i = 0; i < pts.size(); ++i) EXPECT_LE((c.evaluate(t[i]) - pts[i]).norm(), 1e-13);
+  Vec3 a[3], b[3];
+  c.derivatives(c.first_param(), 2, a);
+  c.derivatives(c.last_param(), 2, b);
+  for (int k = 0; k < 3; ++k) EXPECT_LE((a[k] - b[k]).norm(), 1e-10 * (1 + a[k].norm())) << "derivative " << k;
+  // Interior knots are the parameters themselves (eq. 2-3 of the smooth-connection seed).
+  for (std::size_t i = 1; i + 1 < t.size(); ++i) EXPECT_GE(multiplicity(c.knots(), t[i]), 1);
+}
+
+TEST(Interpolation, FewPointsLowerTheDegreeAndBadInputIsRefused) {
+  const std::vector<Vec2> two{Vec2(0, 0), Vec2(1, 1)};
+  const NurbsCurve2 line = interpolate_cubic<2>(two, false);
+  EXPECT_EQ(line.degree(), 1);
+  EXPECT_NEAR((line.evaluate(0.5) - Vec2(0.5, 0.5)).norm(), 0.0, 1e-15);
+  const std::vector<Vec2> dup{Vec2(0, 0), Vec2(1, 1), Vec2(1, 1), Vec2(2, 0)};
+  try {
+    interpolate_cubic<2>(dup, false);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("points 1 and 2 coincide"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(interpolate_cubic<2>(two, true), Error);
+}
+
+}  // namespace
+}  // namespace brep::geom

@@ -1,0 +1,128 @@
+// Representation changes of surfaces, checked by dense sampling against the original.
+#include <gtest/gtest.h>
+
+#include "base/error.hpp"
+#include "geom/clamping.hpp"
+#include "geom/degree_elevation.hpp"
+#include "geom/knot_insertion.hpp"
+#include "geom/knot_vector.hpp"
+#include "geom/reparametrization.hpp"
+#include "geom/splitting.hpp"
+#include "tests/support/random_nurbs.hpp"
+#include "tests/support/shape_compare.hpp"
+
+namespace brep::geom {
+namespace {
+
+constexpr double kShape = 1e-13;
+
+class SurfaceOperations : public ::testing::TestWithParam<std::pair<int, int>> {
+ protected:
+  NurbsSurface surface(int salt = 0) {
+    const auto [pu, pv] = GetParam();
+    test::Rng rng(static_cast<unsigned>(1000 * pu + 10 * pv + salt));
+    return test::random_surface(rng, pu, pv, pu + 4, pv + 5, true);
+  }
+};
+
+TEST_P(SurfaceOperations, KnotInsertionInBothDirections) {
+  const NurbsSurface s = surface();
+  const NurbsSurface a = insert_knot(s, Direction::kU, 0.37, 1);
+  EXPECT_EQ(a.count_u(), s.count_u() + 1);
+  EXPECT_EQ(a.count_v(), s.count_v());
+  EXPECT_LE(test::max_surface_difference(s, a), kShape * test::net_size(s));
+  // A repeated value where the degree leaves room for it.
+  const std::vector<double> extra{0.1, 0.55, s.degree_v() > 1 ? 0.55 : 0.56};
+  const NurbsSurface b = refine_knots(s, Direction::kV, extra);
+  EXPECT_EQ(b.count_v(), s.count_v() + 3);
+  EXPECT_LE(test::max_surface_difference(s, b), kShape * test::net_size(s));
+}
+
+TEST_P(SurfaceOperations, SplittingKeepsTheShape) {
+  const NurbsSurface s = surface(1);
+  for (Direction d : {Direction::kU, Direction::kV}) {
+    const auto [low, high] = split(s, d, 0.43);
+    EXPECT_LE(test::max_surface_difference(low, s), kShape * test::net_size(s));
+    EXPECT_LE(test::max_surface_difference(high, s), kShape * test::net_size(s));
+  }
+  EXPECT_THROW(split(s, Direction::kU, 1.0), Error);
+}
+
+TEST_P(SurfaceOperations, BezierPatchesTileTheDomain) {
+  const NurbsSurface s = surface(2);
+  const auto patches = bezier_patches(s);
+  const std::size_t spans_u = interior_breaks(s.knots_u(), s.degree_u()).size() + 1;
+  const std::size_t spans_v = interior_breaks(s.knots_v(), s.degree_v()).size() + 1;
+  ASSERT_EQ(patches.size(), spans_u * spans_v);
+  double area = 0.0;
+  for (const BezierPatch& p : patches) {
+    area += (p.u1() - p.u0()) * (p.v1() - p.v0());
+    const NurbsSurface as = p.to_nurbs();
+    EXPECT_LE(test::max_surface_difference(as, s, 21), kShape * test::net_size(s));
+    // de Casteljau evaluation agrees with the B-spline evaluation.
+    const double u = 0.3 * p.u0() + 0.7 * p.u1();
+    const double v = 0.6 * p.v0() + 0.4 * p.v1();
+    EXPECT_LE((p.evaluate(u, v) - s.evaluate(u, v)).norm(), kShape * test::net_size(s));
+  }
+  EXPECT_NEAR(area, 1.0, 1e-15);
+}
+
+TEST_P(SurfaceOperations, DegreeElevation) {
+  const NurbsSurface s = surface(3);
+  for (Direction d : {Direction::kU, Direction::kV}) {
+    const NurbsSurface e = elevate_degree(s, d, 1);
+    EXPECT_EQ(e.degree(d), s.degree(d) + 1);
+    EXPECT_LE(test::max_surface_difference(s, e), kShape * test::net_size(s));
+  }
+}
+
+TEST_P(SurfaceOperations, ReversalReparametrisationAndSwap) {
+  const NurbsSurface s = surface(4);
+  const NurbsSurface r = reversed(s, Direction::kV);
+  EXPECT_LE(test::max_surface_difference(s, r, 51, [](Vec2 uv) { return Vec2(uv.x(), 1.0 - uv.y()); }),
+            kShape * test::net_size(s));
+  const NurbsSurface m = reparametrized(s, Direction::kU, 2.0, 4.0);
+  EXPECT_LE(test::max_surface_difference(s, m, 51, [](Vec2 uv) { return Vec2(2.0 + 2.0 * uv.x(), uv.y()); }),
+            kShape * test::net_size(s));
+  const NurbsSurface w = swapped_uv(s);
+  EXPECT_LE(test::max_surface_difference(s, w, 51, [](Vec2 uv) { return Vec2(uv.y(), uv.x()); }),
+            1e-15 * test::net_size(s));
+  EXPECT_NEAR(s.normal(0.3, 0.6).dot(w.normal(0.6, 0.3)), -1.0, 1e-12);
+}
+
+TEST_P(SurfaceOperations, PeriodicInUBecomesClamped) {
+  const auto [pu, pv] = GetParam();
+  const int nu = pu + 4;
+  const int nv = pv + 3;
+  test::Rng rng(static_cast<unsigned>(pu * 7 + pv));
+  std::uniform_real_distribution<double> coord(-1, 1), weight(0.5, 2);
+  std::vector<Vec4> net;
+  for (int i = 0; i < nu * nv; ++i) {
+    const double w = weight(rng);
+    net.emplace_back(w * coord(rng), w * coord(rng), w * coord(rng), w);
+  }
+  SurfaceKnots ku{pu, {}, true};
+  for (int i = 0; i <= nu; ++i) ku.knots.push_back(i * 0.25);
+  SurfaceKnots kv{pv, test::random_knots(rng, pv, nv, 1), false};
+  const NurbsSurface s = clamped_surface(ku, kv, nu, nv, net);
+  EXPECT_DOUBLE_EQ(s.first_u(), 0.0);
+  EXPECT_DOUBLE_EQ(s.last_u(), nu * 0.25);
+  // Closed in u: the seam matches in position and first derivative.
+  for (double v : {0.1, 0.5, 0.9}) {
+    const SurfaceD1 a = s.evaluate_d1(s.first_u(), v);
+    const SurfaceD1 b = s.evaluate_d1(s.last_u(), v);
+    EXPECT_LE((a.point - b.point).norm(), 1e-13 * test::net_size(s));
+    if (pu > 1) {
+      EXPECT_LE((a.du - b.du).norm(), 1e-11 * (1 + a.du.norm()));
+    }
+  }
+  // A net whose size disagrees with the counts is refused.
+  EXPECT_THROW(clamped_surface(ku, kv, nu, nv + 1, net), Error);
+}
+
+INSTANTIATE_TEST_SUITE_P(Degrees, SurfaceOperations,
+                         ::testing::Values(std::pair{1, 1}, std::pair{2, 3}, std::pair{3, 3}, std::pair{5, 2},
+                                           std::pair{4, 4}));
+
+}  // namespace
+}  // namespace brep::geom
