@@ -6,6 +6,29 @@ if(BREP_WERROR)
   list(APPEND BREP_WARNINGS -Werror)
 endif()
 
+# Instruction set. Homogeneous control points are four doubles: one AVX register. "auto"
+# builds for x86-64-v3 (AVX2, FMA) when the building machine has it; "baseline" builds
+# binaries for any x86-64; anything else is passed to -march as it is.
+set(BREP_ARCH "auto" CACHE STRING "Target instruction set: auto, baseline, or a -march value")
+set(BREP_ARCH_FLAGS "")
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  if(BREP_ARCH STREQUAL "auto")
+    if(EXISTS /proc/cpuinfo)
+      file(READ /proc/cpuinfo brep_cpuinfo)
+      if(brep_cpuinfo MATCHES " avx2 " AND brep_cpuinfo MATCHES " fma " AND brep_cpuinfo MATCHES " bmi2 ")
+        set(BREP_ARCH_FLAGS -march=x86-64-v3)
+      endif()
+    endif()
+  elseif(NOT BREP_ARCH STREQUAL "baseline")
+    set(BREP_ARCH_FLAGS -march=${BREP_ARCH})
+  endif()
+endif()
+message(STATUS "brep: instruction set flags: ${BREP_ARCH_FLAGS}")
+add_compile_options(${BREP_ARCH_FLAGS})
+# -std=c++20 (no GNU extensions) turns off fused multiply-add contraction; the evaluators
+# are chains of multiply-adds, and fused ones are both faster and more accurate.
+add_compile_options(-ffp-contract=fast)
+
 # brep_add_library(NAME ALIAS SOURCES... [DEPS ...])
 # Public headers sit beside their sources and are included from the repository root
 # ("geom/nurbs_surface.hpp"), so the root is the include directory of every module.

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "base/error.hpp"
+#include "geom/detail/basis.hpp"
 
 namespace brep::geom {
 
@@ -66,88 +67,44 @@ int find_span(std::span<const double> knots, int degree, double u) {
     while (k < n - 1 && knots[k] == knots[k + 1]) ++k;
     return k;
   }
-  // upper_bound gives the first knot > u; its predecessor starts the span.
-  const auto first = knots.begin() + degree;
-  const auto last = knots.begin() + n + 1;
-  return static_cast<int>(std::upper_bound(first, last, u) - knots.begin()) - 1;
+  // Interpolation search: guess the span from u's place in the domain, which is exact for
+  // uniform knots and a step or two off for most others, so that neither scattered nor
+  // coherent evaluation pays for a bisection; clustered knots fall back to one.
+  const double a = knots[degree];
+  const double b = knots[n];
+  int k = degree + static_cast<int>((u - a) / (b - a) * (n - degree));
+  k = std::clamp(k, degree, n - 1);
+  constexpr int kLocalSteps = 3;
+  for (int step = 0; step < kLocalSteps; ++step) {
+    if (knots[k] > u) {
+      --k;
+    } else if (knots[k + 1] <= u) {
+      ++k;
+    } else {
+      return k;
+    }
+  }
+  // The last knot <= u in [knots[p], knots[n]], by a branch-free bisection.
+  const double* base = knots.data() + degree;
+  int length = n - degree + 1;
+  while (length > 1) {
+    const int half = length / 2;
+    base = base[half] <= u ? base + half : base;
+    length -= half;
+  }
+  return static_cast<int>(base - knots.data());
 }
 
 void basis_functions(std::span<const double> knots, int span, int degree, double u, double* out) {
-  double left[kMaxDegree + 1];
-  double right[kMaxDegree + 1];
-  out[0] = 1.0;
-  for (int j = 1; j <= degree; ++j) {
-    left[j] = u - knots[span + 1 - j];
-    right[j] = knots[span + j] - u;
-    double saved = 0.0;
-    for (int r = 0; r < j; ++r) {
-      const double temp = out[r] / (right[r + 1] + left[j - r]);
-      out[r] = saved + right[r + 1] * temp;
-      saved = left[j - r] * temp;
-    }
-    out[j] = saved;
-  }
+  double reciprocals[detail::kMaxReciprocalsPerSpan];
+  detail::span_reciprocals(knots.data(), span, degree, reciprocals);
+  detail::basis_functions_impl<detail::kRuntimeDegree>(knots.data(), span, degree, u, out, reciprocals);
 }
 
-// The NURBS Book, algorithm A2.3.
-void basis_derivatives(std::span<const double> knots, int span, int degree, double u, int order,
-                       double* out) {
-  constexpr int kN = kMaxDegree + 1;
-  const int p = degree;
-  const int stride = p + 1;
-  double ndu[kN][kN];
-  double left[kN];
-  double right[kN];
-  double a[2][kN];
-  ndu[0][0] = 1.0;
-  for (int j = 1; j <= p; ++j) {
-    left[j] = u - knots[span + 1 - j];
-    right[j] = knots[span + j] - u;
-    double saved = 0.0;
-    for (int r = 0; r < j; ++r) {
-      ndu[j][r] = right[r + 1] + left[j - r];
-      const double temp = ndu[r][j - 1] / ndu[j][r];
-      ndu[r][j] = saved + right[r + 1] * temp;
-      saved = left[j - r] * temp;
-    }
-    ndu[j][j] = saved;
-  }
-  for (int j = 0; j <= p; ++j) out[j] = ndu[j][p];
-  const int top = std::min(order, p);
-  for (int r = 0; r <= p; ++r) {
-    int s1 = 0;
-    int s2 = 1;
-    a[0][0] = 1.0;
-    for (int k = 1; k <= top; ++k) {
-      double d = 0.0;
-      const int rk = r - k;
-      const int pk = p - k;
-      if (r >= k) {
-        a[s2][0] = a[s1][0] / ndu[pk + 1][rk];
-        d = a[s2][0] * ndu[rk][pk];
-      }
-      const int j1 = rk >= -1 ? 1 : -rk;
-      const int j2 = (r - 1 <= pk) ? k - 1 : p - r;
-      for (int j = j1; j <= j2; ++j) {
-        a[s2][j] = (a[s1][j] - a[s1][j - 1]) / ndu[pk + 1][rk + j];
-        d += a[s2][j] * ndu[rk + j][pk];
-      }
-      if (r <= pk) {
-        a[s2][k] = -a[s1][k - 1] / ndu[pk + 1][r];
-        d += a[s2][k] * ndu[r][pk];
-      }
-      out[k * stride + r] = d;
-      std::swap(s1, s2);
-    }
-  }
-  double factor = p;
-  for (int k = 1; k <= top; ++k) {
-    for (int j = 0; j <= p; ++j) out[k * stride + j] *= factor;
-    factor *= p - k;
-  }
-  for (int k = top + 1; k <= order; ++k) {
-    for (int j = 0; j <= p; ++j) out[k * stride + j] = 0.0;
-  }
+void basis_derivatives(std::span<const double> knots, int span, int degree, double u, int order, double* out) {
+  double reciprocals[detail::kMaxReciprocalsPerSpan];
+  detail::span_reciprocals(knots.data(), span, degree, reciprocals);
+  detail::basis_derivatives_impl<detail::kRuntimeDegree>(knots.data(), span, degree, u, order, out, reciprocals);
 }
 
 int multiplicity(std::span<const double> knots, double u) {

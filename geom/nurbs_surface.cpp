@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "base/error.hpp"
+#include "geom/detail/basis.hpp"
 #include "geom/detail/rational.hpp"
 #include "geom/knot_vector.hpp"
 
@@ -36,7 +37,7 @@ NurbsSurface::NurbsSurface(int degree_u, int degree_v, std::vector<double> knots
                   fmt::format("NURBS surface: weight {} of control point ({}, {}) is not finite and positive", w,
                               i / static_cast<std::size_t>(count_v), i % static_cast<std::size_t>(count_v)));
     }
-    points_[i] << w * points[i], w;
+    points_[i] = Vec4(w * points[i].x(), w * points[i].y(), w * points[i].z(), w);
   }
   validate();
 }
@@ -81,6 +82,8 @@ void NurbsSurface::validate() {
     }
     if (points_[i][3] != 1.0) rational_ = true;
   }
+  reciprocals_u_ = detail::reciprocal_knot_differences(knots_u_, degree_u_);
+  reciprocals_v_ = detail::reciprocal_knot_differences(knots_v_, degree_v_);
 }
 
 Vec3 NurbsSurface::control_point(int i, int j) const {
@@ -88,43 +91,83 @@ Vec3 NurbsSurface::control_point(int i, int j) const {
   return h.head<3>() / h[3];
 }
 
-// The NURBS Book, A3.6 on the homogeneous net: the u-basis folds each row of the p+1 rows of
-// the span into temp[], then the v-basis folds temp[].
-template <int Order>
-void NurbsSurface::homogeneous_derivatives(double u, double v, Vec4 (&skl)[Order + 1][Order + 1]) const {
-  constexpr int kN = kMaxDegree + 1;
-  double nu[(Order + 1) * kN];
-  double nv[(Order + 1) * kN];
-  const int su = find_span(knots_u_, degree_u_, u);
-  const int sv = find_span(knots_v_, degree_v_, v);
+namespace {
+
+struct NetView {
+  const double* knots_u;
+  const double* knots_v;
+  int degree_u, degree_v, count_v;
+  const Vec4* points;
+  const double* reciprocals_u;  // detail::reciprocal_knot_differences, per direction
+  const double* reciprocals_v;
+};
+
+// The NURBS Book, A3.6 on the homogeneous net: the u-basis folds the p+1 rows of the span
+// into temp[], then the v-basis folds temp[]. PU, PV >= 0 fix the degrees at compile time.
+template <int Order, int PU, int PV>
+void homogeneous_kernel(const NetView& net, int su, int sv, double u, double v, Vec4 (&skl)[Order + 1][Order + 1]) {
+  constexpr int kNu = PU >= 0 ? PU + 1 : kMaxDegree + 1;
+  constexpr int kNv = PV >= 0 ? PV + 1 : kMaxDegree + 1;
+  const int pu = PU >= 0 ? PU : net.degree_u;
+  const int pv = PV >= 0 ? PV : net.degree_v;
+  double nu[(Order + 1) * kNu];
+  double nv[(Order + 1) * kNv];
+  const double* ru = net.reciprocals_u + (su - pu) * detail::reciprocals_per_span(pu);
+  const double* rv = net.reciprocals_v + (sv - pv) * detail::reciprocals_per_span(pv);
   if constexpr (Order == 0) {
-    basis_functions(knots_u_, su, degree_u_, u, nu);
-    basis_functions(knots_v_, sv, degree_v_, v, nv);
+    detail::basis_functions_impl<PU>(net.knots_u, su, pu, u, nu, ru);
+    detail::basis_functions_impl<PV>(net.knots_v, sv, pv, v, nv, rv);
   } else {
-    basis_derivatives(knots_u_, su, degree_u_, u, Order, nu);
-    basis_derivatives(knots_v_, sv, degree_v_, v, Order, nv);
+    detail::basis_derivatives_impl<PU>(net.knots_u, su, pu, u, Order, nu, ru);
+    detail::basis_derivatives_impl<PV>(net.knots_v, sv, pv, v, Order, nv, rv);
   }
-  const int pu = degree_u_ + 1;
-  const int pv = degree_v_ + 1;
-  const Vec4* base = points_.data() + static_cast<std::ptrdiff_t>((su - degree_u_) * count_v_ + (sv - degree_v_));
-  Vec4 temp[Order + 1][kN];
-  for (int s = 0; s < pv; ++s) {
-    for (int k = 0; k <= Order; ++k) temp[k][s].setZero();
+  const int nu_count = pu + 1;
+  const int nv_count = pv + 1;
+  const Vec4* base = net.points + static_cast<std::ptrdiff_t>((su - pu) * net.count_v + (sv - pv));
+  Vec4 temp[Order + 1][kNv];
+  for (int k = 0; k <= Order; ++k) {
+    for (int s = 0; s < nv_count; ++s) temp[k][s].setZero();
   }
-  for (int r = 0; r < pu; ++r) {
-    const Vec4* row = base + static_cast<std::ptrdiff_t>(r * count_v_);
+  for (int r = 0; r < nu_count; ++r) {
+    const Vec4* row = base + static_cast<std::ptrdiff_t>(r * net.count_v);
     for (int k = 0; k <= Order; ++k) {
-      const double b = nu[k * pu + r];
-      for (int s = 0; s < pv; ++s) temp[k][s] += b * row[s];
+      const double b = nu[k * nu_count + r];
+      for (int s = 0; s < nv_count; ++s) temp[k][s] += b * row[s];
     }
   }
   for (int k = 0; k <= Order; ++k) {
     for (int l = 0; l <= Order - k; ++l) {
       Vec4 acc = Vec4::Zero();
-      for (int s = 0; s < pv; ++s) acc += nv[l * pv + s] * temp[k][s];
+      for (int s = 0; s < nv_count; ++s) acc += nv[l * nv_count + s] * temp[k][s];
       skl[k][l] = acc;
     }
   }
+}
+
+}  // namespace
+
+// Degrees 1 to 3 in each direction (nearly every surface of real models) get unrolled
+// kernels; the rest share the run-time-degree kernel.
+template <int Order>
+void NurbsSurface::homogeneous_derivatives(double u, double v, Vec4 (&skl)[Order + 1][Order + 1]) const {
+  const NetView net{knots_u_.data(), knots_v_.data(), degree_u_, degree_v_, count_v_, points_.data(),
+                    reciprocals_u_.data(), reciprocals_v_.data()};
+  const int su = find_span(knots_u_, degree_u_, u);
+  const int sv = find_span(knots_v_, degree_v_, v);
+  constexpr auto key = [](int a, int b) { return a * (kMaxDegree + 1) + b; };
+  switch (key(degree_u_, degree_v_)) {
+    case key(1, 1): return homogeneous_kernel<Order, 1, 1>(net, su, sv, u, v, skl);
+    case key(1, 2): return homogeneous_kernel<Order, 1, 2>(net, su, sv, u, v, skl);
+    case key(1, 3): return homogeneous_kernel<Order, 1, 3>(net, su, sv, u, v, skl);
+    case key(2, 1): return homogeneous_kernel<Order, 2, 1>(net, su, sv, u, v, skl);
+    case key(2, 2): return homogeneous_kernel<Order, 2, 2>(net, su, sv, u, v, skl);
+    case key(2, 3): return homogeneous_kernel<Order, 2, 3>(net, su, sv, u, v, skl);
+    case key(3, 1): return homogeneous_kernel<Order, 3, 1>(net, su, sv, u, v, skl);
+    case key(3, 2): return homogeneous_kernel<Order, 3, 2>(net, su, sv, u, v, skl);
+    case key(3, 3): return homogeneous_kernel<Order, 3, 3>(net, su, sv, u, v, skl);
+    default: break;
+  }
+  homogeneous_kernel<Order, detail::kRuntimeDegree, detail::kRuntimeDegree>(net, su, sv, u, v, skl);
 }
 
 namespace {

@@ -76,6 +76,9 @@ class NurbsSurface {
   std::vector<double> knots_v_;
   std::vector<Vec4> points_;
   bool rational_ = false;
+  // Per-span reciprocals of knot differences (detail/basis.hpp): evaluation divides nowhere.
+  std::vector<double> reciprocals_u_;
+  std::vector<double> reciprocals_v_;
 };
 
 }  // namespace brep::geom

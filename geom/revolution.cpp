@@ -31,7 +31,7 @@ NurbsSurface revolve(const NurbsCurve3& profile, const Vec3& axis_origin, const 
       const auto& q = arc.points[static_cast<std::size_t>(i)];
       const double wi = arc.weights[static_cast<std::size_t>(i)] * w;
       const Vec3 point = on_axis + r * (q.x() * x + q.y() * y);
-      net[static_cast<std::size_t>(i * cv + j)] << wi * point, wi;
+      net[static_cast<std::size_t>(i * cv + j)] = Vec4(wi * point.x(), wi * point.y(), wi * point.z(), wi);
     }
   }
   return NurbsSurface::from_homogeneous(2, profile.degree(), arc.knots, profile.knots(), cu, cv, std::move(net));

@@ -1,0 +1,6 @@
+# Benchmarks: the engine and OCCT side by side in one process on identical inputs, printing
+# medians and ratios. Built only with -DBREP_BUILD_BENCH=ON; never part of the test suite.
+add_executable(surface_eval_bench surface_eval_bench.cpp)
+target_link_libraries(surface_eval_bench PRIVATE brep::io brep::geom fmt::fmt)
+target_compile_options(surface_eval_bench PRIVATE ${BREP_WARNINGS})
+brep_use_occt(surface_eval_bench TKernel TKMath TKG2d TKG3d TKGeomBase)
