@@ -28,6 +28,7 @@ endif()
 # Layers depend only downward: base <- geom <- brep <- {ssi, pmc, tess} <- boolean <- apps.
 add_subdirectory(base)
 add_subdirectory(geom)
+add_subdirectory(brep)
 if(BREP_WITH_OCCT)
   add_subdirectory(io_step)
 endif()

@@ -1,5 +1,6 @@
 brep_add_library(brep_geom geom
   SOURCES
+    adaptive_quadrature.cpp
     arc_length.cpp
     bezier_patch.cpp
     bounds.cpp
@@ -11,7 +12,9 @@ brep_add_library(brep_geom geom
     fitting.cpp
     gauss_legendre.cpp
     interpolation.cpp
+    curve_on_surface.cpp
     knot_insertion.cpp
+    line_segment.cpp
     knot_vector.cpp
     nurbs_curve.cpp
     nurbs_surface.cpp

@@ -28,6 +28,12 @@ brep_add_test(geom_test SOURCES
   geom/arc_length_test.cpp
   DEPS fmt::fmt)
 
+brep_add_test(brep_test SOURCES
+  brep/csg_tree_test.cpp
+  brep/primitives_test.cpp
+  brep/validity_test.cpp
+  DEPS brep::core fmt::fmt)
+
 brep_add_test(apps_test SOURCES apps/cli_test.cpp)
 target_compile_definitions(apps_test PRIVATE BREP_CLI_PATH="$<TARGET_FILE:brep>")
 add_dependencies(apps_test brep)

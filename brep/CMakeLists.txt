@@ -1,0 +1,11 @@
+brep_add_library(brep_core core
+  SOURCES
+    csg_tree.cpp
+    mass_properties.cpp
+    primitives.cpp
+    solid.cpp
+    trim_loop.cpp
+    trimmed_patch.cpp
+    validity.cpp
+  DEPS brep::geom
+  PRIVATE_DEPS fmt::fmt)

@@ -1,0 +1,116 @@
+#include "brep/csg_tree.hpp"
+
+#include <fmt/format.h>
+
+#include "base/error.hpp"
+
+namespace brep {
+
+namespace {
+
+// Whether loop `inner` lies inside loop `outer`: +1 inside, -1 outside, judged by sample
+// points of `inner` clear of `outer` (loops may touch at points). Throws when samples fall on
+// both sides: the loops cross.
+int side(const TrimLoop& outer, const TrimLoop& inner, int outer_index, int inner_index, double tol) {
+  constexpr int kSamplesPerPiece = 5;
+  bool in = false, out = false;
+  for (const geom::Vec2& p : inner.sample_points(kSamplesPerPiece)) {
+    const auto w = outer.winding_number(p, tol);
+    if (!w) continue;
+    (*w != 0 ? in : out) = true;
+    if (in && out) {
+      throw Error(ErrorCode::kInvalidArgument,
+                  fmt::format("trim loops {} and {} cross each other", outer_index, inner_index));
+    }
+  }
+  if (!in && !out) {
+    throw Error(ErrorCode::kInvalidArgument,
+                fmt::format("trim loops {} and {} coincide within the tolerance {}", outer_index, inner_index, tol));
+  }
+  return in ? 1 : -1;
+}
+
+}  // namespace
+
+std::vector<CsgNode> CsgTree2D::nest(std::vector<TrimLoop> loops, double tol) {
+  const int n = static_cast<int>(loops.size());
+  // inside[i][j]: loop i lies inside loop j.
+  std::vector<std::vector<bool>> inside(static_cast<std::size_t>(n), std::vector<bool>(static_cast<std::size_t>(n), false));
+  for (int i = 0; i < n; ++i) {
+    if (loops[static_cast<std::size_t>(i)].size() == 0) {
+      throw Error(ErrorCode::kInvalidArgument, fmt::format("trim loop {} has no segments", i));
+    }
+    for (int j = 0; j < n; ++j) {
+      if (i == j) continue;
+      // Boxes that do not overlap cannot nest.
+      if (!loops[static_cast<std::size_t>(j)].bounds().overlaps(loops[static_cast<std::size_t>(i)].bounds(), tol)) continue;
+      inside[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] =
+          side(loops[static_cast<std::size_t>(j)], loops[static_cast<std::size_t>(i)], j, i, tol) > 0;
+    }
+  }
+  std::vector<CsgNode> nodes(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    CsgNode& node = nodes[static_cast<std::size_t>(i)];
+    node.loop = std::move(loops[static_cast<std::size_t>(i)]);
+    for (int j = 0; j < n; ++j) node.depth += inside[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] ? 1 : 0;
+  }
+  // The parent is the enclosing loop one level up.
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) {
+      if (inside[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] &&
+          nodes[static_cast<std::size_t>(j)].depth == nodes[static_cast<std::size_t>(i)].depth - 1) {
+        nodes[static_cast<std::size_t>(i)].parent = j;
+      }
+    }
+    if (nodes[static_cast<std::size_t>(i)].parent >= 0) {
+      nodes[static_cast<std::size_t>(nodes[static_cast<std::size_t>(i)].parent)].children.push_back(i);
+    }
+  }
+  return nodes;
+}
+
+CsgTree2D CsgTree2D::from_handedness(std::vector<TrimLoop> loops, double tol) {
+  std::vector<bool> ccw;
+  for (const TrimLoop& l : loops) ccw.push_back(l.counter_clockwise());
+  CsgTree2D tree;
+  tree.nodes_ = nest(std::move(loops), tol);
+  for (std::size_t i = 0; i < tree.nodes_.size(); ++i) {
+    const CsgNode& node = tree.nodes_[i];
+    if (ccw[i] != node.island()) {
+      throw Error(ErrorCode::kInvalidArgument,
+                  fmt::format("trim loop {} is {} but lies inside {} other loop(s): under the handedness rule it "
+                              "would be {}",
+                              i, ccw[i] ? "counter-clockwise (an island)" : "clockwise (a lake)", node.depth,
+                              node.island() ? "an island (counter-clockwise)" : "a lake (clockwise)"));
+    }
+  }
+  return tree;
+}
+
+CsgTree2D CsgTree2D::from_odd_winding(std::vector<TrimLoop> loops, double tol) {
+  CsgTree2D tree;
+  tree.nodes_ = nest(std::move(loops), tol);
+  for (CsgNode& node : tree.nodes_) {
+    if (node.loop.counter_clockwise() != node.island()) node.loop = node.loop.reversed();
+  }
+  return tree;
+}
+
+Containment CsgTree2D::classify(const geom::Vec2& uv, double tol) const {
+  int enclosing = 0;
+  for (const CsgNode& node : nodes_) {
+    if (!node.loop.bounds().contains(uv, tol)) continue;
+    const auto w = node.loop.winding_number(uv, tol);
+    if (!w) return Containment::kOn;
+    if (*w != 0) ++enclosing;
+  }
+  return enclosing % 2 == 1 ? Containment::kIn : Containment::kOut;
+}
+
+double CsgTree2D::area() const {
+  double sum = 0.0;
+  for (const CsgNode& node : nodes_) sum += node.loop.signed_area();
+  return sum;
+}
+
+}  // namespace brep
