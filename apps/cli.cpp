@@ -6,14 +6,14 @@
 
 #include <fmt/format.h>
 
+#include "apps/arguments.hpp"
+#include "apps/commands.hpp"
 #include "base/error.hpp"
 #include "base/version.hpp"
 
 namespace brep::cli {
 
 namespace {
-
-using Args = std::span<const std::string_view>;
 
 struct Command {
   std::string_view name;
@@ -23,6 +23,9 @@ struct Command {
 
 // Subcommands arrive with the modules that implement them (DESIGN.md, "The command-line tool").
 constexpr Command kCommands[] = {
+    {"info", "solids, patches, loops, volume, area, bounding box, validity", info_command},
+    {"check", "validity defects; exit 0 valid, 1 invalid", check_command},
+    {"make", "primitives: box, sphere, cylinder, cone, torus, blob", make_command},
     {"version", "print the version", [](Args, std::ostream& out, std::ostream&) {
        out << "brep " << kVersion << "\n";
        return kExitOk;
@@ -67,6 +70,9 @@ int run(Args args, std::ostream& out, std::ostream& err) {
     if (c.name != first) continue;
     try {
       return c.run(args.subspan(1), out, err);
+    } catch (const UsageError& e) {
+      err << "brep " << c.name << ": " << e.what() << " (see 'brep " << c.name << " --help')\n";
+      return kExitUsage;
     } catch (const Error& e) {
       err << "error: " << e.what() << "\n";
       return kExitFailure;

@@ -4,6 +4,7 @@ brep_add_library(brep_core core
     mass_properties.cpp
     primitives.cpp
     solid.cpp
+    text_format.cpp
     trim_loop.cpp
     trimmed_patch.cpp
     validity.cpp

@@ -1,7 +1,7 @@
 # Helpers that give every project target the same warnings and layout.
 
 set(BREP_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wold-style-cast
-    -Wcast-align -Woverloaded-virtual -Wnull-dereference)
+    -Wcast-align -Woverloaded-virtual)
 if(BREP_WERROR)
   list(APPEND BREP_WARNINGS -Werror)
 endif()

@@ -2,6 +2,8 @@
 #include <algorithm>
 #include <array>
 #include <cstdio>
+#include <fstream>
+#include <iterator>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -45,6 +47,76 @@ TEST(Cli, UnknownCommandsAndOptionsAreOneLineUsageErrors) {
   EXPECT_NE(o.output.find("unknown option '--frobnicate'"), std::string::npos) << o.output;
   EXPECT_EQ(std::count(o.output.begin(), o.output.end(), '\n'), 1) << o.output;
   EXPECT_EQ(run_cli("").exit_code, 2);
+}
+
+std::string temp(const std::string& name) { return ::testing::TempDir() + "/" + name; }
+
+TEST(Cli, MakeWritesAValidPrimitiveThatInfoReads) {
+  const std::string file = temp("sphere.btx");
+  const CliRun made = run_cli("make sphere --radius 2 --center 1,2,3 -o " + file);
+  EXPECT_EQ(made.exit_code, 0) << made.output;
+  const CliRun info = run_cli("info " + file + " --json");
+  EXPECT_EQ(info.exit_code, 0) << info.output;
+  // The JSON carries the fields of DESIGN.md with the sphere's closed-form volume.
+  for (const char* field : {"\"solids\":1", "\"patches\":1", "\"loops\":1", "\"valid\":true", "\"bbox\":[",
+                            "\"defects\":[]", "\"volume\":33.51032163829"}) {
+    EXPECT_NE(info.output.find(field), std::string::npos) << field << " in " << info.output;
+  }
+  EXPECT_EQ(run_cli("check " + file).exit_code, 0);
+}
+
+TEST(Cli, EveryPrimitiveKindIsValid) {
+  for (const char* kind : {"box --size 1,2,3", "cylinder --height 3", "cone --top-radius 0.5", "torus", "blob --seed 4"}) {
+    const std::string file = temp("kind.btx");
+    const CliRun made = run_cli(std::string("make ") + kind + " -o " + file);
+    EXPECT_EQ(made.exit_code, 0) << kind << ": " << made.output;
+    EXPECT_NE(made.output.find("valid: yes"), std::string::npos) << made.output;
+    EXPECT_EQ(run_cli("check " + file).exit_code, 0) << kind;
+  }
+}
+
+TEST(Cli, BadInputGetsOneClearLineAndANonZeroExit) {
+  const CliRun missing = run_cli("info /nonexistent/x.btx");
+  EXPECT_EQ(missing.exit_code, 1);
+  EXPECT_NE(missing.output.find("error: /nonexistent/x.btx: cannot open"), std::string::npos) << missing.output;
+  const CliRun option = run_cli("make sphere --radius two -o " + temp("x.btx"));
+  EXPECT_EQ(option.exit_code, 2);
+  EXPECT_NE(option.output.find("'two' is not a finite number"), std::string::npos) << option.output;
+  const CliRun value = run_cli("make sphere --radius -1 -o " + temp("neg.btx"));
+  EXPECT_EQ(value.exit_code, 1);
+  EXPECT_NE(value.output.find("sphere radius must be positive"), std::string::npos) << value.output;
+  EXPECT_FALSE(std::ifstream(temp("neg.btx")).good()) << "nothing written on failure";
+  const CliRun kind = run_cli("make wedge -o " + temp("w.btx"));
+  EXPECT_EQ(kind.exit_code, 2);
+  EXPECT_NE(kind.output.find("unknown primitive 'wedge'"), std::string::npos) << kind.output;
+  const CliRun format = run_cli("make box -o " + temp("b.xyz"));
+  EXPECT_EQ(format.exit_code, 1);
+  EXPECT_NE(format.output.find("format is not supported"), std::string::npos) << format.output;
+  {
+    std::ofstream garbage(temp("garbage.btx"));
+    garbage << "btx 1\nmodel 1 0\nsolid 1 0\npatch 0\nsurface 3 3 2 2\n";
+  }
+  const CliRun broken = run_cli("info " + temp("garbage.btx"));
+  EXPECT_EQ(broken.exit_code, 1);
+  EXPECT_NE(broken.output.find("garbage.btx:5:"), std::string::npos) << broken.output;
+  EXPECT_EQ(std::count(broken.output.begin(), broken.output.end(), '\n'), 1) << broken.output;
+}
+
+TEST(Cli, CheckFailsOnAnOpenShell) {
+  // A box written by make, with one face's patch dropped by editing the file's counts is
+  // hard to do textually; instead drop the last patch block of a box.
+  const std::string file = temp("box.btx");
+  ASSERT_EQ(run_cli("make box -o " + file).exit_code, 0);
+  std::ifstream in(file);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto last_patch = text.rfind("patch ");
+  text = text.substr(0, last_patch);
+  text.replace(text.find("solid 6"), 7, "solid 5");
+  std::ofstream(temp("open.btx")) << text;
+  const CliRun check = run_cli("check " + temp("open.btx") + " --json");
+  EXPECT_EQ(check.exit_code, 1) << check.output;
+  EXPECT_NE(check.output.find("\"valid\":false"), std::string::npos) << check.output;
+  EXPECT_NE(check.output.find("unmatched edge"), std::string::npos) << check.output;
 }
 
 }  // namespace

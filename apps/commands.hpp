@@ -1,0 +1,16 @@
+#pragma once
+// The subcommands, each in its own file; cli.cpp dispatches to them.
+
+#include <iosfwd>
+#include <span>
+#include <string_view>
+
+namespace brep::cli {
+
+using Args = std::span<const std::string_view>;
+
+int make_command(Args args, std::ostream& out, std::ostream& err);
+int info_command(Args args, std::ostream& out, std::ostream& err);
+int check_command(Args args, std::ostream& out, std::ostream& err);
+
+}  // namespace brep::cli

@@ -1,0 +1,58 @@
+// brep info FILE [--json] and brep check FILE [--json].
+
+#include <ostream>
+
+#include <fmt/format.h>
+
+#include "apps/arguments.hpp"
+#include "apps/cli.hpp"
+#include "apps/commands.hpp"
+#include "apps/model_files.hpp"
+#include "apps/model_summary.hpp"
+
+namespace brep::cli {
+
+namespace {
+
+constexpr const char* kInfoHelp = R"(usage: brep info FILE [--json] [--tolerance T]
+
+Prints the model's solids, patches, loops, edges, volume, area, bounding box and validity
+(with every defect). Formats: {}
+)";
+
+constexpr const char* kCheckHelp = R"(usage: brep check FILE [--json] [--tolerance T]
+
+Checks the model's validity and lists every defect with its patch, loop and segment.
+Exit status: 0 valid, 1 invalid. Formats: {}
+)";
+
+int report(Args args, std::ostream& out, const char* help, bool with_mass) {
+  const Arguments a(args, {"--tolerance"}, {"--help", "--json"});
+  if (a.flag("--help")) {
+    out << fmt::format(fmt::runtime(help), model_formats());
+    return kExitOk;
+  }
+  a.require_positional(1, "FILE");
+  Tolerance tol;
+  tol.linear = a.number("--tolerance", tol.linear);
+  if (!(tol.linear > 0.0)) throw UsageError("option '--tolerance' must be positive");
+  const Model model = load_model(a.positional()[0], tol.linear);
+  const ModelSummary summary = summarize(model, tol);
+  if (a.flag("--json")) {
+    print_json(out, summary, with_mass);
+  } else {
+    print_text(out, summary, with_mass);
+  }
+  return summary.valid() ? kExitOk : kExitFailure;
+}
+
+}  // namespace
+
+int info_command(Args args, std::ostream& out, std::ostream&) {
+  report(args, out, kInfoHelp, true);
+  return kExitOk;  // info describes; only check judges
+}
+
+int check_command(Args args, std::ostream& out, std::ostream&) { return report(args, out, kCheckHelp, false); }
+
+}  // namespace brep::cli
