@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The main job: set up, build, and run the engine on the bundled example data, writing the
-# results to out/. Until Booleans land, the job is the tour of the NURBS kernel (geom/).
+# results to out/. Until Booleans land, the job is the tour of the NURBS kernel (geom/) and
+# exact primitives made, checked and measured through the command line.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 bash "$root/scripts/setup.sh"
@@ -9,3 +10,9 @@ build=${BREP_BUILD_DIR:-$root/build}
 mkdir -p "$root/out"
 "$build/apps/brep" --version
 "$build/examples/geom_tour" "$root/examples/data/vase_profile.txt" "$root/out"
+echo
+brep="$build/apps/brep"
+"$brep" make sphere --radius 2 --center 0,0,1 -o "$root/out/sphere.btx"
+"$brep" make torus --major 3 --minor 0.75 --axis 1,1,0 -o "$root/out/torus.btx"
+"$brep" make blob --radius 1.5 --seed 7 -o "$root/out/blob.btx"
+"$brep" info "$root/out/torus.btx" --json
