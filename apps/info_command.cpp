@@ -1,5 +1,6 @@
 // brep info FILE [--json] and brep check FILE [--json].
 
+#include <algorithm>
 #include <ostream>
 
 #include <fmt/format.h>
@@ -14,20 +15,22 @@ namespace brep::cli {
 
 namespace {
 
-constexpr const char* kInfoHelp = R"(usage: brep info FILE [--json] [--tolerance T]
+constexpr const char* kInfoHelp = R"(usage: brep info FILE [--json] [--tolerance T] [--skip-bad-faces]
 
 Prints the model's solids, patches, loops, edges, volume, area, bounding box and validity
 (with every defect). Formats: {}
+--tolerance T: the linear tolerance (default 1e-7; imported files may raise it to their own).
+--skip-bad-faces: import the rest of a file when a face cannot be converted (each is reported).
 )";
 
-constexpr const char* kCheckHelp = R"(usage: brep check FILE [--json] [--tolerance T]
+constexpr const char* kCheckHelp = R"(usage: brep check FILE [--json] [--tolerance T] [--skip-bad-faces]
 
 Checks the model's validity and lists every defect with its patch, loop and segment.
 Exit status: 0 valid, 1 invalid. Formats: {}
 )";
 
-int report(Args args, std::ostream& out, const char* help, bool with_mass) {
-  const Arguments a(args, {"--tolerance"}, {"--help", "--json"});
+int report(Args args, std::ostream& out, std::ostream& err, const char* help, bool with_mass) {
+  const Arguments a(args, {"--tolerance"}, {"--help", "--json", "--skip-bad-faces"});
   if (a.flag("--help")) {
     out << fmt::format(fmt::runtime(help), model_formats());
     return kExitOk;
@@ -36,7 +39,8 @@ int report(Args args, std::ostream& out, const char* help, bool with_mass) {
   Tolerance tol;
   tol.linear = a.number("--tolerance", tol.linear);
   if (!(tol.linear > 0.0)) throw UsageError("option '--tolerance' must be positive");
-  const Model model = load_model(a.positional()[0], tol.linear);
+  const Model model = load_model(a.positional()[0], tol.linear, a.flag("--skip-bad-faces"), &err);
+  tol.linear = std::max(tol.linear, model.tolerance);
   const ModelSummary summary = summarize(model, tol);
   if (a.flag("--json")) {
     print_json(out, summary, with_mass);
@@ -48,11 +52,13 @@ int report(Args args, std::ostream& out, const char* help, bool with_mass) {
 
 }  // namespace
 
-int info_command(Args args, std::ostream& out, std::ostream&) {
-  report(args, out, kInfoHelp, true);
+int info_command(Args args, std::ostream& out, std::ostream& err) {
+  report(args, out, err, kInfoHelp, true);
   return kExitOk;  // info describes; only check judges
 }
 
-int check_command(Args args, std::ostream& out, std::ostream&) { return report(args, out, kCheckHelp, false); }
+int check_command(Args args, std::ostream& out, std::ostream& err) {
+  return report(args, out, err, kCheckHelp, false);
+}
 
 }  // namespace brep::cli

@@ -4,6 +4,8 @@
 #include <cmath>
 
 #include "geom/bounds.hpp"
+#include "geom/coordinate_crossings.hpp"
+#include "geom/gauss_legendre.hpp"
 #include "geom/knot_vector.hpp"
 #include "geom/splitting.hpp"
 
@@ -39,23 +41,17 @@ void inner(const geom::NurbsSurface& s, const Integrand& f, int count, double u,
   }
 }
 
-// The v-parameters where the degree-1 segment c crosses the surface's v-knot lines, as
-// parameters of c: F has a kink there, so the outer quadrature cuts at them. Curved trims
-// are left to the adaptive quadrature.
+// Where the trim curve crosses the surface's knot lines (and its own knots), as parameters of
+// the curve: F has kinks there (f is piecewise in v, F's u-dependence piecewise in u), so the
+// outer quadrature cuts at them and sees smooth pieces only.
 std::vector<double> outer_cuts(const geom::NurbsCurve2& c, const geom::NurbsSurface& s) {
   std::vector<double> out{c.first_param()};
   for (double k : geom::interior_breaks(c.knots(), c.degree())) out.push_back(k);
-  if (c.degree() == 1) {
-    for (std::size_t i = 0; i + 1 < static_cast<std::size_t>(c.size()); ++i) {
-      const Vec2 p = c.control_point(static_cast<int>(i));
-      const Vec2 q = c.control_point(static_cast<int>(i) + 1);
-      const double t0 = c.knots()[i + 1];
-      const double t1 = c.knots()[i + 2];
-      if (p.y() == q.y()) continue;
-      for (double kv : geom::interior_breaks(s.knots_v(), s.degree_v())) {
-        const double a = (kv - p.y()) / (q.y() - p.y());
-        if (a > 0.0 && a < 1.0) out.push_back(t0 + a * (t1 - t0));
-      }
+  const double t_tol = 1e-12 * (c.last_param() - c.first_param());
+  for (int axis = 0; axis < 2; ++axis) {
+    const geom::Direction d = axis == 0 ? geom::Direction::kU : geom::Direction::kV;
+    for (double k : geom::interior_breaks(s.knots(d), s.degree(d))) {
+      for (double t : geom::coordinate_crossings(c, axis, k, t_tol)) out.push_back(t);
     }
   }
   out.push_back(c.last_param());
@@ -64,29 +60,64 @@ std::vector<double> outer_cuts(const geom::NurbsCurve2& c, const geom::NurbsSurf
   return out;
 }
 
+// A rough integral of the largest |f| component over the whole parameter rectangle (a 4 x 4
+// Gauss rule per span pair): the scale for absolute error bounds.
+double domain_magnitude(const geom::NurbsSurface& s, const Integrand& f, int count) {
+  const std::vector<double> cu = cuts(s.knots_u(), s.degree_u(), s.first_u(), s.last_u());
+  const std::vector<double> cv = cuts(s.knots_v(), s.degree_v(), s.first_v(), s.last_v());
+  const geom::QuadratureRule rule = geom::gauss_legendre(4);
+  double total = 0.0;
+  double y[16];
+  for (std::size_t i = 0; i + 1 < cu.size(); ++i) {
+    for (std::size_t j = 0; j + 1 < cv.size(); ++j) {
+      const double du = cu[i + 1] - cu[i], dv = cv[j + 1] - cv[j];
+      for (std::size_t a = 0; a < rule.nodes.size(); ++a) {
+        for (std::size_t b = 0; b < rule.nodes.size(); ++b) {
+          f(s.evaluate_d1(cu[i] + du * rule.nodes[a], cv[j] + dv * rule.nodes[b]), y);
+          double largest = 0.0;
+          for (int k = 0; k < count; ++k) largest = std::max(largest, std::abs(y[k]));
+          total += rule.weights[a] * rule.weights[b] * du * dv * largest;
+        }
+      }
+    }
+  }
+  return total;
+}
+
 // int_R f du dv over the patch's trimmed region, by Green's theorem on its loops.
 void region_integral(const TrimmedPatch& patch, const Integrand& f, int count, double* out,
                      const geom::QuadratureOptions& options) {
   std::fill(out, out + count, 0.0);
   const geom::NurbsSurface& s = patch.surface;
+  // Errors are judged against the size of the whole patch's integral: a segment whose own
+  // contribution is tiny (or rounding noise) must not ask for digits relative to itself.
+  geom::QuadratureOptions local = options;
+  local.absolute_tolerance = std::max(options.absolute_tolerance,
+                                      options.relative_tolerance * domain_magnitude(s, f, count));
+  // The inner integrals run once per outer node: their budget multiplies. Singular points of
+  // the integrand (|Su x Sv| at an apex inside a face) may take one deep descent, not more.
+  geom::QuadratureOptions inner_options = local;
+  constexpr int kInnerBisections = 96;
+  inner_options.max_bisections = std::min(options.max_bisections, kInnerBisections);
+  const double flat_v = 1e-13 * (s.last_v() - s.first_v());
   double piece[16];
   for (const CsgNode& node : patch.region.nodes()) {
     for (const TrimSegment& seg : node.loop.segments()) {
       const geom::NurbsCurve2& c = seg.curve;
-      // A segment along which v does not change adds nothing (dv = 0).
-      bool v_constant = true;
-      for (int i = 1; i < c.size(); ++i) v_constant &= c.control_point(i).y() == c.control_point(0).y();
-      if (v_constant) continue;
+      // A segment along which v does not change adds nothing (dv = 0); imported pcurves of
+      // such segments wobble by rounding, which is noise to skip, not to integrate.
+      const geom::Box2 box = geom::control_box(c);
+      if (box.max.y() - box.min.y() <= flat_v) continue;
       const std::vector<double> t = outer_cuts(c, s);
       for (std::size_t i = 0; i + 1 < t.size(); ++i) {
         geom::integrate(
             [&](double x, double* y) {
               Vec2 d[2];
               c.derivatives(x, 1, d);
-              inner(s, f, count, d[0].x(), d[0].y(), y, options);
+              inner(s, f, count, d[0].x(), d[0].y(), y, inner_options);
               for (int k = 0; k < count; ++k) y[k] *= d[1].y();
             },
-            count, t[i], t[i + 1], piece, options);
+            count, t[i], t[i + 1], piece, local);
         for (int k = 0; k < count; ++k) out[k] += piece[k];
       }
     }

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "base/tolerance.hpp"
 #include "brep/trimmed_patch.hpp"
 #include "geom/nurbs_curve.hpp"
 
@@ -57,6 +58,9 @@ Solid link_by_geometry(std::vector<TrimmedPatch> patches, double tol);
 struct Model {
   std::vector<Solid> solids;
   std::vector<Solid> open_shells;  // faces that bound no volume, kept as the file had them
+  // The linear tolerance the model's geometry meets (files often carry looser ones than the
+  // engine's default).
+  double tolerance = Tolerance{}.linear;
 };
 
 }  // namespace brep

@@ -7,6 +7,7 @@
 #include "base/error.hpp"
 #include "geom/bounds.hpp"
 #include "geom/closest_point.hpp"
+#include "geom/splitting.hpp"
 
 namespace brep {
 
@@ -47,6 +48,28 @@ double param_at(const TrimSegment& s, int i) {
   return a + (b - a) * (i + 0.5) / kSamples;
 }
 
+// Whether the curve itself (not just its control polygon, which bulges past arcs) leaves the
+// box: pieces whose control box pokes out are halved until they are inside or a point of
+// theirs is found outside.
+bool leaves(const geom::NurbsCurve2& c, const geom::Box2& box, int depth) {
+  const geom::Box2 hull = geom::control_box(c);
+  if (box.contains(hull.min) && box.contains(hull.max)) return false;
+  for (double t : {c.first_param(), 0.5 * (c.first_param() + c.last_param()), c.last_param()}) {
+    if (!box.contains(c.evaluate(t))) return true;
+  }
+  constexpr int kMaxDepth = 20;
+  if (depth >= kMaxDepth) return false;  // excursions below 2^-20 of the curve: rounding
+  for (const auto& piece : geom::bezier_segments(c)) {
+    if (piece.first_param() == c.first_param() && piece.last_param() == c.last_param()) {
+      const auto halves = geom::split(piece, 0.5 * (piece.first_param() + piece.last_param()));
+      if (leaves(halves.first, box, depth + 1) || leaves(halves.second, box, depth + 1)) return true;
+    } else if (leaves(piece, box, depth + 1)) {
+      return true;
+    }
+  }
+  return false;
+}
+
 void check_loops(const Solid& solid, const Tolerance& tol, std::vector<Defect>& out) {
   for (int p = 0; p < static_cast<int>(solid.patches().size()); ++p) {
     const TrimmedPatch& patch = solid.patch(p);
@@ -64,8 +87,7 @@ void check_loops(const Solid& solid, const Tolerance& tol, std::vector<Defect>& 
                          fmt::format("patch {} loop {}: segment {} ends {:.3g} away from where segment {} starts", p,
                                      l, k, gap, (k + 1) % static_cast<int>(segments.size()))});
         }
-        if (!domain.inflated(uv_tol).contains(geom::tight_box(seg.curve).min) ||
-            !domain.inflated(uv_tol).contains(geom::tight_box(seg.curve).max)) {
+        if (leaves(seg.curve, domain.inflated(uv_tol), 0)) {
           out.push_back({DefectKind::kTrimOutsideDomain, p, l, k,
                          fmt::format("patch {} loop {} segment {}: the trim curve leaves the domain [{}, {}] x [{}, {}]",
                                      p, l, k, s.first_u(), s.last_u(), s.first_v(), s.last_v())});

@@ -10,7 +10,7 @@ struct QuadratureOptions {
   double relative_tolerance = 1e-14;  // of the integral of |f| (the first estimate of it)
   double absolute_tolerance = 0.0;
   int max_depth = 30;          // nested bisections (bounds the work near kinks)
-  int max_bisections = 100000;  // bisections of one call in all
+  int max_bisections = 1000;   // bisections of one call in all (nested calls multiply)
 };
 
 // The integral of f over [a, b]: 16-point Gauss-Legendre on each interval, bisected until the

@@ -18,7 +18,7 @@ void check_period_knots(std::span<const double> t, int degree, std::size_t poles
     throw Error(ErrorCode::kInvalidKnots,
                 fmt::format("{}: {} period knots for {} poles: need poles + 1", what, t.size(), poles));
   }
-  if (poles < static_cast<std::size_t>(degree) + 1) {
+  if (poles < static_cast<std::size_t>(std::max(degree, 2))) {
     throw Error(ErrorCode::kInvalidKnots,
                 fmt::format("{}: {} poles are too few for a periodic curve of degree {}", what, poles, degree));
   }

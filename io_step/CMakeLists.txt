@@ -1,5 +1,10 @@
-# The only module that includes OCCT headers. Its public headers (io_step/*.hpp) will not
-# mention OCCT types; occt_geometry.hpp is the one internal exception, for io_step's own
-# translators, tests/oracle and bench/, which get OCCT's include path themselves.
-brep_add_library(brep_io io SOURCES occt_geometry.cpp DEPS brep::geom PRIVATE_DEPS fmt::fmt)
-brep_use_occt(brep_io TKernel TKMath TKG2d TKG3d TKGeomBase)
+# The only module that includes OCCT headers. Its public headers (import.hpp, ...) do not
+# mention OCCT types; occt_geometry.hpp and occt_shape.hpp are the internal exceptions, for
+# io_step's own code, tests/oracle and bench/, which get OCCT's include path themselves.
+brep_add_library(brep_io io
+  SOURCES occt_geometry.cpp oracle.cpp read_shape.cpp shape_to_model.cpp
+  DEPS brep::core
+  PRIVATE_DEPS fmt::fmt)
+set(BREP_OCCT_LIBS TKernel TKMath TKG2d TKG3d TKGeomBase TKBRep TKGeomAlgo TKTopAlgo TKShHealing TKXSBase
+    TKSTEP TKIGES TKBO TKPrim TKBool TKMesh CACHE INTERNAL "OCCT libraries the engine uses")
+brep_use_occt(brep_io ${BREP_OCCT_LIBS})

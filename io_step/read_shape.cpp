@@ -1,0 +1,101 @@
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+#include <system_error>
+
+#include <BRepTools.hxx>
+#include <BRep_Builder.hxx>
+#include <IFSelect_ReturnStatus.hxx>
+#include <IGESControl_Reader.hxx>
+#include <Message.hxx>
+#include <Message_Messenger.hxx>
+#include <Message_PrinterOStream.hxx>
+#include <STEPControl_Reader.hxx>
+#include <Standard_Failure.hxx>
+#include <fmt/format.h>
+
+#include "base/error.hpp"
+#include "io_step/occt_shape.hpp"
+
+namespace brep::io {
+
+namespace {
+
+std::string lower_extension(const std::string& path) {
+  std::string e = std::filesystem::path(path).extension().string();
+  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return e;
+}
+
+[[noreturn]] void fail(const std::string& path, const std::string& what) {
+  throw Error(ErrorCode::kIo, fmt::format("{}: {}", path, what));
+}
+
+// OCCT's readers print their own traces and errors on standard output; the engine reports
+// failures itself, once, as a brep::Error.
+void silence_occt() {
+  static const bool done = [] {
+    Message::DefaultMessenger()->RemovePrinters(STANDARD_TYPE(Message_PrinterOStream));
+    return true;
+  }();
+  (void)done;
+}
+
+void check_readable(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) fail(path, "no such file");
+  if (std::filesystem::is_directory(path, ec)) fail(path, "is a directory, not a file");
+  const auto size = std::filesystem::file_size(path, ec);
+  if (ec) fail(path, "cannot read: " + ec.message());
+  if (size == 0) fail(path, "the file is empty");
+}
+
+template <class Reader>
+TopoDS_Shape read_with(Reader& reader, const std::string& path, const char* format) {
+  const IFSelect_ReturnStatus status = reader.ReadFile(path.c_str());
+  if (status != IFSelect_RetDone) {
+    fail(path, fmt::format("not a readable {} file (the {} reader gave up: status {})", format, format,
+                           static_cast<int>(status)));
+  }
+  if (reader.TransferRoots() == 0) fail(path, fmt::format("the {} file holds no shape OCCT can translate", format));
+  TopoDS_Shape shape = reader.OneShape();
+  if (shape.IsNull()) fail(path, fmt::format("the {} file holds no shape", format));
+  return shape;
+}
+
+}  // namespace
+
+bool is_exchange_format(const std::string& path) {
+  const std::string e = lower_extension(path);
+  return e == ".step" || e == ".stp" || e == ".iges" || e == ".igs" || e == ".brep";
+}
+
+TopoDS_Shape read_shape(const std::string& path) {
+  const std::string e = lower_extension(path);
+  if (!is_exchange_format(path)) fail(path, fmt::format("'{}' is not a STEP, IGES or BREP extension", e));
+  check_readable(path);
+  silence_occt();
+  try {
+    if (e == ".step" || e == ".stp") {
+      STEPControl_Reader reader;
+      return read_with(reader, path, "STEP");
+    }
+    if (e == ".iges" || e == ".igs") {
+      IGESControl_Reader reader;
+      return read_with(reader, path, "IGES");
+    }
+    TopoDS_Shape shape;
+    BRep_Builder builder;
+    if (!BRepTools::Read(shape, path.c_str(), builder) || shape.IsNull()) fail(path, "not a readable BREP file");
+    return shape;
+  } catch (const Standard_Failure& f) {
+    fail(path, fmt::format("OCCT failed reading it: {}", f.GetMessageString()));
+  }
+}
+
+Model import_model(const std::string& path, const ImportOptions& options, ImportReport* report) {
+  const TopoDS_Shape shape = read_shape(path);
+  return shape_to_model(shape, path, options, report);
+}
+
+}  // namespace brep::io

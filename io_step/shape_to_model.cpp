@@ -1,0 +1,237 @@
+// OCCT shapes to the engine's Model: faces to trimmed NURBS patches, wires to trim loops,
+// shared OCCT edges to shared EdgeIds.
+
+#include <algorithm>
+#include <cmath>
+
+#include <BRepBuilderAPI_NurbsConvert.hxx>
+#include <BRepTools.hxx>
+#include <BRep_Builder.hxx>
+#include <TopoDS_Compound.hxx>
+#include <BRepTools_WireExplorer.hxx>
+#include <BRep_Tool.hxx>
+#include <Geom2dConvert.hxx>
+#include <Geom2d_BSplineCurve.hxx>
+#include <Geom2d_TrimmedCurve.hxx>
+#include <GeomConvert.hxx>
+#include <GeomAdaptor_Surface.hxx>
+#include <Geom_BSplineCurve.hxx>
+#include <Geom_BSplineSurface.hxx>
+#include <Geom_RectangularTrimmedSurface.hxx>
+#include <Geom_TrimmedCurve.hxx>
+#include <Standard_Failure.hxx>
+#include <TopExp.hxx>
+#include <TopExp_Explorer.hxx>
+#include <TopTools_IndexedMapOfShape.hxx>
+#include <TopoDS.hxx>
+#include <TopoDS_Face.hxx>
+#include <TopoDS_Wire.hxx>
+#include <fmt/format.h>
+
+#include "base/error.hpp"
+#include "geom/reparametrization.hpp"
+#include "io_step/occt_geometry.hpp"
+#include "io_step/occt_shape.hpp"
+
+namespace brep::io {
+
+namespace {
+
+const char* surface_type_name(const Handle(Geom_Surface)& s) {
+  if (s.IsNull()) return "no surface";
+  switch (GeomAdaptor_Surface(s).GetType()) {
+    case GeomAbs_Plane: return "plane";
+    case GeomAbs_Cylinder: return "cylinder";
+    case GeomAbs_Cone: return "cone";
+    case GeomAbs_Sphere: return "sphere";
+    case GeomAbs_Torus: return "torus";
+    case GeomAbs_BezierSurface: return "Bezier surface";
+    case GeomAbs_BSplineSurface: return "B-spline surface";
+    case GeomAbs_SurfaceOfRevolution: return "surface of revolution";
+    case GeomAbs_SurfaceOfExtrusion: return "surface of extrusion";
+    case GeomAbs_OffsetSurface: return "offset surface";
+    default: return "other surface";
+  }
+}
+
+// The face's surface as a B-spline restricted to the face's parameter range, in the
+// parametrisation its pcurves use; `period_u`, `period_v` get the periods of periodic
+// directions (0 otherwise), so that loops can be moved into the domain by whole periods.
+geom::NurbsSurface face_surface(const TopoDS_Face& face, double& period_u, double& period_v) {
+  const Handle(Geom_Surface) surface = BRep_Tool::Surface(face);
+  if (surface.IsNull()) throw Error(ErrorCode::kUnsupported, "the face has no surface");
+  Standard_Real u0, u1, v0, v1;
+  BRepTools::UVBounds(face, u0, u1, v0, v1);
+  Handle(Geom_BSplineSurface) bs = Handle(Geom_BSplineSurface)::DownCast(surface->Copy());
+  if (bs.IsNull()) {
+    bs = GeomConvert::SurfaceToBSplineSurface(new Geom_RectangularTrimmedSurface(surface, u0, u1, v0, v1));
+  }
+  period_u = bs->IsUPeriodic() ? bs->UPeriod() : 0.0;
+  period_v = bs->IsVPeriodic() ? bs->VPeriod() : 0.0;
+  Standard_Real su0, su1, sv0, sv1;
+  bs->Bounds(su0, su1, sv0, sv1);
+  // A periodic direction used over (nearly) a whole period stays whole: OCCT would normalise
+  // the cut into another period. Otherwise cut periodic directions anywhere, the others inside
+  // their bounds.
+  constexpr double kWhole = 1e-9;  // of the period
+  const auto range = [&](double period, double& a, double& b, double lo, double hi) {
+    if (period > 0.0 && b - a >= period * (1.0 - kWhole)) {
+      a = lo, b = hi;
+    } else if (period > 0.0) {
+      b = std::min(b, a + period);
+    } else {
+      a = std::max(a, lo), b = std::min(b, hi);
+    }
+  };
+  range(period_u, u0, u1, su0, su1);
+  range(period_v, v0, v1, sv0, sv1);
+  if (u1 > u0 && v1 > v0 && !(u0 == su0 && u1 == su1 && v0 == sv0 && v1 == sv1)) bs->CheckAndSegment(u0, u1, v0, v1);
+  return from_occt(*bs);
+}
+
+// Moves a loop by whole periods so that it lies in the domain [lo, hi] along `axis`.
+TrimLoop into_domain(TrimLoop loop, int axis, double period, double lo, double hi) {
+  if (!(period > 0.0)) return loop;
+  const geom::Box2 box = loop.bounds();
+  const double slack = 1e-9 * period;
+  if (box.min[axis] >= lo - slack && box.max[axis] <= hi + slack) return loop;
+  const double shift = period * std::round((0.5 * (lo + hi) - box.center()[axis]) / period);
+  for (TrimSegment& seg : loop.segments()) {
+    std::vector<geom::Vec3> points = seg.curve.homogeneous_points();
+    for (geom::Vec3& h : points) h[axis] += shift * h[2];
+    seg.curve = geom::NurbsCurve2::from_homogeneous(seg.curve.degree(), seg.curve.knots(), std::move(points));
+  }
+  return loop;
+}
+
+// The pcurve of the oriented edge on the face, as the wire traverses it.
+geom::NurbsCurve2 pcurve(const TopoDS_Edge& edge, const TopoDS_Face& face) {
+  Standard_Real f, l;
+  const Handle(Geom2d_Curve) c = BRep_Tool::CurveOnSurface(edge, face, f, l);
+  if (c.IsNull()) throw Error(ErrorCode::kUnsupported, "an edge has no pcurve on the face");
+  const Handle(Geom2d_BSplineCurve) b = Geom2dConvert::CurveToBSplineCurve(new Geom2d_TrimmedCurve(c, f, l));
+  geom::NurbsCurve2 out = from_occt(*b);
+  return edge.Orientation() == TopAbs_REVERSED ? geom::reversed(out) : out;
+}
+
+// `tol`: the engine's linear tolerance (the file's own, often far looser, would blur the
+// nesting of nearby loops).
+TrimmedPatch face_to_patch(const TopoDS_Face& oriented, const TopTools_IndexedMapOfShape& edges, double tol) {
+  // Explored forward, so that loops follow the surface's own orientation (material on the
+  // left); the face's orientation becomes the patch's flag.
+  const TopoDS_Face face = TopoDS::Face(oriented.Oriented(TopAbs_FORWARD));
+  double period_u = 0.0, period_v = 0.0;
+  geom::NurbsSurface surface = face_surface(face, period_u, period_v);
+  std::vector<TrimLoop> loops;
+  for (TopExp_Explorer w(face, TopAbs_WIRE); w.More(); w.Next()) {
+    std::vector<TrimSegment> segments;
+    for (BRepTools_WireExplorer e(TopoDS::Wire(w.Current()), face); e.More(); e.Next()) {
+      const TopoDS_Edge& edge = e.Current();
+      segments.push_back({pcurve(edge, face), EdgeId{edges.FindIndex(edge) - 1}});
+    }
+    if (segments.empty()) continue;
+    TrimLoop loop = into_domain(TrimLoop(std::move(segments)), 0, period_u, surface.first_u(), surface.last_u());
+    loops.push_back(into_domain(std::move(loop), 1, period_v, surface.first_v(), surface.last_v()));
+  }
+  if (loops.empty()) throw Error(ErrorCode::kUnsupported, "the face has no wire");
+  // Nearly degenerate nets (a tiny speed bound) would turn `tol` into a band as wide as the
+  // domain; nesting never needs one wider than a small fraction of it.
+  constexpr double kWidestBand = 1e-7;  // of the domain's diagonal
+  const double domain = std::hypot(surface.last_u() - surface.first_u(), surface.last_v() - surface.first_v());
+  const double uv_tol = std::min(parametric_tolerance(surface, tol), kWidestBand * domain);
+  CsgTree2D region;
+  try {
+    region = CsgTree2D::from_handedness(loops, uv_tol);
+  } catch (const Error&) {
+    // Some writers orient inner wires loosely; nesting alone still defines the region.
+    region = CsgTree2D::from_odd_winding(std::move(loops), uv_tol);
+  }
+  return {std::move(surface), std::move(region), oriented.Orientation() == TopAbs_REVERSED};
+}
+
+Edge edge_entry(const TopoDS_Edge& e) {
+  Edge out;
+  out.degenerate = BRep_Tool::Degenerated(e);
+  if (out.degenerate) return out;
+  Standard_Real f, l;
+  const Handle(Geom_Curve) c = BRep_Tool::Curve(e, f, l);
+  if (!c.IsNull()) out.curve = from_occt(*GeomConvert::CurveToBSplineCurve(new Geom_TrimmedCurve(c, f, l)));
+  return out;
+}
+
+Solid shell_to_solid(const TopoDS_Shape& shell, int& face_number, const std::string& source,
+                     const ImportOptions& options, ImportReport* report) {
+  TopTools_IndexedMapOfShape edges;
+  TopExp::MapShapes(shell, TopAbs_EDGE, edges);
+  std::vector<Edge> table;
+  for (int i = 1; i <= edges.Extent(); ++i) table.push_back(edge_entry(TopoDS::Edge(edges(i))));
+  std::vector<TrimmedPatch> patches;
+  for (TopExp_Explorer f(shell, TopAbs_FACE); f.More(); f.Next(), ++face_number) {
+    const TopoDS_Face& face = TopoDS::Face(f.Current());
+    try {
+      patches.push_back(face_to_patch(face, edges, options.tolerance));
+    } catch (const Error& e) {
+      const std::string what = fmt::format("{}: face {} ({}): {}", source, face_number,
+                                           surface_type_name(BRep_Tool::Surface(face)), e.what());
+      if (!options.skip_bad_faces) throw Error(e.code(), what);
+      if (report) report->skipped_faces.push_back(what);
+    } catch (const Standard_Failure& e) {
+      const std::string what = fmt::format("{}: face {} ({}): OCCT: {}", source, face_number,
+                                           surface_type_name(BRep_Tool::Surface(face)), e.GetMessageString());
+      if (!options.skip_bad_faces) throw Error(ErrorCode::kUnsupported, what);
+      if (report) report->skipped_faces.push_back(what);
+    }
+  }
+  return Solid(std::move(patches), std::move(table));
+}
+
+// The largest tolerance OCCT records on the shape's edges and vertices.
+double shape_tolerance(const TopoDS_Shape& shape) {
+  double worst = 0.0;
+  for (TopExp_Explorer e(shape, TopAbs_EDGE); e.More(); e.Next()) {
+    worst = std::max(worst, BRep_Tool::Tolerance(TopoDS::Edge(e.Current())));
+  }
+  for (TopExp_Explorer v(shape, TopAbs_VERTEX); v.More(); v.Next()) {
+    worst = std::max(worst, BRep_Tool::Tolerance(TopoDS::Vertex(v.Current())));
+  }
+  return worst;
+}
+
+}  // namespace
+
+Model shape_to_model(const TopoDS_Shape& original, const std::string& source, const ImportOptions& options,
+                     ImportReport* report) {
+  try {
+    // Every surface and curve as a B-spline, pcurves recomputed where the parametrisation changes.
+    BRepBuilderAPI_NurbsConvert convert(original, true);
+    if (!convert.IsDone()) throw Error(ErrorCode::kUnsupported, fmt::format("{}: OCCT's NURBS conversion failed", source));
+    const TopoDS_Shape shape = convert.Shape();
+    Model model;
+    model.tolerance = std::max(options.tolerance, shape_tolerance(shape));
+    int face_number = 0;
+    for (TopExp_Explorer s(shape, TopAbs_SOLID); s.More(); s.Next()) {
+      Solid solid = shell_to_solid(s.Current(), face_number, source, options, report);
+      if (!solid.patches().empty()) model.solids.push_back(std::move(solid));  // files hold empty solids too
+    }
+    for (TopExp_Explorer s(shape, TopAbs_SHELL, TopAbs_SOLID); s.More(); s.Next()) {
+      model.open_shells.push_back(shell_to_solid(s.Current(), face_number, source, options, report));
+    }
+    TopoDS_Compound loose;
+    bool any_loose = false;
+    BRep_Builder builder;
+    builder.MakeCompound(loose);
+    for (TopExp_Explorer f(shape, TopAbs_FACE, TopAbs_SHELL); f.More(); f.Next()) {
+      builder.Add(loose, f.Current());
+      any_loose = true;
+    }
+    if (any_loose) model.open_shells.push_back(shell_to_solid(loose, face_number, source, options, report));
+    if (model.solids.empty() && model.open_shells.empty()) {
+      throw Error(ErrorCode::kIo, fmt::format("{}: the file holds no faces", source));
+    }
+    return model;
+  } catch (const Standard_Failure& f) {
+    throw Error(ErrorCode::kIo, fmt::format("{}: OCCT failed converting it: {}", source, f.GetMessageString()));
+  }
+}
+
+}  // namespace brep::io
