@@ -97,7 +97,9 @@ void region_integral(const TrimmedPatch& patch, const Integrand& f, int count, d
   // The inner integrals run once per outer node: their budget multiplies. Singular points of
   // the integrand (|Su x Sv| at an apex inside a face) may take one deep descent, not more.
   geom::QuadratureOptions inner_options = local;
-  constexpr int kInnerBisections = 96;
+  constexpr int kInnerBisections = 48;
+  constexpr int kOuterBisections = 200;
+  local.max_bisections = std::min(options.max_bisections, kOuterBisections);
   inner_options.max_bisections = std::min(options.max_bisections, kInnerBisections);
   const double flat_v = 1e-13 * (s.last_v() - s.first_v());
   double piece[16];

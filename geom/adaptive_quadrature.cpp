@@ -67,8 +67,11 @@ Values adaptive(const std::function<void(double, double*)>& f, int count, double
   const Estimate left = gauss(f, count, a, m);
   const Estimate right = gauss(f, count, m, b);
   const Values sum = add(left.value, right.value, count);
-  // Below a few ulps of the magnitude no bisection can help: rounding limits there.
-  const double floor = 64.0 * std::numeric_limits<double>::epsilon() * largest(add(left.magnitude, right.magnitude, count), count);
+  // Below some hundreds of ulps of the magnitude no bisection can help: rounding in the
+  // integrand (high-degree rational evaluation loses that much) limits there.
+  constexpr double kRoundingUlps = 1024.0;
+  const double floor =
+      kRoundingUlps * std::numeric_limits<double>::epsilon() * largest(add(left.magnitude, right.magnitude, count), count);
   if (depth <= 0 || budget <= 0 || largest_difference(sum, whole.value, count) <= std::max(tol, floor)) return sum;
   --budget;
   return add(adaptive(f, count, a, m, left, 0.5 * tol, depth - 1, budget),

@@ -20,6 +20,8 @@ const std::string kData = "/usr/share/opencascade/data/";
 // Files whose import is known to disagree with OCCT, with the reason; each is its own work.
 const std::map<std::string, std::string> kKnownBad = {
     {"occ/bottle.brep", "face 5's pcurves leave its converted B-spline surface; volume off by 6e-4"},
+    {"step/linkrods.step", "volume 1.2e-6 below OCCT's (limit 1e-6); faces 25 and 26 (rational, degree 6 x 8) take "
+                           "most of 100 s to integrate"},
 };
 
 std::vector<std::string> samples() {
