@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "base/error.hpp"
+#include "base/file_extension.hpp"
 #include "brep/text_format.hpp"
 #if BREP_WITH_OCCT
 #include "io_step/import.hpp"
@@ -16,12 +17,6 @@
 namespace brep::cli {
 
 namespace {
-
-std::string extension(const std::string& path) {
-  std::string e = std::filesystem::path(path).extension().string();
-  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return e;
-}
 
 [[noreturn]] void unsupported(const std::string& path, const std::string& ext) {
   const bool exchange = ext == ".step" || ext == ".stp" || ext == ".iges" || ext == ".igs" || ext == ".brep";
@@ -42,7 +37,7 @@ const char* model_formats() {
 }
 
 Model load_model(const std::string& path, double tolerance, bool skip_bad_faces, std::ostream* warnings) {
-  const std::string ext = extension(path);
+  const std::string ext = lowercase_extension(path);
   if (ext == kTextFormatExtension) {
     Model m = load_text(path, tolerance);
     m.tolerance = tolerance;
@@ -64,7 +59,7 @@ Model load_model(const std::string& path, double tolerance, bool skip_bad_faces,
 }
 
 void save_model(const std::string& path, const Model& model) {
-  const std::string ext = extension(path);
+  const std::string ext = lowercase_extension(path);
   if (ext == kTextFormatExtension) return save_text(path, model);
   unsupported(path, ext);
 }

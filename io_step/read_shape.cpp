@@ -15,17 +15,12 @@
 #include <fmt/format.h>
 
 #include "base/error.hpp"
+#include "base/file_extension.hpp"
 #include "io_step/occt_shape.hpp"
 
 namespace brep::io {
 
 namespace {
-
-std::string lower_extension(const std::string& path) {
-  std::string e = std::filesystem::path(path).extension().string();
-  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return e;
-}
 
 [[noreturn]] void fail(const std::string& path, const std::string& what) {
   throw Error(ErrorCode::kIo, fmt::format("{}: {}", path, what));
@@ -66,12 +61,12 @@ TopoDS_Shape read_with(Reader& reader, const std::string& path, const char* form
 }  // namespace
 
 bool is_exchange_format(const std::string& path) {
-  const std::string e = lower_extension(path);
+  const std::string e = lowercase_extension(path);
   return e == ".step" || e == ".stp" || e == ".iges" || e == ".igs" || e == ".brep";
 }
 
 TopoDS_Shape read_shape(const std::string& path) {
-  const std::string e = lower_extension(path);
+  const std::string e = lowercase_extension(path);
   if (!is_exchange_format(path)) fail(path, fmt::format("'{}' is not a STEP, IGES or BREP extension", e));
   check_readable(path);
   silence_occt();
