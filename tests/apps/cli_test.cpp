@@ -103,8 +103,8 @@ TEST(Cli, BadInputGetsOneClearLineAndANonZeroExit) {
 }
 
 TEST(Cli, CheckFailsOnAnOpenShell) {
-  // A box written by make, with one face's patch dropped by editing the file's counts is
-  // hard to do textually; instead drop the last patch block of a box.
+  // A box written by make, with its last patch block cut out of the file: four edges lose
+  // their twins.
   const std::string file = temp("box.btx");
   ASSERT_EQ(run_cli("make box -o " + file).exit_code, 0);
   std::ifstream in(file);
