@@ -3,4 +3,9 @@
 add_executable(surface_eval_bench surface_eval_bench.cpp)
 target_link_libraries(surface_eval_bench PRIVATE brep::io brep::geom fmt::fmt)
 target_compile_options(surface_eval_bench PRIVATE ${BREP_WARNINGS})
-brep_use_occt(surface_eval_bench TKernel TKMath TKG2d TKG3d TKGeomBase)
+brep_use_occt(surface_eval_bench ${BREP_OCCT_LIBS})
+
+add_executable(import_bench import_bench.cpp)
+target_link_libraries(import_bench PRIVATE brep::io fmt::fmt)
+target_compile_options(import_bench PRIVATE ${BREP_WARNINGS})
+brep_use_occt(import_bench ${BREP_OCCT_LIBS})
