@@ -75,28 +75,14 @@ NurbsSurface clamped_surface(const SurfaceKnots& u, const SurfaceKnots& v, int c
     throw Error(ErrorCode::kInvalidControlPoints,
                 fmt::format("clamped_surface: {} control points for a {} x {} net", net.size(), count_u, count_v));
   }
-  // Rows along u first (each "point" one row of count_v homogeneous points).
-  std::vector<Eigen::VectorXd> rows;
-  for (int i = 0; i < count_u; ++i) {
-    Eigen::VectorXd row(4 * count_v);
-    for (int j = 0; j < count_v; ++j) row.segment<4>(4 * j) = net[static_cast<std::size_t>(i * count_v + j)];
-    rows.push_back(std::move(row));
-  }
-  auto su = to_clamped(u.degree, u.knots, std::move(rows), u.periodic, "clamped_surface, u direction");
-  const int cu = su.size();
-  // Then columns along v of the clamped-in-u net.
-  std::vector<Eigen::VectorXd> columns;
-  for (int j = 0; j < count_v; ++j) {
-    Eigen::VectorXd column(4 * cu);
-    for (int i = 0; i < cu; ++i) column.segment<4>(4 * i) = su.points[static_cast<std::size_t>(i)].segment<4>(4 * j);
-    columns.push_back(std::move(column));
-  }
-  auto sv = to_clamped(v.degree, v.knots, std::move(columns), v.periodic, "clamped_surface, v direction");
-  const int cv = sv.size();
-  std::vector<Vec4> out(static_cast<std::size_t>(cu * cv));
-  for (int j = 0; j < cv; ++j) {
-    for (int i = 0; i < cu; ++i) out[static_cast<std::size_t>(i * cv + j)] = sv.points[static_cast<std::size_t>(j)].segment<4>(4 * i);
-  }
+  // Clamp along u (each "point" one line of the net along u), then along v.
+  auto su = to_clamped(u.degree, u.knots, detail::net_lines(net, count_u, count_v, Direction::kU), u.periodic,
+                       "clamped_surface, u direction");
+  int cu = 0, cv = 0;
+  const std::vector<Vec4> half = detail::net_from_lines(su.points, Direction::kU, cu, cv);
+  auto sv = to_clamped(v.degree, v.knots, detail::net_lines(half, cu, cv, Direction::kV), v.periodic,
+                       "clamped_surface, v direction");
+  std::vector<Vec4> out = detail::net_from_lines(sv.points, Direction::kV, cu, cv);
   return NurbsSurface::from_homogeneous(su.degree, sv.degree, std::move(su.knots), std::move(sv.knots), cu, cv,
                                         std::move(out));
 }

@@ -23,38 +23,54 @@ NurbsCurve<Dim> as_curve(CurveSpline<Dim> s) {
   return NurbsCurve<Dim>::from_homogeneous(s.degree, std::move(s.knots), std::move(s.points));
 }
 
-inline SurfaceSpline as_spline(const NurbsSurface& s, Direction d) {
+// The lines of a count_u x count_v net (point (i, j) at i * count_v + j) that run along d,
+// each flattened into one vector of homogeneous coordinates.
+inline std::vector<Eigen::VectorXd> net_lines(const std::vector<Vec4>& net, int count_u, int count_v, Direction d) {
   const bool along_u = d == Direction::kU;
-  const int lines = along_u ? s.count_u() : s.count_v();
-  const int across = along_u ? s.count_v() : s.count_u();
-  SurfaceSpline out{s.degree(d), s.knots(d), {}};
-  out.points.reserve(static_cast<std::size_t>(lines));
+  const int lines = along_u ? count_u : count_v;
+  const int across = along_u ? count_v : count_u;
+  std::vector<Eigen::VectorXd> out;
+  out.reserve(static_cast<std::size_t>(lines));
   for (int a = 0; a < lines; ++a) {
     Eigen::VectorXd line(4 * across);
     for (int b = 0; b < across; ++b) {
-      line.segment<4>(4 * b) = along_u ? s.homogeneous_point(a, b) : s.homogeneous_point(b, a);
+      const int i = along_u ? a : b;
+      const int j = along_u ? b : a;
+      line.segment<4>(4 * b) = net[static_cast<std::size_t>(i * count_v + j)];
     }
-    out.points.push_back(std::move(line));
+    out.push_back(std::move(line));
   }
   return out;
 }
 
-// The surface whose direction d is `spline` and whose other direction is that of `like`.
-inline NurbsSurface as_surface(const NurbsSurface& like, Direction d, SurfaceSpline spline) {
+// The net back from lines along d; its counts are (lines, points per line) along (d, across).
+inline std::vector<Vec4> net_from_lines(const std::vector<Eigen::VectorXd>& lines, Direction d, int& count_u,
+                                        int& count_v) {
   const bool along_u = d == Direction::kU;
-  const int lines = spline.size();
-  const int across = along_u ? like.count_v() : like.count_u();
-  const int cu = along_u ? lines : across;
-  const int cv = along_u ? across : lines;
-  std::vector<Vec4> net(static_cast<std::size_t>(cu * cv));
-  for (int a = 0; a < lines; ++a) {
+  const int count = static_cast<int>(lines.size());
+  const int across = lines.empty() ? 0 : static_cast<int>(lines[0].size() / 4);
+  count_u = along_u ? count : across;
+  count_v = along_u ? across : count;
+  std::vector<Vec4> net(static_cast<std::size_t>(count_u * count_v));
+  for (int a = 0; a < count; ++a) {
     for (int b = 0; b < across; ++b) {
       const int i = along_u ? a : b;
       const int j = along_u ? b : a;
-      net[static_cast<std::size_t>(i * cv + j)] = spline.points[static_cast<std::size_t>(a)].segment<4>(4 * b);
+      net[static_cast<std::size_t>(i * count_v + j)] = lines[static_cast<std::size_t>(a)].segment<4>(4 * b);
     }
   }
-  if (along_u) {
+  return net;
+}
+
+inline SurfaceSpline as_spline(const NurbsSurface& s, Direction d) {
+  return {s.degree(d), s.knots(d), net_lines(s.homogeneous_points(), s.count_u(), s.count_v(), d)};
+}
+
+// The surface whose direction d is `spline` and whose other direction is that of `like`.
+inline NurbsSurface as_surface(const NurbsSurface& like, Direction d, SurfaceSpline spline) {
+  int cu = 0, cv = 0;
+  std::vector<Vec4> net = net_from_lines(spline.points, d, cu, cv);
+  if (d == Direction::kU) {
     return NurbsSurface::from_homogeneous(spline.degree, like.degree_v(), std::move(spline.knots), like.knots_v(),
                                           cu, cv, std::move(net));
   }
