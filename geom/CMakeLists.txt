@@ -12,6 +12,7 @@ brep_add_library(brep_geom geom
     fitting.cpp
     gauss_legendre.cpp
     interpolation.cpp
+    joining.cpp
     coordinate_crossings.cpp
     curve_on_surface.cpp
     knot_insertion.cpp

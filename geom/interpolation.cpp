@@ -33,7 +33,6 @@ std::vector<double> chordal_parameters(std::span<const typename NurbsCurve<Dim>:
 
 template <int Dim>
 NurbsCurve<Dim> interpolate_cubic(std::span<const typename NurbsCurve<Dim>::Point> points, bool closed) {
-  using HPoint = typename NurbsCurve<Dim>::HPoint;
   const std::size_t n = points.size();
   if (n < (closed ? 3u : 2u)) {
     throw Error(ErrorCode::kInvalidArgument,
@@ -45,7 +44,26 @@ NurbsCurve<Dim> interpolate_cubic(std::span<const typename NurbsCurve<Dim>::Poin
       throw Error(ErrorCode::kInvalidArgument, fmt::format("interpolation: point {} is not finite", i));
     }
   }
-  const std::vector<double> t = centripetal_parameters<Dim>(points, closed);
+  return interpolate_cubic<Dim>(points, closed, centripetal_parameters<Dim>(points, closed));
+}
+
+template <int Dim>
+NurbsCurve<Dim> interpolate_cubic(std::span<const typename NurbsCurve<Dim>::Point> points, bool closed,
+                                  std::span<const double> params) {
+  using HPoint = typename NurbsCurve<Dim>::HPoint;
+  const std::size_t n = points.size();
+  if (n < (closed ? 3u : 2u) || params.size() != (closed ? n + 1 : n)) {
+    throw Error(ErrorCode::kInvalidArgument,
+                fmt::format("interpolation: {} points and {} parameters for a {} curve", n, params.size(),
+                            closed ? "closed" : "open"));
+  }
+  for (std::size_t i = 0; i + 1 < params.size(); ++i) {
+    if (!(params[i] < params[i + 1])) {
+      throw Error(ErrorCode::kInvalidArgument,
+                  fmt::format("interpolation: parameters {} and {} do not increase", i, i + 1));
+    }
+  }
+  const std::vector<double> t(params.begin(), params.end());
   Eigen::MatrixXd values(static_cast<Eigen::Index>(n), Dim + 1);
   for (std::size_t i = 0; i < n; ++i) {
     values.row(static_cast<Eigen::Index>(i)) << points[i].transpose(), 1.0;
@@ -59,13 +77,13 @@ NurbsCurve<Dim> interpolate_cubic(std::span<const typename NurbsCurve<Dim>::Poin
     return periodic_curve<Dim>(p, t, detail::from_rows<HPoint>(poles));
   }
   const int p = static_cast<int>(std::min<std::size_t>(3, n - 1));
-  std::vector<double> knots(static_cast<std::size_t>(p + 1), 0.0);
+  std::vector<double> knots(static_cast<std::size_t>(p + 1), t.front());
   for (std::size_t j = 1; j + p < n; ++j) {
     double sum = 0.0;
     for (std::size_t i = j; i < j + static_cast<std::size_t>(p); ++i) sum += t[i];
     knots.push_back(sum / p);
   }
-  knots.insert(knots.end(), static_cast<std::size_t>(p + 1), 1.0);
+  knots.insert(knots.end(), static_cast<std::size_t>(p + 1), t.back());
   const Eigen::MatrixXd poles = detail::solve_collocation(p, knots, t, values);
   return NurbsCurve<Dim>::from_homogeneous(p, std::move(knots), detail::from_rows<HPoint>(poles));
 }
@@ -74,5 +92,7 @@ template std::vector<double> chordal_parameters<2>(std::span<const NurbsCurve<2>
 template std::vector<double> chordal_parameters<3>(std::span<const NurbsCurve<3>::Point>, bool, double);
 template NurbsCurve<2> interpolate_cubic<2>(std::span<const NurbsCurve<2>::Point>, bool);
 template NurbsCurve<3> interpolate_cubic<3>(std::span<const NurbsCurve<3>::Point>, bool);
+template NurbsCurve<2> interpolate_cubic<2>(std::span<const NurbsCurve<2>::Point>, bool, std::span<const double>);
+template NurbsCurve<3> interpolate_cubic<3>(std::span<const NurbsCurve<3>::Point>, bool, std::span<const double>);
 
 }  // namespace brep::geom

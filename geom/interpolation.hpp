@@ -28,5 +28,10 @@ std::vector<double> centripetal_parameters(std::span<const typename NurbsCurve<D
 // coincident consecutive points.
 template <int Dim>
 NurbsCurve<Dim> interpolate_cubic(std::span<const typename NurbsCurve<Dim>::Point> points, bool closed);
+// The same at given increasing parameters (n values open, n + 1 closed: the last one is where
+// the curve returns to the first point); the curve runs over [params.front(), params.back()].
+template <int Dim>
+NurbsCurve<Dim> interpolate_cubic(std::span<const typename NurbsCurve<Dim>::Point> points, bool closed,
+                                  std::span<const double> params);
 
 }  // namespace brep::geom

@@ -50,3 +50,8 @@ add_dependencies(apps_test brep)
 if(BREP_WITH_OCCT)
   add_subdirectory(oracle)
 endif()
+
+brep_add_test(ssi_test SOURCES
+  ssi/test_surfaces.cpp
+  ssi/ssi_test.cpp
+  DEPS brep::ssi fmt::fmt)

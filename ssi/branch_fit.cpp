@@ -1,0 +1,235 @@
+#include "ssi/branch_fit.hpp"
+
+#include <algorithm>
+#include <array>
+#include <span>
+#include <cmath>
+
+#include <Eigen/Cholesky>
+
+#include "geom/interpolation.hpp"
+#include "geom/joining.hpp"
+
+namespace brep::ssi {
+
+namespace {
+
+struct Fitted {
+  geom::NurbsCurve3 curve;
+  geom::NurbsCurve2 pa, pb;
+};
+
+std::vector<double> chord_parameters(const std::vector<SsiPoint>& points, bool closed) {
+  std::vector<double> t{0.0};
+  const std::size_t n = points.size();
+  for (std::size_t i = 1; i < n + (closed ? 1 : 0); ++i) {
+    t.push_back(t.back() + (points[i % n].point - points[i - 1].point).norm());
+  }
+  return t;
+}
+
+// Points closer than this (x L) are one point to the fit.
+constexpr double kSamePoint = 1e-10;
+
+State state_of(const SsiPoint& p) { return State(p.uv_a[0], p.uv_a[1], p.uv_b[0], p.uv_b[1]); }
+
+// Knot lines across which a surface is at most C1: the pcurves (and the curve, where the
+// surface's shape changes there) have a jump in a second derivative, which a smooth cubic
+// cannot follow; the fitted curves get a join there instead. Slots 0-3 of the state.
+std::array<std::vector<double>, 4> break_knots(const SurfacePair& s) {
+  std::array<std::vector<double>, 4> out;
+  auto collect = [](const geom::NurbsSurface& surface, geom::Direction d, std::vector<double>& into) {
+    const std::vector<double>& k = surface.knots(d);
+    const int p = surface.degree(d);
+    for (std::size_t i = static_cast<std::size_t>(p) + 1; i + static_cast<std::size_t>(p) + 1 < k.size();) {
+      std::size_t j = i;
+      while (j < k.size() && k[j] == k[i]) ++j;
+      if (static_cast<int>(j - i) >= p - 1) into.push_back(k[i]);
+      i = j;
+    }
+  };
+  collect(s.a(), geom::Direction::kU, out[0]);
+  collect(s.a(), geom::Direction::kV, out[1]);
+  collect(s.b(), geom::Direction::kU, out[2]);
+  collect(s.b(), geom::Direction::kV, out[3]);
+  return out;
+}
+
+// Inserts the exact points where the branch crosses a break knot line and returns the indices
+// of every point on one, ascending. A closed branch with breaks is rotated to start on one.
+std::vector<std::size_t> find_breaks(const SurfacePair& s, std::vector<SsiPoint>& points, bool closed) {
+  const std::array<std::vector<double>, 4> knots = break_knots(s);
+  const State span = s.high() - s.low();
+  auto on_knot = [&](const SsiPoint& p) {
+    const State x = state_of(p);
+    for (int i = 0; i < 4; ++i) {
+      for (double k : knots[static_cast<std::size_t>(i)]) {
+        if (std::abs(x[i] - k) <= 1e-12 * span[i]) return true;
+      }
+    }
+    return false;
+  };
+  std::vector<SsiPoint> out;
+  const std::size_t n = points.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    out.push_back(points[k]);
+    if (k + 1 == n && !closed) break;
+    const SsiPoint& next = points[(k + 1) % n];
+    const State x0 = state_of(points[k]), x1 = state_of(next);
+    // The crossings inside this segment, in order along it.
+    std::vector<std::pair<double, std::pair<int, double>>> crossings;
+    for (int i = 0; i < 4; ++i) {
+      for (double kv : knots[static_cast<std::size_t>(i)]) {
+        const double lo = std::min(x0[i], x1[i]), hi = std::max(x0[i], x1[i]);
+        const double eps = 1e-12 * span[i];
+        if (kv > lo + eps && kv < hi - eps) crossings.push_back({(kv - x0[i]) / (x1[i] - x0[i]), {i, kv}});
+      }
+    }
+    std::sort(crossings.begin(), crossings.end());
+    for (const auto& [fraction, which] : crossings) {
+      Constraint c;
+      c.kind = Constraint::Kind::kParameter;
+      c.index = which.first;
+      c.value = which.second;
+      const std::optional<State> x = s.correct(x0 + fraction * (x1 - x0), c);
+      if (!x) continue;
+      const SsiPoint q = s.point(*x);
+      // Two knot lines crossed at one place (coaxial surfaces share their knots' angles).
+      const double same = kSamePoint * s.size();
+      if ((q.point - out.back().point).norm() > same && (q.point - next.point).norm() > same) out.push_back(q);
+    }
+  }
+  points = std::move(out);
+  std::vector<std::size_t> breaks;
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    if (on_knot(points[k])) breaks.push_back(k);
+  }
+  if (closed && !breaks.empty() && breaks.front() != 0) {
+    std::rotate(points.begin(), points.begin() + static_cast<std::ptrdiff_t>(breaks.front()), points.end());
+    const std::size_t shift = breaks.front();
+    for (std::size_t& b : breaks) b -= shift;
+  }
+  return breaks;
+}
+
+template <int Dim, class Get>
+geom::NurbsCurve<Dim> fit_pieces(const std::vector<SsiPoint>& points, bool closed, const std::vector<double>& t,
+                                 const std::vector<std::size_t>& breaks, Get get) {
+  using Point = typename geom::NurbsCurve<Dim>::Point;
+  const std::size_t n = points.size();
+  if (closed && breaks.empty()) {
+    std::vector<Point> values;
+    for (const SsiPoint& p : points) values.push_back(get(p));
+    return geom::interpolate_cubic<Dim>(values, true, t);
+  }
+  // Open runs between consecutive breaks (a closed branch returns to its first point).
+  const std::size_t last = closed ? n : n - 1;
+  std::vector<std::size_t> cuts{0};
+  for (std::size_t b : breaks) {
+    if (b > cuts.back() && b < last) cuts.push_back(b);
+  }
+  cuts.push_back(last);
+  std::vector<geom::NurbsCurve<Dim>> pieces;
+  for (std::size_t c = 0; c + 1 < cuts.size(); ++c) {
+    std::vector<Point> values;
+    for (std::size_t k = cuts[c]; k <= cuts[c + 1]; ++k) values.push_back(get(points[k % n]));
+    pieces.push_back(geom::interpolate_cubic<Dim>(
+        values, false, std::span<const double>(t.data() + cuts[c], cuts[c + 1] - cuts[c] + 1)));
+  }
+  return geom::join<Dim>(pieces, 1e-6 * (1.0 + t.back()));
+}
+
+Fitted fit(const std::vector<SsiPoint>& points, bool closed, const std::vector<double>& t,
+           const std::vector<std::size_t>& breaks) {
+  return {fit_pieces<3>(points, closed, t, breaks, [](const SsiPoint& p) { return p.point; }),
+          fit_pieces<2>(points, closed, t, breaks, [](const SsiPoint& p) { return p.uv_a; }),
+          fit_pieces<2>(points, closed, t, breaks, [](const SsiPoint& p) { return p.uv_b; })};
+}
+
+struct SpanError {
+  double curve = 0.0, pa = 0.0, pb = 0.0;
+  double worst_t = 0.0;
+  double worst = 0.0;
+};
+
+SpanError measure_span(const SurfacePair& s, const Fitted& f, double t0, double t1) {
+  SpanError e;
+  for (double fraction : {0.25, 0.5, 0.75}) {
+    const double t = t0 + fraction * (t1 - t0);
+    const Vec3 c = f.curve.evaluate(t);
+    const Vec2 ua = f.pa.evaluate(t), ub = f.pb.evaluate(t);
+    const double da = (s.a().evaluate(ua[0], ua[1]) - c).norm();
+    const double db = (s.b().evaluate(ub[0], ub[1]) - c).norm();
+    const double dc = std::max(local_distance(s.a(), ua, c), local_distance(s.b(), ub, c));
+    e.curve = std::max(e.curve, dc);
+    e.pa = std::max(e.pa, da);
+    e.pb = std::max(e.pb, db);
+    const double worst = std::max({da, db, dc});
+    if (worst > e.worst) {
+      e.worst = worst;
+      e.worst_t = t;
+    }
+  }
+  return e;
+}
+
+}  // namespace
+
+double local_distance(const geom::NurbsSurface& s, Vec2 uv, const Vec3& p) {
+  for (int k = 0; k < 8; ++k) {
+    const geom::SurfaceD1 d = s.evaluate_d1(uv[0], uv[1]);
+    Eigen::Matrix<double, 3, 2> j;
+    j << d.du, d.dv;
+    const Eigen::Matrix2d n = j.transpose() * j;
+    if (!(n.determinant() > 0.0)) break;
+    const Vec2 step = n.ldlt().solve(j.transpose() * (d.point - p));
+    uv -= step;
+    uv[0] = std::clamp(uv[0], s.first_u(), s.last_u());
+    uv[1] = std::clamp(uv[1], s.first_v(), s.last_v());
+    if (step.norm() <= 1e-15 * (1.0 + uv.norm())) break;
+  }
+  return (s.evaluate(uv[0], uv[1]) - p).norm();
+}
+
+void fit_branch(const SurfacePair& s, SsiBranch& branch) {
+  const double target = s.options().fit_tolerance * s.size();
+  auto& points = branch.points;
+  for (int round = 0;; ++round) {
+    const std::vector<std::size_t> breaks = find_breaks(s, points, branch.closed);
+    const std::vector<double> t = chord_parameters(points, branch.closed);
+    const Fitted f = fit(points, branch.closed, t, breaks);
+    branch.curve_deviation = branch.pcurve_a_deviation = branch.pcurve_b_deviation = 0.0;
+    std::vector<std::pair<std::size_t, double>> inserts;  // after point k, at parameter t
+    for (std::size_t k = 0; k + 1 < t.size(); ++k) {
+      const SpanError e = measure_span(s, f, t[k], t[k + 1]);
+      branch.curve_deviation = std::max(branch.curve_deviation, e.curve);
+      branch.pcurve_a_deviation = std::max(branch.pcurve_a_deviation, e.pa);
+      branch.pcurve_b_deviation = std::max(branch.pcurve_b_deviation, e.pb);
+      if (e.worst > target) inserts.emplace_back(k, e.worst_t);
+    }
+    branch.curve = f.curve;
+    branch.pcurve_a = f.pa;
+    branch.pcurve_b = f.pb;
+    branch.fit_converged = inserts.empty();
+    if (inserts.empty() || round >= s.options().max_refinements) return;
+    // Corrected points at the worst places, inserted from the back so indices stay valid.
+    for (auto it = inserts.rbegin(); it != inserts.rend(); ++it) {
+      const auto [k, at] = *it;
+      const Vec2 ua = f.pa.evaluate(at), ub = f.pb.evaluate(at);
+      const State x0(ua[0], ua[1], ub[0], ub[1]);
+      Constraint c;
+      c.origin = f.curve.evaluate(at);
+      c.normal = f.curve.tangent(at);
+      const std::optional<State> x = s.correct(x0, c);
+      if (!x) continue;
+      const SsiPoint q = s.point(*x);
+      // Only strictly between its neighbours along the curve: never a reordering.
+      const Vec3& before = points[k].point;
+      const Vec3& after = points[(k + 1) % points.size()].point;
+      if ((q.point - before).dot(c.normal) <= 0.0 || (after - q.point).dot(c.normal) <= 0.0) continue;
+      points.insert(points.begin() + static_cast<std::ptrdiff_t>(k + 1), q);
+    }
+  }
+}
+
+}  // namespace brep::ssi

@@ -1,0 +1,17 @@
+#pragma once
+// The fitted curves of a branch: a cubic 3D curve and a cubic pcurve on each surface through
+// the marched points at one shared parameter (the 3D chord length), with the deviations
+// measured between the points (and refined where they exceed the fitting tolerance by
+// inserting corrected points at the worst places).
+
+#include "ssi/surface_pair.hpp"
+
+namespace brep::ssi {
+
+// Fills branch.curve, pcurves and deviations; may add points to branch.points.
+void fit_branch(const SurfacePair& surfaces, SsiBranch& branch);
+
+// The distance from p to the surface, by Gauss-Newton from (u, v) (a local foot point).
+double local_distance(const geom::NurbsSurface& s, Vec2 uv, const Vec3& p);
+
+}  // namespace brep::ssi

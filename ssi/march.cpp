@@ -1,0 +1,223 @@
+#include "ssi/march.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <fmt/format.h>
+
+#include "base/error.hpp"
+
+namespace brep::ssi {
+
+namespace {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+// A march that stalls where the sine is below this ends at a contact instead of failing.
+constexpr double kStallContactSine = 1e-3;
+// Steps shorter than this (x L) ignore the pcurves' turn: a branch through a pole turns its
+// pcurve abruptly however short the step.
+constexpr double kParameterTurnFloor = 1e-6;
+
+// How much a pcurve's velocity changes between two rate vectors, relative to its size: its
+// turn in radians for small changes, and the change of its speed too.
+double relative_change(const Vec2& a, const Vec2& b) {
+  const double scale = std::max(a.norm(), b.norm());
+  return scale > 0.0 ? (b - a).norm() / scale : 0.0;
+}
+
+// The larger change of the two pcurves' velocities between two rate vectors.
+double pcurve_turn(const State& before, const State& after) {
+  return std::max(relative_change(before.head<2>(), after.head<2>()),
+                  relative_change(before.tail<2>(), after.tail<2>()));
+}
+
+// Normal curvature of a surface along the unit tangent t (rates (a, b)).
+double normal_curvature(const geom::SurfaceD2& s, const Vec3& n, const Vec3& t) {
+  const Vec2 r = surface_rates(s.du, s.dv, t);
+  return s.duu.dot(n) * r[0] * r[0] + 2.0 * s.duv.dot(n) * r[0] * r[1] + s.dvv.dot(n) * r[1] * r[1];
+}
+
+std::string place(const SurfacePair& s, const State& x) {
+  const Vec3 p = s.a().evaluate(x[0], x[1]);
+  return fmt::format("A(u, v) = ({:.9g}, {:.9g}), B(u, v) = ({:.9g}, {:.9g}), point ({:.9g}, {:.9g}, {:.9g})", x[0],
+                     x[1], x[2], x[3], p.x(), p.y(), p.z());
+}
+
+struct HalfTrace {
+  std::vector<State> states;
+  std::vector<double> curvature;
+  bool closed = false;
+  EndKind end = EndKind::kBoundary;
+};
+
+class Marcher {
+ public:
+  Marcher(const SurfacePair& s) : s_(s), o_(s.options()), size_(s.size()) {}
+
+  HalfTrace run(const State& seed, double sign) const {
+    HalfTrace half;
+    State x = seed;
+    PairFrame f = s_.frame(x);
+    Vec3 t = sign * f.tangent;
+    half.states.push_back(x);
+    half.curvature.push_back(intersection_curvature(f, t));
+    const Vec3 p0 = 0.5 * (f.a.point + f.b.point);
+    double h = step_limit(f, t, kInfinity);
+    for (std::size_t k = 0;; ++k) {
+      if (half.states.size() > static_cast<std::size_t>(o_.max_points)) {
+        throw Error(ErrorCode::kNotConverged,
+                    fmt::format("ssi: a branch has more than {} points, at {}", o_.max_points, place(s_, x)));
+      }
+      const Vec3 p = 0.5 * (f.a.point + f.b.point);
+      const State rate = s_.parameter_rates(f, t);
+      h = step_limit(f, t, 2.0 * h);
+      bool advanced = false;
+      for (int halving = 0; halving <= o_.max_halvings && !advanced; ++halving, h *= advanced ? 1.0 : 0.5) {
+        const State predicted = x + h * rate;
+        if (!s_.inside(predicted)) {
+          const Exit exit = exit_point(x, rate, h);
+          if (exit.fraction <= 0.0) return half;  // leaving the domain at once: nothing to add
+          Constraint c;
+          c.kind = Constraint::Kind::kParameter;
+          c.index = exit.index;
+          c.value = exit.bound;
+          const std::optional<State> y = s_.correct(x + exit.fraction * h * rate, c);
+          if (!y) continue;
+          const PairFrame g = s_.frame(*y);
+          const Vec3 q = 0.5 * (g.a.point + g.b.point);
+          if ((q - p).dot(t) <= 0.0 || (q - p).norm() > 1.5 * h) continue;
+          half.states.push_back(*y);
+          half.curvature.push_back(intersection_curvature(g, sign * g.tangent));
+          half.end = EndKind::kBoundary;
+          return half;
+        }
+        Constraint c;
+        c.normal = t;
+        c.origin = p + h * t;
+        const std::optional<State> y = s_.correct(predicted, c);
+        if (!y || !s_.inside(*y)) continue;
+        const PairFrame g = s_.frame(*y);
+        const Vec3 q = 0.5 * (g.a.point + g.b.point);
+        const double chord = (q - p).norm();
+        const Vec3 tn = sign * g.tangent;
+        if (chord < 0.5 * h || chord > 1.5 * h) continue;
+        if (!s_.tangential(g) && (tn.dot(t) < std::cos(2.0 * o_.max_turn))) continue;
+        // The pcurves must turn slowly too: near a pole a short 3D step sweeps a long way
+        // round in parameters, and the fitted pcurves need the points there.
+        if (h > kParameterTurnFloor * size_ && pcurve_turn(rate, s_.parameter_rates(g, tn)) > 2.0 * o_.max_turn) continue;
+        // Closed: the step passed the start's normal plane close to it.
+        if (half.states.size() >= 3 && (p0 - p).dot(t) > 0.0 && (p0 - q).dot(t) <= 0.0 &&
+            distance_to_segment(p0, p, q) <= 1e-3 * h + 10.0 * s_.point_tolerance()) {
+          half.closed = true;
+          half.end = EndKind::kClosed;
+          return half;
+        }
+        x = *y;
+        f = g;
+        half.states.push_back(x);
+        if (s_.tangential(f)) {
+          half.curvature.push_back(0.0);
+          half.end = EndKind::kContact;
+          return half;
+        }
+        t = tn;
+        half.curvature.push_back(intersection_curvature(f, t));
+        advanced = true;
+      }
+      if (!advanced && f.sine < kStallContactSine) {
+        // Stalled where the surfaces are nearly tangent: a contact the tangent test missed.
+        half.end = EndKind::kContact;
+        return half;
+      }
+      if (!advanced) {
+        throw Error(ErrorCode::kNotConverged,
+                    fmt::format("ssi: marching stalled (step below {:.3g}) at {}", h, place(s_, x)));
+      }
+    }
+  }
+
+ private:
+  struct Exit {
+    int index = 0;
+    double bound = 0.0;
+    double fraction = 1.0;  // of the step where the first parameter reaches its bound
+  };
+
+  Exit exit_point(const State& x, const State& rate, double h) const {
+    Exit e;
+    e.fraction = kInfinity;
+    for (int k = 0; k < 4; ++k) {
+      const double d = h * rate[k];
+      if (d == 0.0) continue;
+      const double bound = d > 0.0 ? s_.high()[k] : s_.low()[k];
+      const double fr = std::max(0.0, (bound - x[k]) / d);
+      if (x[k] + d > s_.high()[k] || x[k] + d < s_.low()[k]) {
+        if (fr < e.fraction) e = {k, bound, fr};
+      }
+    }
+    if (e.fraction == kInfinity) e.fraction = 1.0;
+    // A parameter already on its bound and moving out: the step leaves at once.
+    if (e.fraction * h * std::abs(rate[e.index]) <= 1e-14 * (s_.high()[e.index] - s_.low()[e.index])) e.fraction = 0.0;
+    return e;
+  }
+
+  static double distance_to_segment(const Vec3& x, const Vec3& a, const Vec3& b) {
+    const Vec3 ab = b - a;
+    const double len2 = ab.squaredNorm();
+    const double t = len2 > 0.0 ? std::clamp((x - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+    return (x - (a + t * ab)).norm();
+  }
+
+  double step_limit(const PairFrame& f, const Vec3& t, double previous) const {
+    const double kappa = intersection_curvature(f, t);
+    double h = std::min(previous, 0.05 * size_);
+    if (kappa > 0.0) {
+      const double rho = 1.0 / kappa, delta = o_.chord_tolerance * size_;
+      const double chord = delta < rho ? 2.0 * std::sqrt(delta * (2.0 * rho - delta)) : 2.0 * rho;
+      const double fit = std::pow(76.8 * o_.fit_tolerance * size_ * rho * rho * rho, 0.25);
+      h = std::min({h, chord, o_.max_turn * rho, fit});
+    }
+    const double kmax = max_principal_curvature(f.a, f.na) + max_principal_curvature(f.b, f.nb);
+    if (kmax > 0.0) h = std::min(h, 0.5 * f.sine / kmax);
+    return std::max(h, 1e-9 * size_);
+  }
+
+  const SurfacePair& s_;
+  const SsiOptions& o_;
+  double size_;
+};
+
+}  // namespace
+
+double intersection_curvature(const PairFrame& f, const Vec3& t) {
+  const double c = f.na.dot(f.nb);
+  const double s2 = std::max(1.0 - c * c, 1e-16);
+  const double ka = normal_curvature(f.a, f.na, t), kb = normal_curvature(f.b, f.nb, t);
+  const Vec3 k = ((ka - c * kb) * f.na + (kb - c * ka) * f.nb) / s2;
+  return k.norm();
+}
+
+Trace trace_branch(const SurfacePair& surfaces, const State& seed) {
+  Trace trace;
+  if (surfaces.tangential(surfaces.frame(seed))) return trace;
+  const Marcher marcher(surfaces);
+  HalfTrace forward = marcher.run(seed, 1.0);
+  if (forward.closed) {
+    trace.states = std::move(forward.states);
+    trace.curvature = std::move(forward.curvature);
+    trace.closed = true;
+    trace.start = trace.end = EndKind::kClosed;
+    return trace;
+  }
+  HalfTrace backward = marcher.run(seed, -1.0);
+  trace.states.assign(backward.states.rbegin(), backward.states.rend());
+  trace.curvature.assign(backward.curvature.rbegin(), backward.curvature.rend());
+  trace.states.insert(trace.states.end(), forward.states.begin() + 1, forward.states.end());
+  trace.curvature.insert(trace.curvature.end(), forward.curvature.begin() + 1, forward.curvature.end());
+  trace.start = backward.end;
+  trace.end = forward.end;
+  return trace;
+}
+
+}  // namespace brep::ssi

@@ -1,0 +1,124 @@
+#include "ssi/surface_pair.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <Eigen/LU>
+
+#include "geom/bounds.hpp"
+
+namespace brep::ssi {
+
+SurfacePair::SurfacePair(const geom::NurbsSurface& a, const geom::NurbsSurface& b, const SsiOptions& options)
+    : a_(a), b_(b), options_(options) {
+  geom::Box3 box = geom::tight_box(a);
+  box.extend(geom::tight_box(b));
+  size_ = std::max(box.diagonal(), 1e-300);
+  low_ << a.first_u(), a.first_v(), b.first_u(), b.first_v();
+  high_ << a.last_u(), a.last_v(), b.last_u(), b.last_v();
+}
+
+bool SurfacePair::inside(const State& x, double slack) const {
+  for (int k = 0; k < 4; ++k) {
+    const double s = slack * (high_[k] - low_[k]);
+    if (x[k] < low_[k] - s || x[k] > high_[k] + s) return false;
+  }
+  return true;
+}
+
+State SurfacePair::clamped(const State& x) const { return x.cwiseMax(low_).cwiseMin(high_); }
+
+std::optional<State> SurfacePair::correct(const State& x0, const Constraint& c) const {
+  State x = clamped(x0);
+  const double tol = 0.1 * point_tolerance();
+  for (int iteration = 0; iteration < options_.max_newton; ++iteration) {
+    const geom::SurfaceD1 sa = a_.evaluate_d1(x[0], x[1]);
+    const geom::SurfaceD1 sb = b_.evaluate_d1(x[2], x[3]);
+    Eigen::Matrix4d j;
+    Eigen::Vector4d f;
+    j.block<3, 1>(0, 0) = sa.du;
+    j.block<3, 1>(0, 1) = sa.dv;
+    j.block<3, 1>(0, 2) = -sb.du;
+    j.block<3, 1>(0, 3) = -sb.dv;
+    f.head<3>() = sa.point - sb.point;
+    if (c.kind == Constraint::Kind::kPlane) {
+      j.row(3) << c.normal.dot(sa.du), c.normal.dot(sa.dv), 0.0, 0.0;
+      f[3] = c.normal.dot(sa.point - c.origin);
+    } else {
+      j.row(3).setZero();
+      j(3, c.index) = 1.0;
+      f[3] = x[c.index] - c.value;
+    }
+    // Converged: on both surfaces and on the constraint (a parameter row is in parameter units,
+    // compared at the parameter's share of the tolerance).
+    const double row_tol = c.kind == Constraint::Kind::kPlane ? tol : 1e-14 * (high_[c.index] - low_[c.index]);
+    if (f.head<3>().norm() <= tol && std::abs(f[3]) <= row_tol) return x;
+    const Eigen::PartialPivLU<Eigen::Matrix4d> lu(j);
+    const State dx = lu.solve(f);
+    if (!dx.allFinite()) return std::nullopt;
+    x = clamped(x - dx);
+  }
+  return std::nullopt;
+}
+
+PairFrame SurfacePair::frame(const State& x) const {
+  PairFrame f;
+  f.a = a_.evaluate_d2(x[0], x[1]);
+  f.b = b_.evaluate_d2(x[2], x[3]);
+  f.na = a_.normal(x[0], x[1]);
+  f.nb = b_.normal(x[2], x[3]);
+  const Vec3 t = f.na.cross(f.nb);
+  f.sine = t.norm();
+  f.tangent = f.sine > 0.0 ? Vec3(t / f.sine) : Vec3(Vec3::Zero());
+  return f;
+}
+
+SsiPoint SurfacePair::point(const State& x) const {
+  SsiPoint p;
+  p.point = 0.5 * (a_.evaluate(x[0], x[1]) + b_.evaluate(x[2], x[3]));
+  p.uv_a = x.head<2>();
+  p.uv_b = x.tail<2>();
+  p.sine = a_.normal(x[0], x[1]).cross(b_.normal(x[2], x[3])).norm();
+  if (p.sine < options_.tangent_sine) p.flags |= kTangential;
+  const double eps = 1e-12;
+  auto on_edge = [&](int k) {
+    const double span = high_[k] - low_[k];
+    return x[k] <= low_[k] + eps * span || x[k] >= high_[k] - eps * span;
+  };
+  if (on_edge(0) || on_edge(1)) p.flags |= kOnBoundaryA;
+  if (on_edge(2) || on_edge(3)) p.flags |= kOnBoundaryB;
+  return p;
+}
+
+bool SurfacePair::tangential(const PairFrame& f) const {
+  // Within the point tolerance of a tangency the surfaces stay closer than the tolerance for
+  // sqrt(2 tol / k) along the surface, where the sine is up to sqrt(2 tol k): no marching there.
+  const double k = max_principal_curvature(f.a, f.na) + max_principal_curvature(f.b, f.nb);
+  return f.sine < std::max(options_.tangent_sine, std::sqrt(2.0 * point_tolerance() * k));
+}
+
+double max_principal_curvature(const geom::SurfaceD2& s, const Vec3& n) {
+  const double e = s.du.dot(s.du), f = s.du.dot(s.dv), g = s.dv.dot(s.dv);
+  const double det = e * g - f * f;
+  if (!(det > 0.0)) return 0.0;
+  const double l = s.duu.dot(n), m = s.duv.dot(n), nn = s.dvv.dot(n);
+  const double k = (l * nn - m * m) / det, h = (e * nn - 2.0 * f * m + g * l) / (2.0 * det);
+  return std::abs(h) + std::sqrt(std::max(0.0, h * h - k));
+}
+
+Vec2 surface_rates(const Vec3& su, const Vec3& sv, const Vec3& t) {
+  const double e = su.dot(su), f = su.dot(sv), g = sv.dot(sv);
+  const double det = e * g - f * f;
+  if (!(det > 0.0)) return Vec2::Zero();
+  const double a = su.dot(t), b = sv.dot(t);
+  return Vec2((g * a - f * b) / det, (e * b - f * a) / det);
+}
+
+State SurfacePair::parameter_rates(const PairFrame& f, const Vec3& t) const {
+  State r;
+  r.head<2>() = surface_rates(f.a.du, f.a.dv, t);
+  r.tail<2>() = surface_rates(f.b.du, f.b.dv, t);
+  return r;
+}
+
+}  // namespace brep::ssi

@@ -1,0 +1,73 @@
+#pragma once
+// The two surfaces being intersected with the model size and the options: the evaluation
+// context shared by seeding, marching and fitting. A state x = (ua, va, ub, vb) names a point
+// on each surface; the corrector moves it onto the intersection.
+
+#include <optional>
+
+#include <Eigen/Core>
+
+#include "geom/nurbs_surface.hpp"
+#include "ssi/ssi.hpp"
+
+namespace brep::ssi {
+
+using State = Eigen::Vector4d;
+
+// The extra (fourth) equation that picks one point of the intersection curve.
+struct Constraint {
+  enum class Kind { kPlane, kParameter } kind = Kind::kPlane;
+  Vec3 normal = Vec3::Zero(), origin = Vec3::Zero();  // kPlane: normal . (A(ua, va) - origin) = 0
+  int index = 0;                                       // kParameter: x[index] = value
+  double value = 0.0;
+};
+
+// Surface quantities at one state, with both surfaces' first and second derivatives.
+struct PairFrame {
+  geom::SurfaceD2 a, b;
+  Vec3 na, nb;        // unit normals
+  Vec3 tangent;       // unit na x nb (zero where the normals are parallel)
+  double sine = 0.0;  // |na x nb|
+};
+
+class SurfacePair {
+ public:
+  SurfacePair(const geom::NurbsSurface& a, const geom::NurbsSurface& b, const SsiOptions& options);
+
+  const geom::NurbsSurface& a() const { return a_; }
+  const geom::NurbsSurface& b() const { return b_; }
+  const SsiOptions& options() const { return options_; }
+  double size() const { return size_; }
+  double point_tolerance() const { return options_.point_tolerance * size_; }
+  // The domain box [first_u, last_u] x ... of both surfaces, as two corners of the state.
+  const State& low() const { return low_; }
+  const State& high() const { return high_; }
+  bool inside(const State& x, double slack = 0.0) const;
+  State clamped(const State& x) const;
+
+  // Newton from x0 onto A = B and the constraint; nullopt when it does not converge within
+  // max_newton iterations (or leaves the domains by more than the slack of one step).
+  std::optional<State> correct(const State& x0, const Constraint& c) const;
+  PairFrame frame(const State& x) const;
+  // Whether the surfaces are tangent at f as far as the point tolerance can tell.
+  bool tangential(const PairFrame& f) const;
+  SsiPoint point(const State& x) const;
+  // Rates d(ua, va)/ds and d(ub, vb)/ds of arc length s along the 3D direction t.
+  State parameter_rates(const PairFrame& f, const Vec3& t) const;
+
+ private:
+  const geom::NurbsSurface& a_;
+  const geom::NurbsSurface& b_;
+  SsiOptions options_;
+  double size_ = 0.0;
+  State low_, high_;
+};
+
+// The largest absolute principal curvature of the surface at s (unit normal n); zero where
+// the surface is degenerate.
+double max_principal_curvature(const geom::SurfaceD2& s, const Vec3& n);
+
+// Rates (du, dv) on a surface for the 3D direction t in its tangent plane.
+Vec2 surface_rates(const Vec3& su, const Vec3& sv, const Vec3& t);
+
+}  // namespace brep::ssi

@@ -1,0 +1,194 @@
+// Surface/surface intersection against closed forms.
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+#include <numbers>
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include "geom/reparametrization.hpp"
+#include "geom/revolution.hpp"
+#include "ssi/ssi.hpp"
+#include "tests/ssi/test_surfaces.hpp"
+
+namespace brep::test {
+namespace {
+
+using geom::Vec2;
+
+geom::NurbsSurface tilted_sphere(const Vec3& center, double r, const Vec3& axis) {
+  const Vec3 z = axis.normalized();
+  return geom::sphere_surface(center, r, z, z.cross(Vec3::UnitX()).normalized());
+}
+
+// Largest |f(point)| over every branch point.
+template <class F>
+double worst_point(const ssi::SsiResult& r, F f) {
+  double worst = 0.0;
+  for (const ssi::SsiBranch& b : r.branches) {
+    for (const ssi::SsiPoint& p : b.points) worst = std::max(worst, std::abs(f(p.point)));
+  }
+  return worst;
+}
+
+double total_length(const ssi::SsiResult& r) {
+  double sum = 0.0;
+  for (const ssi::SsiBranch& b : r.branches) {
+    const std::size_t n = b.points.size();
+    for (std::size_t k = 0; k + 1 < n + (b.closed ? 1 : 0); ++k) sum += (b.points[(k + 1) % n].point - b.points[k].point).norm();
+  }
+  return sum;
+}
+
+TEST(SsiTest, PlaneCutsSphereInACircle) {
+  const auto sphere = geom::sphere_surface(Vec3::Zero(), 2.0);
+  const auto plane = plane_surface(Vec3(-3, -3, 1), Vec3(6, 0, 0), Vec3(0, 6, 0));
+  const ssi::SsiResult r = ssi::intersect(sphere, plane);
+  expect_valid(sphere, plane, r);
+  ASSERT_FALSE(r.branches.empty());
+  const double rho = std::sqrt(3.0);
+  EXPECT_LE(worst_point(r, [&](const Vec3& p) { return Vec2(p.x(), p.y()).norm() - rho; }), 1e-9);
+  EXPECT_LE(worst_point(r, [&](const Vec3& p) { return p.z() - 1.0; }), 1e-9);
+  EXPECT_NEAR(total_length(r), 2 * std::numbers::pi * rho, 1e-3);
+  fmt::print("plane/sphere: {} branches, {} points, pairs {}, seeds {}\n", r.branches.size(), r.stats.points,
+             r.stats.pairs, r.stats.seeds);
+}
+
+// The lengths of the curves the branches make once pieces cut at seams are joined.
+std::vector<double> loop_lengths(const ssi::SsiResult& r) {
+  std::vector<int> seen(r.branches.size(), 0);
+  std::vector<double> lengths;
+  auto length = [&](const ssi::SsiBranch& b) {
+    double sum = 0.0;
+    const std::size_t n = b.points.size();
+    for (std::size_t k = 0; k + 1 < n + (b.closed ? 1 : 0); ++k) sum += (b.points[(k + 1) % n].point - b.points[k].point).norm();
+    return sum;
+  };
+  for (std::size_t i = 0; i < r.branches.size(); ++i) {
+    if (seen[i]) continue;
+    double sum = 0.0;
+    // Follow the joins forward from i (a chain cut at seams).
+    for (int k = static_cast<int>(i); k >= 0 && !seen[static_cast<std::size_t>(k)];) {
+      seen[static_cast<std::size_t>(k)] = 1;
+      sum += length(r.branches[static_cast<std::size_t>(k)]);
+      k = r.branches[static_cast<std::size_t>(k)].end_joins;
+    }
+    lengths.push_back(sum);
+  }
+  std::sort(lengths.begin(), lengths.end());
+  return lengths;
+}
+
+// The surface in the variants every case must survive: as made, reparametrised onto [3, 7]
+// in both directions, and with u and v swapped and u reversed.
+std::vector<geom::NurbsSurface> variants(const geom::NurbsSurface& s) {
+  geom::NurbsSurface moved = geom::reparametrized(geom::reparametrized(s, geom::Direction::kU, 3, 7),
+                                                  geom::Direction::kV, 3, 7);
+  return {s, moved, geom::reversed(geom::swapped_uv(s), geom::Direction::kU)};
+}
+
+struct Expected {
+  std::vector<double> loops;  // lengths of the joined curves, ascending
+  double length_tolerance = 1e-3;
+};
+
+template <class F>
+void check_case(const geom::NurbsSurface& a, const geom::NurbsSurface& b, F on_both, const Expected& want) {
+  int variant = 0;
+  for (const geom::NurbsSurface& va : variants(a)) {
+    for (const geom::NurbsSurface& vb : {b, variants(b)[2]}) {
+      SCOPED_TRACE(fmt::format("variant {}", variant++));
+      const ssi::SsiResult r = ssi::intersect(va, vb);
+      expect_valid(va, vb, r);
+      EXPECT_LE(worst_point(r, on_both), 1e-9);
+      const std::vector<double> got = loop_lengths(r);
+      ASSERT_EQ(got.size(), want.loops.size());
+      for (std::size_t k = 0; k < got.size(); ++k) EXPECT_NEAR(got[k], want.loops[k], want.length_tolerance);
+    }
+  }
+}
+
+TEST(SsiTest, TwoSpheresMeetInACircle) {
+  const auto s1 = geom::sphere_surface(Vec3::Zero(), 2.0);
+  const auto s2 = tilted_sphere(Vec3(2, 0, 0), 1.5, Vec3(0.3, 0.4, 0.5));
+  const double a = (4.0 + 4.0 - 2.25) / 4.0, rho = std::sqrt(4.0 - a * a);
+  EXPECT_NEAR(rho, 1.3905372163, 1e-9);
+  check_case(
+      s1, s2, [&](const Vec3& p) { return std::max(std::abs(p.x() - a), std::abs(Vec2(p.y(), p.z()).norm() - rho)); },
+      {{2 * std::numbers::pi * rho}});
+}
+
+TEST(SsiTest, SlantedPlaneCutsCylinderInAnEllipse) {
+  const auto cyl = cylinder_surface(Vec3::Zero(), Vec3::UnitZ(), 1.0, -2.0, 2.0);
+  const auto plane = plane_surface(Vec3(-1.5, -1.5, -1.5), Vec3(3, 0, 3), Vec3(0, 3, 0));
+  // Ellipse with semi-axes sqrt(2) and 1: Ramanujan's perimeter is exact to 1e-10 here.
+  const double ea = std::sqrt(2.0), eb = 1.0, hh = std::pow((ea - eb) / (ea + eb), 2);
+  const double perimeter = std::numbers::pi * (ea + eb) * (1 + 3 * hh / (10 + std::sqrt(4 - 3 * hh)));
+  check_case(
+      cyl, plane, [&](const Vec3& p) { return std::max(std::abs(Vec2(p.x(), p.y()).norm() - 1.0), std::abs(p.z() - p.x())); },
+      {{perimeter}});
+}
+
+TEST(SsiTest, CoaxialCylindersDoNotMeet) {
+  const auto c1 = cylinder_surface(Vec3::Zero(), Vec3::UnitZ(), 1.0, 0.0, 3.0);
+  const auto c2 = cylinder_surface(Vec3::Zero(), Vec3::UnitZ(), 2.0, -1.0, 2.0);
+  const ssi::SsiResult r = ssi::intersect(c1, c2);
+  EXPECT_TRUE(r.branches.empty());
+  EXPECT_TRUE(r.nodes.empty());
+}
+
+TEST(SsiTest, PerpendicularCylindersMeetInTwoLoops) {
+  const auto thin = cylinder_surface(Vec3(0, 0, -2), Vec3::UnitZ(), 0.5, 0.0, 4.0);
+  const auto thick = cylinder_surface(Vec3(-2, 0, 0), Vec3::UnitX(), 1.0, 0.0, 4.0);
+  // Loop length by quadrature over the thin cylinder's angle.
+  double length = 0.0;
+  const int n = 200000;
+  for (int k = 0; k < n; ++k) {
+    const double th = 2 * std::numbers::pi * (k + 0.5) / n;
+    const double y = 0.5 * std::sin(th), z = std::sqrt(1 - y * y);
+    const double dz = -y * 0.5 * std::cos(th) / z;
+    length += std::sqrt(0.25 + dz * dz) * 2 * std::numbers::pi / n;
+  }
+  check_case(
+      thin, thick,
+      [&](const Vec3& p) {
+        return std::max(std::abs(Vec2(p.x(), p.y()).norm() - 0.5), std::abs(Vec2(p.y(), p.z()).norm() - 1.0));
+      },
+      {{length, length}});
+}
+
+TEST(SsiTest, CylinderMeetsCoaxialConeInACircle) {
+  const double alpha = 0.4;
+  const auto cyl = cylinder_surface(Vec3::Zero(), Vec3::UnitZ(), 1.0, 0.0, 5.0);
+  const auto cone = cone_surface(Vec3::Zero(), Vec3::UnitZ(), alpha, 0.5, 4.0);
+  const double z = 1.0 / std::tan(alpha);
+  check_case(
+      cyl, cone, [&](const Vec3& p) { return std::max(std::abs(Vec2(p.x(), p.y()).norm() - 1.0), std::abs(p.z() - z)); },
+      {{2 * std::numbers::pi}});
+}
+
+TEST(SsiTest, SphereCutsTorusInTwoCircles) {
+  const auto torus = torus_surface(Vec3::Zero(), 3.0, 1.0);
+  const auto sphere = geom::sphere_surface(Vec3::Zero(), 3.0, Vec3(1, 0, 0), Vec3(0, 1, 0));
+  const double s = 17.0 / 6.0, z = std::sqrt(9.0 - s * s);
+  EXPECT_NEAR(z, 0.9860132972, 1e-9);
+  check_case(
+      torus, sphere,
+      [&](const Vec3& p) { return std::max(std::abs(Vec2(p.x(), p.y()).norm() - s), std::abs(std::abs(p.z()) - z)); },
+      {{2 * std::numbers::pi * s, 2 * std::numbers::pi * s}});
+}
+
+TEST(SsiTest, TouchingSpheresMeetInOneTangentPoint) {
+  const auto s1 = tilted_sphere(Vec3::Zero(), 1.0, Vec3(0.2, 0.3, 1));
+  const auto s2 = geom::sphere_surface(Vec3(3, 0, 0), 2.0);
+  const ssi::SsiResult r = ssi::intersect(s1, s2);
+  EXPECT_TRUE(r.branches.empty());
+  ASSERT_EQ(r.nodes.size(), 1u);
+  EXPECT_EQ(r.nodes[0].kind, ssi::SsiNode::Kind::kTangentPoint);
+  EXPECT_LE((r.nodes[0].at.point - Vec3(1, 0, 0)).norm(), 1e-7);
+}
+
+}  // namespace
+}  // namespace brep::test
