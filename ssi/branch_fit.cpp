@@ -57,17 +57,20 @@ std::array<std::vector<double>, 4> break_knots(const SurfacePair& s) {
 
 // Inserts the exact points where the branch crosses a break knot line and returns the indices
 // of every point on one, ascending. A closed branch with breaks is rotated to start on one.
-std::vector<std::size_t> find_breaks(const SurfacePair& s, std::vector<SsiPoint>& points, bool closed) {
+std::vector<std::size_t> find_breaks(const SurfacePair& s, std::vector<SsiPoint>& points, bool closed,
+                                     const BranchCorrector& correct) {
   const std::array<std::vector<double>, 4> knots = break_knots(s);
   const State span = s.high() - s.low();
+  // The knot line the point lies on, as slot * 1000 + knot index; -1: none.
   auto on_knot = [&](const SsiPoint& p) {
     const State x = state_of(p);
     for (int i = 0; i < 4; ++i) {
-      for (double k : knots[static_cast<std::size_t>(i)]) {
-        if (std::abs(x[i] - k) <= 1e-12 * span[i]) return true;
+      const std::vector<double>& ks = knots[static_cast<std::size_t>(i)];
+      for (std::size_t k = 0; k < ks.size(); ++k) {
+        if (std::abs(x[i] - ks[k]) <= 1e-12 * span[i]) return i * 1000 + static_cast<int>(k);
       }
     }
-    return false;
+    return -1;
   };
   std::vector<SsiPoint> out;
   const std::size_t n = points.size();
@@ -91,7 +94,7 @@ std::vector<std::size_t> find_breaks(const SurfacePair& s, std::vector<SsiPoint>
       c.kind = Constraint::Kind::kParameter;
       c.index = which.first;
       c.value = which.second;
-      const std::optional<State> x = s.correct(x0 + fraction * (x1 - x0), c);
+      const std::optional<State> x = correct(x0 + fraction * (x1 - x0), c);
       if (!x) continue;
       const SsiPoint q = s.point(*x);
       // Two knot lines crossed at one place (coaxial surfaces share their knots' angles).
@@ -100,9 +103,17 @@ std::vector<std::size_t> find_breaks(const SurfacePair& s, std::vector<SsiPoint>
     }
   }
   points = std::move(out);
+  // A point on a knot line is a break unless the branch runs along that line (a neighbour on
+  // the same line): a tangent curve on a sphere's equator is smooth there.
   std::vector<std::size_t> breaks;
-  for (std::size_t k = 0; k < points.size(); ++k) {
-    if (on_knot(points[k])) breaks.push_back(k);
+  const std::size_t m = points.size();
+  for (std::size_t k = 0; k < m; ++k) {
+    const int line = on_knot(points[k]);
+    if (line < 0) continue;
+    const bool has_prev = closed || k > 0, has_next = closed || k + 1 < m;
+    const bool along = (has_prev && on_knot(points[(k + m - 1) % m]) == line) ||
+                       (has_next && on_knot(points[(k + 1) % m]) == line);
+    if (!along) breaks.push_back(k);
   }
   if (closed && !breaks.empty() && breaks.front() != 0) {
     std::rotate(points.begin(), points.begin() + static_cast<std::ptrdiff_t>(breaks.front()), points.end());
@@ -176,26 +187,15 @@ SpanError measure_span(const SurfacePair& s, const Fitted& f, double t0, double 
 }  // namespace
 
 double local_distance(const geom::NurbsSurface& s, Vec2 uv, const Vec3& p) {
-  for (int k = 0; k < 8; ++k) {
-    const geom::SurfaceD1 d = s.evaluate_d1(uv[0], uv[1]);
-    Eigen::Matrix<double, 3, 2> j;
-    j << d.du, d.dv;
-    const Eigen::Matrix2d n = j.transpose() * j;
-    if (!(n.determinant() > 0.0)) break;
-    const Vec2 step = n.ldlt().solve(j.transpose() * (d.point - p));
-    uv -= step;
-    uv[0] = std::clamp(uv[0], s.first_u(), s.last_u());
-    uv[1] = std::clamp(uv[1], s.first_v(), s.last_v());
-    if (step.norm() <= 1e-15 * (1.0 + uv.norm())) break;
-  }
-  return (s.evaluate(uv[0], uv[1]) - p).norm();
+  const Vec2 foot = local_foot(s, uv, p, 8);
+  return (s.evaluate(foot[0], foot[1]) - p).norm();
 }
 
-void fit_branch(const SurfacePair& s, SsiBranch& branch) {
+void fit_branch(const SurfacePair& s, SsiBranch& branch, const BranchCorrector& correct) {
   const double target = s.options().fit_tolerance * s.size();
   auto& points = branch.points;
   for (int round = 0;; ++round) {
-    const std::vector<std::size_t> breaks = find_breaks(s, points, branch.closed);
+    const std::vector<std::size_t> breaks = find_breaks(s, points, branch.closed, correct);
     const std::vector<double> t = chord_parameters(points, branch.closed);
     const Fitted f = fit(points, branch.closed, t, breaks);
     branch.curve_deviation = branch.pcurve_a_deviation = branch.pcurve_b_deviation = 0.0;
@@ -220,7 +220,7 @@ void fit_branch(const SurfacePair& s, SsiBranch& branch) {
       Constraint c;
       c.origin = f.curve.evaluate(at);
       c.normal = f.curve.tangent(at);
-      const std::optional<State> x = s.correct(x0, c);
+      const std::optional<State> x = correct(x0, c);
       if (!x) continue;
       const SsiPoint q = s.point(*x);
       // Only strictly between its neighbours along the curve: never a reordering.

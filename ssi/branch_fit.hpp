@@ -4,12 +4,19 @@
 // measured between the points (and refined where they exceed the fitting tolerance by
 // inserting corrected points at the worst places).
 
+#include <functional>
+#include <optional>
+
 #include "ssi/surface_pair.hpp"
 
 namespace brep::ssi {
 
+// How a point of the branch is solved from a guess and a constraint: the transversal
+// corrector, or the tangent-curve one.
+using BranchCorrector = std::function<std::optional<State>(const State& x0, const Constraint& c)>;
+
 // Fills branch.curve, pcurves and deviations; may add points to branch.points.
-void fit_branch(const SurfacePair& surfaces, SsiBranch& branch);
+void fit_branch(const SurfacePair& surfaces, SsiBranch& branch, const BranchCorrector& correct);
 
 // The distance from p to the surface, by Gauss-Newton from (u, v) (a local foot point).
 double local_distance(const geom::NurbsSurface& s, Vec2 uv, const Vec3& p);

@@ -15,6 +15,9 @@ namespace {
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 // A march that stalls where the sine is below this ends at a contact instead of failing.
 constexpr double kStallContactSine = 1e-3;
+// A parameter whose change moves the point less than this fraction of the step is not
+// leaving its domain (rounding across an edge the branch runs along).
+constexpr double kAlongEdge = 1e-6;
 // Steps shorter than this (x L) ignore the pcurves' turn: a branch through a pole turns its
 // pcurve abruptly however short the step.
 constexpr double kParameterTurnFloor = 1e-6;
@@ -74,7 +77,15 @@ class Marcher {
       h = step_limit(f, t, 2.0 * h);
       bool advanced = false;
       for (int halving = 0; halving <= o_.max_halvings && !advanced; ++halving, h *= advanced ? 1.0 : 0.5) {
-        const State predicted = x + h * rate;
+        State predicted = x + h * rate;
+        // A branch that runs along a domain edge (a meridian on a sphere's seam) has a zero
+        // rate across it up to rounding: it stays on the edge instead of leaving.
+        const double speed[4] = {f.a.du.norm(), f.a.dv.norm(), f.b.du.norm(), f.b.dv.norm()};
+        for (int i = 0; i < 4; ++i) {
+          if (speed[i] * std::abs(h * rate[i]) <= kAlongEdge * h) {
+            predicted[i] = std::clamp(predicted[i], s_.low()[i], s_.high()[i]);
+          }
+        }
         if (!s_.inside(predicted)) {
           const Exit exit = exit_point(x, rate, h);
           if (exit.fraction <= 0.0) return half;  // leaving the domain at once: nothing to add
@@ -82,7 +93,10 @@ class Marcher {
           c.kind = Constraint::Kind::kParameter;
           c.index = exit.index;
           c.value = exit.bound;
-          const std::optional<State> y = s_.correct(x + exit.fraction * h * rate, c);
+          std::optional<State> y = s_.correct(x + exit.fraction * h * rate, c);
+          if (!y && s_.degenerate(exit.index, exit.bound == s_.high()[exit.index])) {
+            y = pole_end(x + exit.fraction * h * rate, exit);
+          }
           if (!y) continue;
           const PairFrame g = s_.frame(*y);
           const Vec3 q = 0.5 * (g.a.point + g.b.point);
@@ -108,7 +122,7 @@ class Marcher {
         if (h > kParameterTurnFloor * size_ && pcurve_turn(rate, s_.parameter_rates(g, tn)) > 2.0 * o_.max_turn) continue;
         // Closed: the step passed the start's normal plane close to it.
         if (half.states.size() >= 3 && (p0 - p).dot(t) > 0.0 && (p0 - q).dot(t) <= 0.0 &&
-            distance_to_segment(p0, p, q) <= 1e-3 * h + 10.0 * s_.point_tolerance()) {
+            distance_to_segment(p0, p, q) <= closure_reach(h, g.sine)) {
           half.closed = true;
           half.end = EndKind::kClosed;
           return half;
@@ -160,6 +174,30 @@ class Marcher {
     // A parameter already on its bound and moving out: the step leaves at once.
     if (e.fraction * h * std::abs(rate[e.index]) <= 1e-14 * (s_.high()[e.index] - s_.low()[e.index])) e.fraction = 0.0;
     return e;
+  }
+
+  // The branch reaches a pole: the corrector is singular there (one parameter is free), so the
+  // end is the pole itself, with the free parameter as predicted and the other surface's
+  // parameters at its foot point.
+  std::optional<State> pole_end(State x, const Exit& exit) const {
+    x[exit.index] = exit.bound;
+    const bool on_a = exit.index < 2;
+    const Vec3 pole = on_a ? s_.a().evaluate(x[0], x[1]) : s_.b().evaluate(x[2], x[3]);
+    const int other = on_a ? 2 : 0;
+    const Vec2 foot = local_foot(on_a ? s_.b() : s_.a(), Vec2(x[other], x[other + 1]), pole);
+    x[other] = foot[0];
+    x[other + 1] = foot[1];
+    const Vec3 q = on_a ? s_.b().evaluate(foot[0], foot[1]) : s_.a().evaluate(foot[0], foot[1]);
+    if ((q - pole).norm() > s_.point_tolerance()) return std::nullopt;
+    return x;
+  }
+
+  // How close a step must pass its start to close the loop: where the surfaces meet at a small
+  // angle the curve is only known to tol / sine across it, and a second lap may run that far
+  // from the first.
+  double closure_reach(double h, double sine) const {
+    const double across = 10.0 * s_.point_tolerance() / std::max(sine, 1e-300);
+    return std::min(0.5 * h, 1e-3 * h + across);
   }
 
   static double distance_to_segment(const Vec3& x, const Vec3& a, const Vec3& b) {

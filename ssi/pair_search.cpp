@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <numbers>
+#include <unordered_map>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -16,29 +18,50 @@ namespace {
 // reach it after a few splits anyway.
 constexpr double kCoincidenceCone = 0.3;
 
+// Coincident regions are found as pieces down to this size (x L) along their borders.
+constexpr double kRegionResolution = 1e-3;
+
+constexpr int kAllSamples = (1 << 9) - 1;
+
 double cone_width(const NormalCone& c) { return c.valid ? c.angle : 4.0; }
 
 }  // namespace
 
-bool piece_lies_on(const geom::BezierPatch& piece, const geom::BezierPatch& other, double tol) {
-  const geom::NurbsSurface target = other.to_nurbs();
+int samples_on(const geom::BezierPatch& piece, const geom::NurbsSurface& target, double tol) {
+  int on = 0;
   for (int i = 0; i <= 2; ++i) {
     for (int j = 0; j <= 2; ++j) {
-      // The centre first: it rejects most pairs with one projection.
-      const int ii = (i + 1) % 3, jj = (j + 1) % 3;
-      const double u = piece.u0() + 0.5 * ii * (piece.u1() - piece.u0());
-      const double v = piece.v0() + 0.5 * jj * (piece.v1() - piece.v0());
-      const geom::Vec3 p = piece.evaluate(u, v);
-      if (geom::closest_point(target, p).distance > tol) return false;
+      const double u = piece.u0() + 0.5 * i * (piece.u1() - piece.u0());
+      const double v = piece.v0() + 0.5 * j * (piece.v1() - piece.v0());
+      if (geom::closest_point(target, piece.evaluate(u, v)).distance <= tol) on |= 1 << (3 * i + j);
     }
   }
-  return true;
+  return on;
+}
+
+bool covers_block(int samples) {
+  for (int i = 0; i < 2; ++i) {
+    for (int j = 0; j < 2; ++j) {
+      const int block = (1 << (3 * i + j)) | (1 << (3 * i + j + 1)) | (1 << (3 * (i + 1) + j)) | (1 << (3 * (i + 1) + j + 1));
+      if ((samples & block) == block) return true;
+    }
+  }
+  return false;
 }
 
 PairSearch search_pairs(const SurfacePair& surfaces, PieceTree& a, PieceTree& b) {
   const SsiOptions& o = surfaces.options();
   const double tol = surfaces.point_tolerance();
   PairSearch out;
+  // Whether a piece lies on the other surface, per piece index, computed once.
+  std::unordered_map<int, int> on_b, on_a;
+  std::unordered_map<int, bool> reported_a, reported_b;
+  auto count_on = [&](std::unordered_map<int, int>& cache, int index, const geom::BezierPatch& piece,
+                      const geom::NurbsSurface& other) {
+    const auto it = cache.find(index);
+    if (it != cache.end()) return it->second;
+    return cache[index] = samples_on(piece, other, 10.0 * tol);
+  };
   std::vector<PiecePair> stack;
   for (int ra : a.roots()) {
     for (int rb : b.roots()) stack.push_back({ra, rb});
@@ -63,16 +86,33 @@ PairSearch search_pairs(const SurfacePair& surfaces, PieceTree& a, PieceTree& b)
       continue;
     }
     const double wa = cone_width(pa.cone), wb = cone_width(pb.cone);
+    bool partly_coincident = false;
     if (wa < kCoincidenceCone && wb < kCoincidenceCone) {
-      // The smaller piece is the one that can lie wholly on the other.
-      const bool a_smaller = pa.box.diagonal() <= pb.box.diagonal();
-      if (a_smaller ? piece_lies_on(pa.patch, pb.patch, 10.0 * tol) : piece_lies_on(pb.patch, pa.patch, 10.0 * tol)) {
-        out.coincident.push_back(pair);
+      const int na = count_on(on_b, pair.a, pa.patch, surfaces.b());
+      const int nb = count_on(on_a, pair.b, pb.patch, surfaces.a());
+      const bool a_on_b = na == kAllSamples, b_on_a = nb == kAllSamples;
+      partly_coincident = covers_block(na) || covers_block(nb);
+      if (a_on_b || b_on_a) {
+        // Nothing but coincidence between them: the part of one that lies on the other. The
+        // other piece is split further to find its own coincident part, down to the
+        // resolution of the regions.
+        if (a_on_b && !std::exchange(reported_a[pair.a], true)) out.coincident_a.push_back(pair.a);
+        if (b_on_a && !std::exchange(reported_b[pair.b], true)) out.coincident_b.push_back(pair.b);
+        const double resolution = kRegionResolution * surfaces.size();
+        if (a_on_b && covers_block(nb) && !b_on_a && pb.box.diagonal() > resolution && pb.depth < o.max_depth) {
+          for (int child : b.children(pair.b)) stack.push_back({pair.a, child});
+        } else if (b_on_a && covers_block(na) && !a_on_b && pa.box.diagonal() > resolution && pa.depth < o.max_depth) {
+          for (int child : a.children(pair.a)) stack.push_back({child, pair.b});
+        }
         continue;
       }
     }
     const bool a_floor = pa.depth >= o.max_depth, b_floor = pb.depth >= o.max_depth;
-    if ((wa < o.contact_cone && wb < o.contact_cone) || (a_floor && b_floor)) {
+    // Pieces that partly coincide are split until each part is on the other surface or off
+    // it (to the regions' resolution); others stop at the contact floor.
+    const bool resolved = std::max(pa.box.diagonal(), pb.box.diagonal()) <= kRegionResolution * surfaces.size();
+    const bool floor = partly_coincident ? resolved : (wa < o.contact_cone && wb < o.contact_cone);
+    if (floor || (a_floor && b_floor)) {
       out.contact.push_back(pair);
       continue;
     }

@@ -17,14 +17,20 @@ struct PiecePair {
 };
 
 struct PairSearch {
-  std::vector<PiecePair> simple, contact, coincident;
+  std::vector<PiecePair> simple, contact;
+  // Pieces of A that lie on B, and pieces of B that lie on A (each once).
+  std::vector<int> coincident_a, coincident_b;
   int examined = 0;
 };
 
 // Throws brep::Error when more than options.max_pairs pairs would be examined.
 PairSearch search_pairs(const SurfacePair& surfaces, PieceTree& a, PieceTree& b);
 
-// Whether the piece of A lies on B: samples on a 3 x 3 grid within `tol` of B's piece.
-bool piece_lies_on(const geom::BezierPatch& piece, const geom::BezierPatch& other, double tol);
+// Which of the piece's samples on a 3 x 3 grid lie within `tol` of the surface: bit 3 i + j
+// for sample (i, j). All nine: the piece lies on it.
+int samples_on(const geom::BezierPatch& piece, const geom::NurbsSurface& surface, double tol);
+// Whether the samples on the surface cover a 2 x 2 block of the grid: a region in common, not
+// a tangent curve (which only ever meets a line of samples).
+bool covers_block(int samples);
 
 }  // namespace brep::ssi

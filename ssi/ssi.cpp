@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <cmath>
 
+#include "geom/closest_point.hpp"
 #include "ssi/branch_fit.hpp"
 #include "ssi/contact.hpp"
 #include "ssi/edge_crossings.hpp"
 #include "ssi/march.hpp"
 #include "ssi/pair_search.hpp"
+#include "ssi/tangent_curve.hpp"
 
 namespace brep::ssi {
 
@@ -30,7 +32,11 @@ struct Seed {
 
 std::vector<Seed> merge_seeds(const SurfacePair& s, const std::vector<State>& states) {
   std::vector<Seed> seeds;
-  for (const State& x : states) seeds.push_back({x, s.point(x), false});
+  for (const State& x : states) {
+    // Within the tolerance band of a tangency, "crossings" are noise: no branch starts there.
+    // Nor at a pole, where a surface's parameters do not follow the curve.
+    if (!s.on_pole(x) && !s.tangential(s.frame(x))) seeds.push_back({x, s.point(x), false});
+  }
   std::sort(seeds.begin(), seeds.end(), [](const Seed& a, const Seed& b) { return a.at.point.x() < b.at.point.x(); });
   const double same = kSameSeed * s.size();
   std::vector<Seed> out;
@@ -52,6 +58,11 @@ std::vector<Seed> merge_seeds(const SurfacePair& s, const std::vector<State>& st
   return out;
 }
 
+bool on_bound(const SurfacePair& s, const State& x, int i) {
+  const double eps = 1e-12 * (s.high()[i] - s.low()[i]);
+  return x[i] <= s.low()[i] + eps || x[i] >= s.high()[i] - eps;
+}
+
 State p_state(const SsiPoint& p) { return State(p.uv_a[0], p.uv_a[1], p.uv_b[0], p.uv_b[1]); }
 
 double distance_to_segment(const Vec3& x, const Vec3& a, const Vec3& b, double& along) {
@@ -64,7 +75,7 @@ double distance_to_segment(const Vec3& x, const Vec3& a, const Vec3& b, double& 
 // Seeds on the traced branch are used up: within the chord's sagitta of a segment, and with
 // parameters between the segment's ends on both surfaces.
 void consume_seeds(const SurfacePair& s, const std::vector<SsiPoint>& points, const std::vector<double>& curvature,
-                   bool closed, std::vector<Seed>& seeds) {
+                   bool closed, bool modulo_periods, std::vector<Seed>& seeds) {
   const double slack = 100.0 * s.point_tolerance();
   const State span = s.high() - s.low();
   const std::size_t n = points.size();
@@ -85,7 +96,15 @@ void consume_seeds(const SurfacePair& s, const std::vector<SsiPoint>& points, co
       const State delta = (p_state(q) - p_state(p)).cwiseAbs();
       const double reach_a = std::max(delta[0], delta[1]) + 1e-9 * std::max(span[0], span[1]);
       const double reach_b = std::max(delta[2], delta[3]) + 1e-9 * std::max(span[2], span[3]);
-      const State off = (seed.x - mid).cwiseAbs();
+      State off = (seed.x - mid).cwiseAbs();
+      // Across a seam the same point has two parameters a period apart: the same point to a
+      // tangent curve along the seam, but two ends of different pieces to a transversal branch.
+      // So is a branch that runs along the seam itself (both ends of the segment on it).
+      for (int i = 0; i < 4; ++i) {
+        if (!(s.period(i) > 0.0)) continue;
+        const bool along_seam = on_bound(s, p_state(p), i) && on_bound(s, p_state(q), i);
+        if (modulo_periods || along_seam) off[i] = std::min(off[i], std::abs(off[i] - s.period(i)));
+      }
       if (std::max(off[0], off[1]) <= reach_a && std::max(off[2], off[3]) <= reach_b) {
         seed.used = true;
       }
@@ -102,12 +121,34 @@ SsiBranch make_branch(const SurfacePair& s, const Trace& trace) {
   return b;
 }
 
-void add_contact(const SurfacePair& s, const State& x, std::vector<SsiNode>& nodes) {
+double polyline_length(const SsiBranch& b) {
+  double sum = 0.0;
+  for (std::size_t k = 1; k < b.points.size(); ++k) sum += (b.points[k].point - b.points[k - 1].point).norm();
+  return sum;
+}
+
+SsiNode::Kind add_contact(const SurfacePair& s, const State& x, std::vector<SsiNode>& nodes) {
   const SsiPoint at = s.point(x);
   for (const SsiNode& n : nodes) {
-    if ((n.at.point - at.point).norm() <= kSameNode * s.size()) return;
+    if ((n.at.point - at.point).norm() <= kSameNode * s.size()) return n.kind;
   }
   nodes.push_back({at, classify_contact(s, x), {}});
+  return nodes.back().kind;
+}
+
+// The distinct places in the leaf where the normals are parallel, from five starts.
+std::vector<State> parallel_points(const SurfacePair& s, const geom::BezierPatch& pa, const geom::BezierPatch& pb) {
+  std::vector<State> found;
+  for (const auto& [fu, fv] : {std::pair{0.5, 0.5}, {0.25, 0.25}, {0.75, 0.25}, {0.25, 0.75}, {0.75, 0.75}}) {
+    const std::optional<State> x = parallel_normals_point(s, pa, pb, fu, fv);
+    if (!x) continue;
+    const Vec3 p = s.a().evaluate((*x)[0], (*x)[1]);
+    const bool seen = std::any_of(found.begin(), found.end(), [&](const State& y) {
+      return (s.a().evaluate(y[0], y[1]) - p).norm() <= kSameNode * s.size();
+    });
+    if (!seen) found.push_back(*x);
+  }
+  return found;
 }
 
 // Attaches contact ends to the nearest node and ends the branch exactly there.
@@ -131,10 +172,15 @@ void link_contacts(const SurfacePair& s, SsiResult& r) {
       node.branches.push_back(static_cast<int>(i));
       if (node.kind == SsiNode::Kind::kTangentPoint) node.kind = SsiNode::Kind::kCrossing;
       if (best_d > s.point_tolerance()) {
+        // The node's point with parameters next to the branch's end (across a seam the node
+        // may carry the other copy of a parameter).
+        SsiPoint at = node.at;
+        at.uv_a = local_foot(s.a(), end.uv_a, at.point);
+        at.uv_b = local_foot(s.b(), end.uv_b, at.point);
         if (side == 0) {
-          b.points.insert(b.points.begin(), node.at);
+          b.points.insert(b.points.begin(), at);
         } else {
-          b.points.push_back(node.at);
+          b.points.push_back(at);
         }
       }
       (side == 0 ? b.start_node : b.end_node) = best;
@@ -179,6 +225,59 @@ void mark_tangential(SsiBranch& b) {
   }
 }
 
+// Tangent-curve contacts become tangential branches traced through them; the contacts they
+// cover are no longer nodes.
+void trace_tangent_curves(const SurfacePair& s, SsiResult& r) {
+  std::vector<Seed> contacts;
+  std::vector<SsiNode> kept;
+  for (const SsiNode& n : r.nodes) {
+    if (n.kind != SsiNode::Kind::kTangentContact) {
+      kept.push_back(n);
+      continue;
+    }
+    contacts.push_back({State(n.at.uv_a[0], n.at.uv_a[1], n.at.uv_b[0], n.at.uv_b[1]), n.at, false});
+  }
+  for (Seed& c : contacts) {
+    if (c.used) continue;
+    c.used = true;
+    const Trace trace = trace_tangent_curve(s, c.x);
+    if (trace.states.size() < 2) {
+      kept.push_back({c.at, SsiNode::Kind::kTangentContact, {}});
+      continue;
+    }
+    SsiBranch branch = make_branch(s, trace);
+    for (SsiPoint& p : branch.points) p.flags |= kTangential;
+    consume_seeds(s, branch.points, trace.curvature, trace.closed, true, contacts);
+    r.stats.points += static_cast<int>(branch.points.size());
+    r.branches.push_back(std::move(branch));
+  }
+  r.nodes = std::move(kept);
+}
+
+// One region per orientation: the pieces of each surface that lie on the other.
+void add_regions(const SurfacePair& s, const PieceTree& ta, const PieceTree& tb, const PairSearch& pairs,
+                 std::vector<CoincidentRegion>& regions) {
+  CoincidentRegion same, opposite;
+  same.same_orientation = true;
+  opposite.same_orientation = false;
+  auto add = [&](const PieceTree& tree, int index, bool on_a) {
+    const geom::BezierPatch& p = tree.piece(index).patch;
+    const Vec2 c(0.5 * (p.u0() + p.u1()), 0.5 * (p.v0() + p.v1()));
+    const Vec3 point = p.evaluate(c[0], c[1]);
+    const geom::NurbsSurface& self = on_a ? s.a() : s.b();
+    const geom::NurbsSurface& other = on_a ? s.b() : s.a();
+    const geom::SurfaceProjection foot = geom::closest_point(other, point);
+    const bool agree = self.normal(c[0], c[1]).dot(other.normal(foot.u, foot.v)) >= 0.0;
+    CoincidentRegion& r = agree ? same : opposite;
+    (on_a ? r.rectangles_a : r.rectangles_b).emplace_back(Vec2(p.u0(), p.v0()), Vec2(p.u1(), p.v1()));
+  };
+  for (int i : pairs.coincident_a) add(ta, i, true);
+  for (int i : pairs.coincident_b) add(tb, i, false);
+  for (CoincidentRegion* r : {&same, &opposite}) {
+    if (!r->rectangles_a.empty() || !r->rectangles_b.empty()) regions.push_back(std::move(*r));
+  }
+}
+
 }  // namespace
 
 SsiResult intersect(const geom::NurbsSurface& a, const geom::NurbsSurface& b, const SsiOptions& options) {
@@ -196,33 +295,25 @@ SsiResult intersect(const geom::NurbsSurface& a, const geom::NurbsSurface& b, co
   for (const PiecePair& p : pairs.contact) {
     const geom::BezierPatch& pa = ta.piece(p.a).patch;
     const geom::BezierPatch& pb = tb.piece(p.b).patch;
-    pair_edge_crossings(s, pa, pb, starts);
-    const std::optional<State> x = parallel_normals_point(s, pa, pb);
-    if (!x) continue;
-    const double gap = (a.evaluate((*x)[0], (*x)[1]) - b.evaluate((*x)[2], (*x)[3])).norm();
-    if (gap <= 10.0 * s.point_tolerance()) {
-      add_contact(s, *x, result.nodes);
-      continue;
-    }
-    // A loop around this place would cross the iso-lines through it, on either surface.
-    for (const PiecePair& q : pairs.contact) {
-      if (q.a == p.a) {
-        iso_line_crossings(s, pa, true, geom::Direction::kU, (*x)[0], tb.piece(q.b).patch, starts);
-        iso_line_crossings(s, pa, true, geom::Direction::kV, (*x)[1], tb.piece(q.b).patch, starts);
+    bool tangent_curve = false;
+    for (const State& x : parallel_points(s, pa, pb)) {
+      const double gap = (a.evaluate(x[0], x[1]) - b.evaluate(x[2], x[3])).norm();
+      if (gap <= 10.0 * s.point_tolerance()) {
+        tangent_curve |= add_contact(s, x, result.nodes) == SsiNode::Kind::kTangentContact;
+        continue;
+      }
+      // A loop around this place would cross the iso-lines through it, on either surface.
+      for (const PiecePair& q : pairs.contact) {
+        if (q.a != p.a) continue;
+        iso_line_crossings(s, pa, true, geom::Direction::kU, x[0], tb.piece(q.b).patch, starts);
+        iso_line_crossings(s, pa, true, geom::Direction::kV, x[1], tb.piece(q.b).patch, starts);
       }
     }
+    // Along a tangent curve every crossing of the leaf's edges is within the tolerance band:
+    // the curve is traced as a whole, not from seeds.
+    if (!tangent_curve) pair_edge_crossings(s, pa, pb, starts);
   }
-  for (const PiecePair& p : pairs.coincident) {
-    const geom::BezierPatch& pa = ta.piece(p.a).patch;
-    const geom::BezierPatch& pb = tb.piece(p.b).patch;
-    CoincidentRegion region;
-    region.rectangles_a.emplace_back(Vec2(pa.u0(), pa.v0()), Vec2(pa.u1(), pa.v1()));
-    region.rectangles_b.emplace_back(Vec2(pb.u0(), pb.v0()), Vec2(pb.u1(), pb.v1()));
-    const Vec2 ca(0.5 * (pa.u0() + pa.u1()), 0.5 * (pa.v0() + pa.v1()));
-    const Vec2 cb(0.5 * (pb.u0() + pb.u1()), 0.5 * (pb.v0() + pb.v1()));
-    region.same_orientation = a.normal(ca[0], ca[1]).dot(b.normal(cb[0], cb[1])) >= 0.0;
-    result.regions.push_back(std::move(region));
-  }
+  add_regions(s, ta, tb, pairs, result.regions);
 
   std::vector<Seed> seeds = merge_seeds(s, starts);
   result.stats.seeds = static_cast<int>(seeds.size());
@@ -232,14 +323,25 @@ SsiResult intersect(const geom::NurbsSurface& a, const geom::NurbsSurface& b, co
     const Trace trace = trace_branch(s, seed.x);
     if (trace.states.size() < 2) continue;
     SsiBranch branch = make_branch(s, trace);
-    consume_seeds(s, branch.points, trace.curvature, trace.closed, seeds);
+    // A branch of no length is a touching point (at a pole, a corner), not a curve.
+    if (polyline_length(branch) <= 10.0 * s.point_tolerance()) continue;
+    consume_seeds(s, branch.points, trace.curvature, trace.closed, false, seeds);
     result.stats.points += static_cast<int>(branch.points.size());
     result.branches.push_back(std::move(branch));
   }
+  trace_tangent_curves(s, result);
   link_contacts(s, result);
   link_seams(s, result);
   for (SsiBranch& branch : result.branches) {
-    fit_branch(s, branch);
+    // A branch of tangential points only is a tangent curve: its points solve another system.
+    const bool tangent_curve = std::all_of(branch.points.begin(), branch.points.end(),
+                                           [](const SsiPoint& p) { return (p.flags & kTangential) != 0; });
+    if (tangent_curve) {
+      fit_branch(s, branch, [&](const State& x0, const Constraint& c) { return correct_on_tangent_curve(s, x0, c); });
+      for (SsiPoint& p : branch.points) p.flags |= kTangential;
+    } else {
+      fit_branch(s, branch, [&](const State& x0, const Constraint& c) { return s.correct(x0, c); });
+    }
     mark_tangential(branch);
   }
   return result;

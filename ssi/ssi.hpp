@@ -32,7 +32,7 @@ struct SsiOptions {
   double max_turn = 0.1;           // tangent turn per marching step
   // Pairs whose normal cones are both narrower than this but still overlap are contact
   // leaves (tangencies, crossings, coincidence): searched for critical points, not split.
-  double contact_cone = 2e-3;
+  double contact_cone = 0.05;
   // |n1 x n2| below which the surfaces count as tangent at a marched point.
   double tangent_sine = 1e-6;
   int max_depth = 40;        // subdivisions of one Bezier piece

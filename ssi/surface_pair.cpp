@@ -3,11 +3,19 @@
 #include <algorithm>
 #include <cmath>
 
+#include <Eigen/Cholesky>
 #include <Eigen/LU>
 
 #include "geom/bounds.hpp"
 
 namespace brep::ssi {
+
+namespace {
+
+// Control points this close (x L) are one point: a seam's two rows, a pole's row.
+constexpr double kSameControlPoint = 1e-12;
+
+}  // namespace
 
 SurfacePair::SurfacePair(const geom::NurbsSurface& a, const geom::NurbsSurface& b, const SsiOptions& options)
     : a_(a), b_(b), options_(options) {
@@ -16,6 +24,34 @@ SurfacePair::SurfacePair(const geom::NurbsSurface& a, const geom::NurbsSurface& 
   size_ = std::max(box.diagonal(), 1e-300);
   low_ << a.first_u(), a.first_v(), b.first_u(), b.first_v();
   high_ << a.last_u(), a.last_v(), b.last_u(), b.last_v();
+  const double same = kSameControlPoint * size_;
+  for (int k = 0; k < 4; ++k) {
+    const geom::NurbsSurface& surface = k < 2 ? a : b;
+    const geom::Direction d = k % 2 == 0 ? geom::Direction::kU : geom::Direction::kV;
+    // Control rows at the two ends of d, and each row's own spread.
+    const int count = surface.count(d), across = surface.count(d == geom::Direction::kU ? geom::Direction::kV
+                                                                                         : geom::Direction::kU);
+    auto at = [&](int i, int j) {
+      return d == geom::Direction::kU ? surface.control_point(i, j) : surface.control_point(j, i);
+    };
+    bool closed = true;
+    for (int j = 0; j < across && closed; ++j) closed = (at(0, j) - at(count - 1, j)).norm() <= same;
+    if (closed) period_[k] = high_[k] - low_[k];
+    for (int side = 0; side < 2; ++side) {
+      const int i = side == 0 ? 0 : count - 1;
+      bool point = true;
+      for (int j = 1; j < across && point; ++j) point = (at(i, j) - at(i, 0)).norm() <= same;
+      degenerate_[k][side] = point;
+    }
+  }
+}
+
+bool SurfacePair::on_pole(const State& x) const {
+  for (int k = 0; k < 4; ++k) {
+    const double eps = 1e-12 * (high_[k] - low_[k]);
+    if ((degenerate_[k][0] && x[k] <= low_[k] + eps) || (degenerate_[k][1] && x[k] >= high_[k] - eps)) return true;
+  }
+  return false;
 }
 
 bool SurfacePair::inside(const State& x, double slack) const {
@@ -88,6 +124,22 @@ SsiPoint SurfacePair::point(const State& x) const {
   if (on_edge(0) || on_edge(1)) p.flags |= kOnBoundaryA;
   if (on_edge(2) || on_edge(3)) p.flags |= kOnBoundaryB;
   return p;
+}
+
+Vec2 local_foot(const geom::NurbsSurface& s, Vec2 uv, const Vec3& p, int iterations) {
+  for (int k = 0; k < iterations; ++k) {
+    const geom::SurfaceD1 d = s.evaluate_d1(uv[0], uv[1]);
+    Eigen::Matrix<double, 3, 2> j;
+    j << d.du, d.dv;
+    const Eigen::Matrix2d n = j.transpose() * j;
+    if (!(n.determinant() > 0.0)) break;
+    const Vec2 step = n.ldlt().solve(j.transpose() * (d.point - p));
+    uv -= step;
+    uv[0] = std::clamp(uv[0], s.first_u(), s.last_u());
+    uv[1] = std::clamp(uv[1], s.first_v(), s.last_v());
+    if (step.norm() <= 1e-15 * (1.0 + uv.norm())) break;
+  }
+  return uv;
 }
 
 bool SurfacePair::tangential(const PairFrame& f) const {

@@ -43,6 +43,13 @@ class SurfacePair {
   const State& low() const { return low_; }
   const State& high() const { return high_; }
   bool inside(const State& x, double slack = 0.0) const;
+  // Slot k of the state (0, 1: A's u, v; 2, 3: B's) is periodic: the surface closes on itself
+  // across that parameter's ends (a seam); period() is then the domain's length, else 0.
+  double period(int k) const { return period_[k]; }
+  // The edge where slot k is at its low (high) bound collapses to a point (a pole).
+  bool degenerate(int k, bool high) const { return degenerate_[k][high ? 1 : 0]; }
+  // Whether x lies on a pole of either surface.
+  bool on_pole(const State& x) const;
   State clamped(const State& x) const;
 
   // Newton from x0 onto A = B and the constraint; nullopt when it does not converge within
@@ -61,7 +68,13 @@ class SurfacePair {
   SsiOptions options_;
   double size_ = 0.0;
   State low_, high_;
+  double period_[4] = {0.0, 0.0, 0.0, 0.0};
+  bool degenerate_[4][2] = {};
 };
+
+// The foot point of p on the surface near uv: Gauss-Newton on |S(u, v) - p|, kept in the
+// domain; a local inversion for points already near the surface.
+Vec2 local_foot(const geom::NurbsSurface& s, Vec2 uv, const Vec3& p, int iterations = 30);
 
 // The largest absolute principal curvature of the surface at s (unit normal n); zero where
 // the surface is degenerate.

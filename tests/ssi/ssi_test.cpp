@@ -23,6 +23,12 @@ geom::NurbsSurface tilted_sphere(const Vec3& center, double r, const Vec3& axis)
   return geom::sphere_surface(center, r, z, z.cross(Vec3::UnitX()).normalized());
 }
 
+double ellipse_perimeter(double ea, double eb) {
+  // Ramanujan's second approximation: exact to 1e-10 for these axis ratios.
+  const double hh = std::pow((ea - eb) / (ea + eb), 2);
+  return std::numbers::pi * (ea + eb) * (1 + 3 * hh / (10 + std::sqrt(4 - 3 * hh)));
+}
+
 // Largest |f(point)| over every branch point.
 template <class F>
 double worst_point(const ssi::SsiResult& r, F f) {
@@ -58,24 +64,27 @@ TEST(SsiTest, PlaneCutsSphereInACircle) {
 
 // The lengths of the curves the branches make once pieces cut at seams are joined.
 std::vector<double> loop_lengths(const ssi::SsiResult& r) {
-  std::vector<int> seen(r.branches.size(), 0);
-  std::vector<double> lengths;
-  auto length = [&](const ssi::SsiBranch& b) {
-    double sum = 0.0;
-    const std::size_t n = b.points.size();
-    for (std::size_t k = 0; k + 1 < n + (b.closed ? 1 : 0); ++k) sum += (b.points[(k + 1) % n].point - b.points[k].point).norm();
-    return sum;
+  const std::size_t n = r.branches.size();
+  std::vector<std::size_t> parent(n);
+  for (std::size_t i = 0; i < n; ++i) parent[i] = i;
+  auto find = [&](std::size_t i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
   };
-  for (std::size_t i = 0; i < r.branches.size(); ++i) {
-    if (seen[i]) continue;
-    double sum = 0.0;
-    // Follow the joins forward from i (a chain cut at seams).
-    for (int k = static_cast<int>(i); k >= 0 && !seen[static_cast<std::size_t>(k)];) {
-      seen[static_cast<std::size_t>(k)] = 1;
-      sum += length(r.branches[static_cast<std::size_t>(k)]);
-      k = r.branches[static_cast<std::size_t>(k)].end_joins;
+  for (std::size_t i = 0; i < n; ++i) {
+    for (int j : {r.branches[i].start_joins, r.branches[i].end_joins}) {
+      if (j >= 0) parent[find(i)] = find(static_cast<std::size_t>(j));
     }
-    lengths.push_back(sum);
+  }
+  std::vector<double> by_root(n, 0.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const ssi::SsiBranch& b = r.branches[i];
+    const std::size_t m = b.points.size();
+    for (std::size_t k = 0; k + 1 < m + (b.closed ? 1 : 0); ++k) by_root[find(i)] += (b.points[(k + 1) % m].point - b.points[k].point).norm();
+  }
+  std::vector<double> lengths;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (find(i) == i) lengths.push_back(by_root[i]);
   }
   std::sort(lengths.begin(), lengths.end());
   return lengths;
@@ -123,9 +132,7 @@ TEST(SsiTest, TwoSpheresMeetInACircle) {
 TEST(SsiTest, SlantedPlaneCutsCylinderInAnEllipse) {
   const auto cyl = cylinder_surface(Vec3::Zero(), Vec3::UnitZ(), 1.0, -2.0, 2.0);
   const auto plane = plane_surface(Vec3(-1.5, -1.5, -1.5), Vec3(3, 0, 3), Vec3(0, 3, 0));
-  // Ellipse with semi-axes sqrt(2) and 1: Ramanujan's perimeter is exact to 1e-10 here.
-  const double ea = std::sqrt(2.0), eb = 1.0, hh = std::pow((ea - eb) / (ea + eb), 2);
-  const double perimeter = std::numbers::pi * (ea + eb) * (1 + 3 * hh / (10 + std::sqrt(4 - 3 * hh)));
+  const double perimeter = ellipse_perimeter(std::sqrt(2.0), 1.0);
   check_case(
       cyl, plane, [&](const Vec3& p) { return std::max(std::abs(Vec2(p.x(), p.y()).norm() - 1.0), std::abs(p.z() - p.x())); },
       {{perimeter}});
@@ -188,6 +195,147 @@ TEST(SsiTest, TouchingSpheresMeetInOneTangentPoint) {
   ASSERT_EQ(r.nodes.size(), 1u);
   EXPECT_EQ(r.nodes[0].kind, ssi::SsiNode::Kind::kTangentPoint);
   EXPECT_LE((r.nodes[0].at.point - Vec3(1, 0, 0)).norm(), 1e-7);
+}
+
+TEST(SsiTest, EqualPerpendicularCylindersCrossAtTwoSingularPoints) {
+  const auto c1 = cylinder_surface(Vec3(0, 0, -2), Vec3::UnitZ(), 1.0, 0.0, 4.0);
+  const auto c2 = cylinder_surface(Vec3(-2, 0, 0), Vec3::UnitX(), 1.0, 0.0, 4.0);
+  for (const geom::NurbsSurface& a : variants(c1)) {
+    const ssi::SsiResult r = ssi::intersect(a, c2);
+    expect_valid(a, c2, r);
+    EXPECT_LE(worst_point(r,
+                          [](const Vec3& p) {
+                            return std::max(std::abs(Vec2(p.x(), p.y()).norm() - 1), std::abs(Vec2(p.y(), p.z()).norm() - 1));
+                          }),
+              1e-9);
+    // Two ellipses in the planes x = z and x = -z, crossing at (0, +-1, 0).
+    EXPECT_NEAR(total_length(r), 2 * ellipse_perimeter(std::sqrt(2.0), 1.0), 1e-3);
+    int crossings = 0;
+    for (const ssi::SsiNode& n : r.nodes) {
+      if (n.kind != ssi::SsiNode::Kind::kCrossing) continue;
+      ++crossings;
+      EXPECT_LE(std::min((n.at.point - Vec3(0, 1, 0)).norm(), (n.at.point - Vec3(0, -1, 0)).norm()), 1e-7);
+      EXPECT_EQ(n.branches.size(), 4u);
+    }
+    EXPECT_EQ(crossings, 2);
+  }
+}
+
+bool all_tangential(const ssi::SsiResult& r) {
+  for (const ssi::SsiBranch& b : r.branches) {
+    if (b.tangential.size() != 1 || b.tangential[0] != std::pair<int, int>{0, static_cast<int>(b.points.size()) - 1}) {
+      return false;
+    }
+  }
+  return true;
+}
+
+TEST(SsiTest, SphereInCylinderOfItsRadiusTouchesAlongTheEquator) {
+  const auto sphere = geom::sphere_surface(Vec3::Zero(), 1.0);
+  const auto cyl = cylinder_surface(Vec3(0, 0, -2), Vec3::UnitZ(), 1.0, 0.0, 4.0);
+  const ssi::SsiResult r = ssi::intersect(sphere, cyl);
+  expect_valid(sphere, cyl, r);
+  EXPECT_LE(worst_point(r, [](const Vec3& p) { return std::max(std::abs(p.z()), std::abs(p.norm() - 1)); }), 1e-9);
+  const std::vector<double> loops = loop_lengths(r);
+  ASSERT_EQ(loops.size(), 1u);
+  EXPECT_NEAR(loops[0], 2 * std::numbers::pi, 1e-3);
+  EXPECT_TRUE(all_tangential(r));
+  EXPECT_TRUE(r.nodes.empty());
+}
+
+TEST(SsiTest, PlaneTouchesCylinderAlongALine) {
+  const auto plane = plane_surface(Vec3(1, -2, -2), Vec3(0, 4, 0), Vec3(0, 0, 4));
+  const auto cyl = cylinder_surface(Vec3(0, 0, -1), Vec3::UnitZ(), 1.0, 0.0, 2.0);
+  const ssi::SsiResult r = ssi::intersect(plane, cyl);
+  expect_valid(plane, cyl, r);
+  EXPECT_LE(worst_point(r, [](const Vec3& p) { return std::max(std::abs(p.x() - 1), std::abs(p.y())); }), 1e-9);
+  const std::vector<double> loops = loop_lengths(r);
+  ASSERT_EQ(loops.size(), 1u);
+  EXPECT_NEAR(loops[0], 2.0, 1e-9);
+  EXPECT_TRUE(all_tangential(r));
+}
+
+TEST(SsiTest, SphereTouchesTorusAlongItsOuterEquator) {
+  const auto torus = torus_surface(Vec3::Zero(), 3.0, 1.0);
+  const auto sphere = tilted_sphere(Vec3::Zero(), 4.0, Vec3(0.1, 0.2, 1));
+  const ssi::SsiResult r = ssi::intersect(torus, sphere);
+  expect_valid(torus, sphere, r);
+  EXPECT_LE(worst_point(r, [](const Vec3& p) { return std::max(std::abs(p.z()), std::abs(p.norm() - 4)); }), 1e-9);
+  const std::vector<double> loops = loop_lengths(r);
+  ASSERT_EQ(loops.size(), 1u);
+  EXPECT_NEAR(loops[0], 8 * std::numbers::pi, 1e-3);
+  EXPECT_TRUE(all_tangential(r));
+}
+
+TEST(SsiTest, PlaneThroughThePolesCutsTwoMeridians) {
+  const auto sphere = geom::sphere_surface(Vec3::Zero(), 1.0);
+  const auto plane = plane_surface(Vec3(-2, 0, -2), Vec3(4, 0, 0), Vec3(0, 0, 4));
+  const ssi::SsiResult r = ssi::intersect(sphere, plane);
+  expect_valid(sphere, plane, r);
+  EXPECT_LE(worst_point(r, [](const Vec3& p) { return std::max(std::abs(p.y()), std::abs(p.norm() - 1)); }), 1e-9);
+  // The circle x^2 + z^2 = 1: the meridian on the seam and the one opposite, joined at the poles.
+  const std::vector<double> loops = loop_lengths(r);
+  ASSERT_EQ(loops.size(), 1u);
+  EXPECT_NEAR(loops[0], 2 * std::numbers::pi, 1e-3);
+}
+
+TEST(SsiTest, OverlappingCoplanarRectanglesAreARegion) {
+  const auto a = plane_surface(Vec3::Zero(), Vec3(2, 0, 0), Vec3(0, 2, 0));
+  const auto b = plane_surface(Vec3(1, 0, 0), Vec3(2, 0, 0), Vec3(0, 2, 0));
+  const ssi::SsiResult r = ssi::intersect(a, b);
+  EXPECT_TRUE(r.branches.empty());
+  ASSERT_EQ(r.regions.size(), 1u);
+  EXPECT_TRUE(r.regions[0].same_orientation);
+  // The overlap is x in [1, 2]: u in [0.5, 1] on A and [0, 0.5] on B, the whole of v.
+  auto area = [](const std::vector<std::pair<Vec2, Vec2>>& rects) {
+    double sum = 0.0;
+    for (const auto& [lo, hi] : rects) sum += (hi - lo).prod();
+    return sum;
+  };
+  EXPECT_NEAR(area(r.regions[0].rectangles_a), 0.5, 1e-12);
+  EXPECT_NEAR(area(r.regions[0].rectangles_b), 0.5, 1e-12);
+  for (const auto& [lo, hi] : r.regions[0].rectangles_a) EXPECT_GE(lo[0], 0.5 - 1e-12);
+  for (const auto& [lo, hi] : r.regions[0].rectangles_b) EXPECT_LE(hi[0], 0.5 + 1e-12);
+}
+
+TEST(SsiTest, SphereAndItsRotatedCopyCoincideEverywhere) {
+  const auto a = geom::sphere_surface(Vec3::Zero(), 1.0);
+  const auto b = tilted_sphere(Vec3::Zero(), 1.0, Vec3(1, 0.3, 0.2));
+  const ssi::SsiResult r = ssi::intersect(a, b);
+  EXPECT_TRUE(r.branches.empty());
+  ASSERT_EQ(r.regions.size(), 1u);
+  EXPECT_TRUE(r.regions[0].same_orientation);
+  // Every piece of each lies on the other: the rectangles tile both domains.
+  auto area = [](const std::vector<std::pair<Vec2, Vec2>>& rects) {
+    double sum = 0.0;
+    for (const auto& [lo, hi] : rects) sum += (hi - lo).prod();
+    return sum;
+  };
+  EXPECT_NEAR(area(r.regions[0].rectangles_a), 2 * std::numbers::pi * std::numbers::pi, 1e-9);
+  EXPECT_NEAR(area(r.regions[0].rectangles_b), 2 * std::numbers::pi * std::numbers::pi, 1e-9);
+}
+
+// A unit sphere sunk 1e-8 into a gently curved paraboloid at a generic place: a loop of
+// radius about 1.5e-4, far below any grid, found through the contact leaf's deepest point.
+TEST(SsiTest, TinyLoopIsFound) {
+  std::vector<Vec3> net;
+  const double c[3] = {1.0, -1.0, 1.0};  // (2s - 1)^2 in Bernstein form
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) net.emplace_back(-1.0 + i, -1.0 + j, 0.05 * (c[i] + c[j]));
+  }
+  const geom::NurbsSurface paraboloid(2, 2, {0, 0, 0, 1, 1, 1}, {0, 0, 0, 1, 1, 1}, 3, 3, net);
+  const double x0 = 0.3, y0 = -0.2, depth = 1e-8;
+  const Vec3 p0(x0, y0, 0.05 * (x0 * x0 + y0 * y0));
+  const Vec3 n = Vec3(-0.1 * x0, -0.1 * y0, 1.0).normalized();
+  const Vec3 x_axis(0, std::cos(0.3), std::sin(0.3));
+  const auto sphere = geom::sphere_surface(Vec3(p0 + (1.0 - depth) * n), 1.0, Vec3::UnitX(), x_axis);
+  const ssi::SsiResult r = ssi::intersect(paraboloid, sphere);
+  expect_valid(paraboloid, sphere, r);
+  ASSERT_EQ(r.branches.size(), 1u);
+  EXPECT_TRUE(r.branches[0].closed);
+  // Normal curvatures 1 (sphere) and about 0.1 (paraboloid): radius sqrt(2 depth / 0.9).
+  const double radius = std::sqrt(2 * depth / 0.9);
+  EXPECT_NEAR(loop_lengths(r)[0], 2 * std::numbers::pi * radius, 0.05 * 2 * std::numbers::pi * radius);
 }
 
 }  // namespace
