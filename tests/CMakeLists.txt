@@ -24,6 +24,7 @@ brep_add_test(geom_test SOURCES
   geom/bezier_patch_test.cpp
   geom/closest_point_test.cpp
   geom/interpolation_test.cpp
+  geom/joining_test.cpp
   geom/fitting_test.cpp
   geom/arc_length_test.cpp
   DEPS fmt::fmt)
@@ -53,5 +54,6 @@ endif()
 
 brep_add_test(ssi_test SOURCES
   ssi/test_surfaces.cpp
+  ssi/normal_cone_test.cpp
   ssi/ssi_test.cpp
   DEPS brep::ssi fmt::fmt)

@@ -72,5 +72,24 @@ TEST(Interpolation, FewPointsLowerTheDegreeAndBadInputIsRefused) {
   EXPECT_THROW(interpolate_cubic<2>(two, true), Error);
 }
 
+TEST(Interpolation, GivenParametersAreWhereThePointsAre) {
+  const std::vector<Vec3> pts = wobbly_loop(9);
+  std::vector<double> t;
+  for (int i = 0; i <= 9; ++i) t.push_back(2.0 + 0.5 * i + 0.05 * std::sin(i));
+  for (bool closed : {false, true}) {
+    const std::span<const double> at(t.data(), closed ? 10 : 9);
+    const NurbsCurve3 c = interpolate_cubic<3>(pts, closed, at);
+    EXPECT_DOUBLE_EQ(c.first_param(), t[0]);
+    EXPECT_DOUBLE_EQ(c.last_param(), at.back());
+    for (int i = 0; i < 9; ++i) EXPECT_LE((c.evaluate(t[static_cast<std::size_t>(i)]) - pts[static_cast<std::size_t>(i)]).norm(), 1e-12);
+    if (closed) {
+      EXPECT_LE((c.evaluate(at.back()) - pts[0]).norm(), 1e-12);
+    }
+  }
+  const std::vector<double> bad{0.0, 1.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0};
+  EXPECT_THROW(interpolate_cubic<3>(pts, false, bad), Error);
+  EXPECT_THROW(interpolate_cubic<3>(pts, false, std::span<const double>(t.data(), 5)), Error);
+}
+
 }  // namespace
 }  // namespace brep::geom
