@@ -14,5 +14,6 @@ int info_command(Args args, std::ostream& out, std::ostream& err);
 int check_command(Args args, std::ostream& out, std::ostream& err);
 int convert_command(Args args, std::ostream& out, std::ostream& err);
 int classify_command(Args args, std::ostream& out, std::ostream& err);
+int intersect_command(Args args, std::ostream& out, std::ostream& err);
 
 }  // namespace brep::cli

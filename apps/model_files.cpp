@@ -77,4 +77,19 @@ void save_model(const std::string& path, const Model& model, const SaveOptions& 
   unsupported(path, ext);
 }
 
+void save_curves(const std::string& path, const std::vector<geom::NurbsCurve3>& curves, const std::string& length_unit,
+                 const SaveOptions& options) {
+#if BREP_WITH_OCCT
+  if (io::is_export_format(path)) {
+    return io::export_curves(path, curves, {options.ap242 ? io::StepSchema::kAp242 : io::StepSchema::kAp214},
+                             length_unit);
+  }
+#endif
+  (void)curves;
+  (void)length_unit;
+  (void)options;
+  throw Error(ErrorCode::kIo, fmt::format("{}: curves are written as STEP, IGES or BREP{}", path,
+                                          BREP_WITH_OCCT ? "" : " (this build has no OpenCASCADE)"));
+}
+
 }  // namespace brep::cli

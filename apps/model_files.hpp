@@ -4,6 +4,7 @@
 #include <iosfwd>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "brep/solid.hpp"
 
@@ -21,6 +22,9 @@ struct SaveOptions {
 SaveOptions save_options(const std::optional<std::string>& schema);
 // Written under a temporary name and renamed: a failure leaves no half-written file.
 void save_model(const std::string& path, const Model& model, const SaveOptions& options = {});
+// 3D curves as STEP, IGES or BREP (by the extension), written like save_model.
+void save_curves(const std::string& path, const std::vector<geom::NurbsCurve3>& curves, const std::string& length_unit,
+                 const SaveOptions& options = {});
 // The formats, for --help texts.
 const char* model_formats();
 

@@ -14,3 +14,8 @@ add_executable(classify_bench classify_bench.cpp)
 target_link_libraries(classify_bench PRIVATE brep::io brep::pmc fmt::fmt)
 target_compile_options(classify_bench PRIVATE ${BREP_WARNINGS})
 brep_use_occt(classify_bench ${BREP_OCCT_LIBS})
+
+add_executable(ssi_bench ssi_bench.cpp ${PROJECT_SOURCE_DIR}/tests/support/analytic_surfaces.cpp)
+target_link_libraries(ssi_bench PRIVATE brep::io brep::ssi fmt::fmt)
+target_compile_options(ssi_bench PRIVATE ${BREP_WARNINGS})
+brep_use_occt(ssi_bench ${BREP_OCCT_LIBS})

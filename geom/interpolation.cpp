@@ -47,11 +47,8 @@ NurbsCurve<Dim> interpolate_cubic(std::span<const typename NurbsCurve<Dim>::Poin
   return interpolate_cubic<Dim>(points, closed, centripetal_parameters<Dim>(points, closed));
 }
 
-template <int Dim>
-NurbsCurve<Dim> interpolate_cubic(std::span<const typename NurbsCurve<Dim>::Point> points, bool closed,
-                                  std::span<const double> params) {
-  using HPoint = typename NurbsCurve<Dim>::HPoint;
-  const std::size_t n = points.size();
+InterpolatedColumns interpolate_cubic_columns(const Eigen::MatrixXd& values, bool closed, std::span<const double> params) {
+  const std::size_t n = static_cast<std::size_t>(values.rows());
   if (n < (closed ? 3u : 2u) || params.size() != (closed ? n + 1 : n)) {
     throw Error(ErrorCode::kInvalidArgument,
                 fmt::format("interpolation: {} points and {} parameters for a {} curve", n, params.size(),
@@ -64,17 +61,15 @@ NurbsCurve<Dim> interpolate_cubic(std::span<const typename NurbsCurve<Dim>::Poin
     }
   }
   const std::vector<double> t(params.begin(), params.end());
-  Eigen::MatrixXd values(static_cast<Eigen::Index>(n), Dim + 1);
-  for (std::size_t i = 0; i < n; ++i) {
-    values.row(static_cast<Eigen::Index>(i)) << points[i].transpose(), 1.0;
-  }
+  InterpolatedColumns out;
+  out.periodic = closed;
   if (closed) {
     // Periodic cubic with the parameters as its knots: n poles, period knots t_0..t_n.
-    constexpr int p = 3;
-    const std::vector<double> knots = detail::periodic_knot_vector(p, t);
+    out.degree = 3;
     const std::vector<double> at(t.begin(), t.end() - 1);
-    const Eigen::MatrixXd poles = detail::solve_collocation(p, knots, at, values, static_cast<int>(n));
-    return periodic_curve<Dim>(p, t, detail::from_rows<HPoint>(poles));
+    out.poles = detail::solve_collocation(3, detail::periodic_knot_vector(3, t), at, values, static_cast<int>(n));
+    out.knots = t;
+    return out;
   }
   const int p = static_cast<int>(std::min<std::size_t>(3, n - 1));
   std::vector<double> knots(static_cast<std::size_t>(p + 1), t.front());
@@ -84,8 +79,31 @@ NurbsCurve<Dim> interpolate_cubic(std::span<const typename NurbsCurve<Dim>::Poin
     knots.push_back(sum / p);
   }
   knots.insert(knots.end(), static_cast<std::size_t>(p + 1), t.back());
-  const Eigen::MatrixXd poles = detail::solve_collocation(p, knots, t, values);
-  return NurbsCurve<Dim>::from_homogeneous(p, std::move(knots), detail::from_rows<HPoint>(poles));
+  out.degree = p;
+  out.poles = detail::solve_collocation(p, knots, t, values);
+  out.knots = std::move(knots);
+  return out;
+}
+
+template <int Dim>
+NurbsCurve<Dim> curve_of_columns(const InterpolatedColumns& s, int first_column) {
+  using HPoint = typename NurbsCurve<Dim>::HPoint;
+  std::vector<HPoint> poles;
+  for (Eigen::Index i = 0; i < s.poles.rows(); ++i) {
+    HPoint h;
+    h << s.poles.row(i).segment(first_column, Dim).transpose(), 1.0;
+    poles.push_back(h);
+  }
+  if (s.periodic) return periodic_curve<Dim>(s.degree, s.knots, std::move(poles));
+  return NurbsCurve<Dim>::from_homogeneous(s.degree, s.knots, std::move(poles));
+}
+
+template <int Dim>
+NurbsCurve<Dim> interpolate_cubic(std::span<const typename NurbsCurve<Dim>::Point> points, bool closed,
+                                  std::span<const double> params) {
+  Eigen::MatrixXd values(static_cast<Eigen::Index>(points.size()), Dim);
+  for (std::size_t i = 0; i < points.size(); ++i) values.row(static_cast<Eigen::Index>(i)) = points[i].transpose();
+  return curve_of_columns<Dim>(interpolate_cubic_columns(values, closed, params), 0);
 }
 
 template std::vector<double> chordal_parameters<2>(std::span<const NurbsCurve<2>::Point>, bool, double);
@@ -94,5 +112,7 @@ template NurbsCurve<2> interpolate_cubic<2>(std::span<const NurbsCurve<2>::Point
 template NurbsCurve<3> interpolate_cubic<3>(std::span<const NurbsCurve<3>::Point>, bool);
 template NurbsCurve<2> interpolate_cubic<2>(std::span<const NurbsCurve<2>::Point>, bool, std::span<const double>);
 template NurbsCurve<3> interpolate_cubic<3>(std::span<const NurbsCurve<3>::Point>, bool, std::span<const double>);
+template NurbsCurve<2> curve_of_columns<2>(const InterpolatedColumns&, int);
+template NurbsCurve<3> curve_of_columns<3>(const InterpolatedColumns&, int);
 
 }  // namespace brep::geom

@@ -5,6 +5,8 @@
 #include <span>
 #include <vector>
 
+#include <Eigen/Core>
+
 #include "geom/nurbs_curve.hpp"
 
 namespace brep::geom {
@@ -33,5 +35,18 @@ NurbsCurve<Dim> interpolate_cubic(std::span<const typename NurbsCurve<Dim>::Poin
 template <int Dim>
 NurbsCurve<Dim> interpolate_cubic(std::span<const typename NurbsCurve<Dim>::Point> points, bool closed,
                                   std::span<const double> params);
+
+// Several curves through the same parameters at once: the columns of `values` (one row per
+// point) interpolated as above with one solve, for curves that share their parametrisation (a
+// 3D curve and its pcurves). curve_of_columns makes the curve of columns [first, first + Dim).
+struct InterpolatedColumns {
+  int degree = 3;
+  bool periodic = false;
+  std::vector<double> knots;  // the clamped knot vector, or the period knots when periodic
+  Eigen::MatrixXd poles;      // one row per control point, the columns of `values`
+};
+InterpolatedColumns interpolate_cubic_columns(const Eigen::MatrixXd& values, bool closed, std::span<const double> params);
+template <int Dim>
+NurbsCurve<Dim> curve_of_columns(const InterpolatedColumns& s, int first_column);
 
 }  // namespace brep::geom

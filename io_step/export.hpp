@@ -5,8 +5,10 @@
 // crosses this header.
 
 #include <string>
+#include <vector>
 
 #include "brep/solid.hpp"
+#include "geom/nurbs_curve.hpp"
 
 namespace brep::io {
 
@@ -20,6 +22,11 @@ struct ExportOptions {
 // temporary name and renamed, so a failure leaves no half-written file. Throws brep::Error
 // naming the file, and the solid and patch where the model cannot be expressed.
 void export_model(const std::string& path, const Model& model, const ExportOptions& options = {});
+
+// 3D curves alone (a compound of edges), as STEP, IGES or BREP by the extension, coordinates
+// in `length_unit`; written like export_model. Throws brep::Error naming the file.
+void export_curves(const std::string& path, const std::vector<geom::NurbsCurve3>& curves,
+                   const ExportOptions& options = {}, const std::string& length_unit = "mm");
 
 // The extensions export_model writes (the same as import_model reads).
 bool is_export_format(const std::string& path);

@@ -12,6 +12,10 @@
 #include <BRepGProp.hxx>
 #include <BRep_Tool.hxx>
 #include <GProp_GProps.hxx>
+#include <GeomConvert.hxx>
+#include <GeomInt_IntSS.hxx>
+#include <Geom_TrimmedCurve.hxx>
+#include <Geom_Curve.hxx>
 #include <Standard_Failure.hxx>
 #include <TopExp.hxx>
 #include <TopExp_Explorer.hxx>
@@ -21,6 +25,7 @@
 #include <sstream>
 
 #include "base/error.hpp"
+#include "io_step/occt_geometry.hpp"
 #include "io_step/occt_shape.hpp"
 
 namespace brep::io {
@@ -139,6 +144,35 @@ Model oracle_boolean(OracleOperation op, const Solid& a, const Solid& b, double 
     return shape_to_model(result, "OCCT's Boolean result", ImportOptions{tol, false}, nullptr);
   } catch (const Standard_Failure& f) {
     throw Error(ErrorCode::kNotConverged, fmt::format("OCCT's Boolean failed: {}", f.GetMessageString()));
+  }
+}
+
+OracleSsi oracle_intersect(const geom::NurbsSurface& a, const geom::NurbsSurface& b, double tol, int samples) {
+  try {
+    silence_occt();
+    GeomInt_IntSS intersector(to_occt(a), to_occt(b), tol, true, false, false);
+    if (!intersector.IsDone()) throw Error(ErrorCode::kNotConverged, "OCCT's surface intersection failed");
+    OracleSsi out;
+    for (int i = 1; i <= intersector.NbLines(); ++i) {
+      const Handle(Geom_Curve)& c = intersector.Line(i);
+      std::vector<geom::Vec3> line;
+      const double t0 = c->FirstParameter(), t1 = c->LastParameter();
+      for (int k = 0; k < samples; ++k) {
+        const gp_Pnt p = c->Value(t0 + (t1 - t0) * k / std::max(1, samples - 1));
+        line.emplace_back(p.X(), p.Y(), p.Z());
+      }
+      out.lines.push_back(std::move(line));
+      const Handle(Geom_BSplineCurve) spline = GeomConvert::CurveToBSplineCurve(new Geom_TrimmedCurve(c, t0, t1));
+      out.curves.push_back(from_occt(*spline, t0, t1));
+    }
+    for (int i = 1; i <= intersector.NbPoints(); ++i) {
+      const gp_Pnt p = intersector.Point(i);
+      out.points.emplace_back(p.X(), p.Y(), p.Z());
+    }
+    out.tolerance_reached = intersector.TolReached3d();
+    return out;
+  } catch (const Standard_Failure& f) {
+    throw Error(ErrorCode::kNotConverged, fmt::format("OCCT's surface intersection failed: {}", f.GetMessageString()));
   }
 }
 

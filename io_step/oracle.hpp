@@ -8,6 +8,7 @@
 
 #include "brep/csg_tree.hpp"
 #include "brep/solid.hpp"
+#include "geom/nurbs_surface.hpp"
 #include "geom/vec.hpp"
 
 namespace brep::io {
@@ -40,5 +41,16 @@ enum class OracleOperation { kUnion, kIntersection, kDifference };
 // BRepAlgoAPI_Fuse, _Common or _Cut on the two solids converted to OCCT, imported back.
 // Throws brep::Error when OCCT fails.
 Model oracle_boolean(OracleOperation op, const Solid& a, const Solid& b, double tol);
+
+// GeomInt_IntSS (what GeomAPI_IntSS runs) on the two surfaces converted to OCCT B-splines at
+// tolerance `tol`: each line sampled at `samples` points, and the isolated points. Throws
+// brep::Error when OCCT fails.
+struct OracleSsi {
+  std::vector<geom::NurbsCurve3> curves;  // OCCT's lines as NURBS, on their parameter ranges
+  std::vector<std::vector<geom::Vec3>> lines;
+  std::vector<geom::Vec3> points;
+  double tolerance_reached = 0.0;  // OCCT's own 3D estimate
+};
+OracleSsi oracle_intersect(const geom::NurbsSurface& a, const geom::NurbsSurface& b, double tol, int samples);
 
 }  // namespace brep::io

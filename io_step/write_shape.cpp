@@ -1,6 +1,10 @@
 #include <optional>
 
+#include <BRepBuilderAPI_MakeEdge.hxx>
 #include <BRepTools.hxx>
+#include <BRep_Builder.hxx>
+#include <TopoDS_Compound.hxx>
+#include <TopoDS_Edge.hxx>
 #include <IFSelect_ReturnStatus.hxx>
 #include <IGESControl_Controller.hxx>
 #include <IGESControl_Writer.hxx>
@@ -14,6 +18,7 @@
 #include "base/file_extension.hpp"
 #include "base/replace_file.hpp"
 #include "io_step/length_unit.hpp"
+#include "io_step/occt_geometry.hpp"
 #include "io_step/occt_shape.hpp"
 
 namespace brep::io {
@@ -94,6 +99,25 @@ void export_model(const std::string& path, const Model& model, const ExportOptio
     throw Error(e.code(), fmt::format("{}: {}", path, e.what()));
   }
   write_shape(path, shape, options.schema, model.length_unit);
+}
+
+void export_curves(const std::string& path, const std::vector<geom::NurbsCurve3>& curves, const ExportOptions& options,
+                   const std::string& length_unit) {
+  if (!is_export_format(path)) fail(path, fmt::format("'{}' is not a STEP, IGES or BREP extension", lowercase_extension(path)));
+  if (curves.empty()) fail(path, "no curves: nothing to write");
+  TopoDS_Compound compound;
+  BRep_Builder builder;
+  builder.MakeCompound(compound);
+  try {
+    for (std::size_t i = 0; i < curves.size(); ++i) {
+      BRepBuilderAPI_MakeEdge edge(to_occt(curves[i]));
+      if (!edge.IsDone()) fail(path, fmt::format("curve {} cannot be made an OCCT edge", i));
+      builder.Add(compound, edge.Edge());
+    }
+  } catch (const Standard_Failure& f) {
+    fail(path, fmt::format("OCCT refused a curve: {}", f.GetMessageString()));
+  }
+  write_shape(path, compound, options.schema, length_unit);
 }
 
 }  // namespace brep::io

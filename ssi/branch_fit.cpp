@@ -123,15 +123,24 @@ std::vector<std::size_t> find_breaks(const SurfacePair& s, std::vector<SsiPoint>
   return breaks;
 }
 
-template <int Dim, class Get>
-geom::NurbsCurve<Dim> fit_pieces(const std::vector<SsiPoint>& points, bool closed, const std::vector<double>& t,
-                                 const std::vector<std::size_t>& breaks, Get get) {
-  using Point = typename geom::NurbsCurve<Dim>::Point;
+// The 3D points and both parameter pairs as the 7 columns of one interpolation.
+Eigen::MatrixXd columns(const std::vector<SsiPoint>& points, std::size_t first, std::size_t last) {
+  const std::size_t n = points.size();
+  Eigen::MatrixXd v(static_cast<Eigen::Index>(last - first + 1), 7);
+  for (std::size_t k = first; k <= last; ++k) {
+    const SsiPoint& p = points[k % n];
+    v.row(static_cast<Eigen::Index>(k - first)) << p.point.x(), p.point.y(), p.point.z(), p.uv_a[0], p.uv_a[1],
+        p.uv_b[0], p.uv_b[1];
+  }
+  return v;
+}
+
+Fitted fit(const std::vector<SsiPoint>& points, bool closed, const std::vector<double>& t,
+           const std::vector<std::size_t>& breaks) {
   const std::size_t n = points.size();
   if (closed && breaks.empty()) {
-    std::vector<Point> values;
-    for (const SsiPoint& p : points) values.push_back(get(p));
-    return geom::interpolate_cubic<Dim>(values, true, t);
+    const geom::InterpolatedColumns s = geom::interpolate_cubic_columns(columns(points, 0, n - 1), true, t);
+    return {geom::curve_of_columns<3>(s, 0), geom::curve_of_columns<2>(s, 3), geom::curve_of_columns<2>(s, 5)};
   }
   // Open runs between consecutive breaks (a closed branch returns to its first point).
   const std::size_t last = closed ? n : n - 1;
@@ -140,21 +149,18 @@ geom::NurbsCurve<Dim> fit_pieces(const std::vector<SsiPoint>& points, bool close
     if (b > cuts.back() && b < last) cuts.push_back(b);
   }
   cuts.push_back(last);
-  std::vector<geom::NurbsCurve<Dim>> pieces;
+  std::vector<geom::NurbsCurve3> curve;
+  std::vector<geom::NurbsCurve2> pa, pb;
   for (std::size_t c = 0; c + 1 < cuts.size(); ++c) {
-    std::vector<Point> values;
-    for (std::size_t k = cuts[c]; k <= cuts[c + 1]; ++k) values.push_back(get(points[k % n]));
-    pieces.push_back(geom::interpolate_cubic<Dim>(
-        values, false, std::span<const double>(t.data() + cuts[c], cuts[c + 1] - cuts[c] + 1)));
+    const geom::InterpolatedColumns s = geom::interpolate_cubic_columns(
+        columns(points, cuts[c], cuts[c + 1]), false,
+        std::span<const double>(t.data() + cuts[c], cuts[c + 1] - cuts[c] + 1));
+    curve.push_back(geom::curve_of_columns<3>(s, 0));
+    pa.push_back(geom::curve_of_columns<2>(s, 3));
+    pb.push_back(geom::curve_of_columns<2>(s, 5));
   }
-  return geom::join<Dim>(pieces, 1e-6 * (1.0 + t.back()));
-}
-
-Fitted fit(const std::vector<SsiPoint>& points, bool closed, const std::vector<double>& t,
-           const std::vector<std::size_t>& breaks) {
-  return {fit_pieces<3>(points, closed, t, breaks, [](const SsiPoint& p) { return p.point; }),
-          fit_pieces<2>(points, closed, t, breaks, [](const SsiPoint& p) { return p.uv_a; }),
-          fit_pieces<2>(points, closed, t, breaks, [](const SsiPoint& p) { return p.uv_b; })};
+  const double tol = 1e-6 * (1.0 + t.back());
+  return {geom::join<3>(curve, tol), geom::join<2>(pa, tol), geom::join<2>(pb, tol)};
 }
 
 struct SpanError {
@@ -163,33 +169,33 @@ struct SpanError {
   double worst = 0.0;
 };
 
+// The distance from c to the surface near its parameters uv: |S(uv) - c| splits into the part
+// along the normal, which is the distance up to second order in the part along the surface
+// (itself at most the pcurve's deviation, 1e-9 or so: its square is far below rounding).
+std::pair<double, double> deviations(const geom::NurbsSurface& surface, const Vec2& uv, const Vec3& c) {
+  const geom::SurfaceD1 d = surface.evaluate_d1(uv[0], uv[1]);
+  const Vec3 n = d.du.cross(d.dv);
+  const double offset = (d.point - c).norm();
+  const double along_normal = n.norm() > 0.0 ? std::abs((d.point - c).dot(n)) / n.norm() : offset;
+  return {offset, along_normal};
+}
+
+// A cubic interpolant strays most between its data points: measured at each span's middle.
 SpanError measure_span(const SurfacePair& s, const Fitted& f, double t0, double t1) {
   SpanError e;
-  for (double fraction : {0.25, 0.5, 0.75}) {
-    const double t = t0 + fraction * (t1 - t0);
-    const Vec3 c = f.curve.evaluate(t);
-    const Vec2 ua = f.pa.evaluate(t), ub = f.pb.evaluate(t);
-    const double da = (s.a().evaluate(ua[0], ua[1]) - c).norm();
-    const double db = (s.b().evaluate(ub[0], ub[1]) - c).norm();
-    const double dc = std::max(local_distance(s.a(), ua, c), local_distance(s.b(), ub, c));
-    e.curve = std::max(e.curve, dc);
-    e.pa = std::max(e.pa, da);
-    e.pb = std::max(e.pb, db);
-    const double worst = std::max({da, db, dc});
-    if (worst > e.worst) {
-      e.worst = worst;
-      e.worst_t = t;
-    }
-  }
+  const double t = 0.5 * (t0 + t1);
+  const Vec3 c = f.curve.evaluate(t);
+  const auto [da, ca] = deviations(s.a(), f.pa.evaluate(t), c);
+  const auto [db, cb] = deviations(s.b(), f.pb.evaluate(t), c);
+  e.curve = std::max(ca, cb);
+  e.pa = da;
+  e.pb = db;
+  e.worst = std::max({da, db, e.curve});
+  e.worst_t = t;
   return e;
 }
 
 }  // namespace
-
-double local_distance(const geom::NurbsSurface& s, Vec2 uv, const Vec3& p) {
-  const Vec2 foot = local_foot(s, uv, p, 8);
-  return (s.evaluate(foot[0], foot[1]) - p).norm();
-}
 
 void fit_branch(const SurfacePair& s, SsiBranch& branch, const BranchCorrector& correct) {
   const double target = s.options().fit_tolerance * s.size();

@@ -18,7 +18,4 @@ using BranchCorrector = std::function<std::optional<State>(const State& x0, cons
 // Fills branch.curve, pcurves and deviations; may add points to branch.points.
 void fit_branch(const SurfacePair& surfaces, SsiBranch& branch, const BranchCorrector& correct);
 
-// The distance from p to the surface, by Gauss-Newton from (u, v) (a local foot point).
-double local_distance(const geom::NurbsSurface& s, Vec2 uv, const Vec3& p);
-
 }  // namespace brep::ssi

@@ -1,7 +1,7 @@
 include(GoogleTest)
 
 # Shared test helpers: random NURBS entities and shape comparisons.
-add_library(brep_test_support STATIC support/random_nurbs.cpp support/shape_compare.cpp)
+add_library(brep_test_support STATIC support/analytic_surfaces.cpp support/random_nurbs.cpp support/shape_compare.cpp)
 target_include_directories(brep_test_support PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(brep_test_support PUBLIC brep::geom GTest::gtest)
 target_compile_options(brep_test_support PRIVATE ${BREP_WARNINGS})

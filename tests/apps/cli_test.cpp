@@ -188,4 +188,29 @@ TEST(Cli, CheckFailsOnAnOpenShell) {
   EXPECT_NE(check.output.find("unmatched edge"), std::string::npos) << check.output;
 }
 
+TEST(Cli, IntersectWritesTheCurvesOfEveryFacePair) {
+  // A sphere of radius 1.2 about (0.3, 0.2, 0.1) against the box [-1, 1]^3: it crosses the
+  // faces x = 1, z = 1 and z = -1, and touches y = -1 at one point.
+  ASSERT_EQ(run_cli("make box --size 2,2,2 --center -1,-1,-1 -o " + temp("ssi_box.btx")).exit_code, 0);
+  ASSERT_EQ(run_cli("make sphere --radius 1.2 --center 0.3,0.2,0.1 -o " + temp("ssi_sphere.btx")).exit_code, 0);
+  const std::string pair = temp("ssi_box.btx") + " " + temp("ssi_sphere.btx");
+  const CliRun json = run_cli("intersect " + pair + " --json");
+  ASSERT_EQ(json.exit_code, 0) << json.output;
+  EXPECT_NE(json.output.find("\"tangent_point\""), std::string::npos) << json.output;
+  EXPECT_NE(json.output.find("\"nodes\":1"), std::string::npos) << json.output;
+  const auto at = json.output.find("\"max_deviation\":");
+  ASSERT_NE(at, std::string::npos);
+  EXPECT_LT(std::stod(json.output.substr(at + 16)), 1e-8);
+  if (BREP_WITH_OCCT) {
+    const CliRun written = run_cli("intersect " + pair + " -o " + temp("ssi_curves.step"));
+    ASSERT_EQ(written.exit_code, 0) << written.output;
+    EXPECT_NE(written.output.find("wrote"), std::string::npos) << written.output;
+    EXPECT_TRUE(std::ifstream(temp("ssi_curves.step")).good());
+  }
+  EXPECT_EQ(run_cli("intersect " + pair).exit_code, 2);  // neither -o nor --json
+  const CliRun missing = run_cli("intersect " + temp("ssi_none.btx") + " " + temp("ssi_box.btx") + " --json");
+  EXPECT_EQ(missing.exit_code, 1);
+  EXPECT_NE(missing.output.find("ssi_none.btx"), std::string::npos) << missing.output;
+}
+
 }  // namespace

@@ -18,10 +18,6 @@ namespace {
 
 using geom::Vec2;
 
-geom::NurbsSurface tilted_sphere(const Vec3& center, double r, const Vec3& axis) {
-  const Vec3 z = axis.normalized();
-  return geom::sphere_surface(center, r, z, z.cross(Vec3::UnitX()).normalized());
-}
 
 double ellipse_perimeter(double ea, double eb) {
   // Ramanujan's second approximation: exact to 1e-10 for these axis ratios.
