@@ -14,6 +14,7 @@ brep_add_library(brep_geom geom
     interpolation.cpp
     joining.cpp
     coordinate_crossings.cpp
+    curve_intersection.cpp
     curve_on_surface.cpp
     knot_insertion.cpp
     line_segment.cpp

@@ -25,6 +25,7 @@ brep_add_test(geom_test SOURCES
   geom/closest_point_test.cpp
   geom/interpolation_test.cpp
   geom/joining_test.cpp
+  geom/curve_intersection_test.cpp
   geom/fitting_test.cpp
   geom/arc_length_test.cpp
   DEPS fmt::fmt)
