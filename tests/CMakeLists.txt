@@ -58,3 +58,7 @@ brep_add_test(ssi_test SOURCES
   ssi/normal_cone_test.cpp
   ssi/ssi_test.cpp
   DEPS brep::ssi fmt::fmt)
+
+brep_add_test(boolean_test SOURCES
+  boolean/boolean_test.cpp
+  DEPS brep::boolean fmt::fmt)

@@ -1,0 +1,161 @@
+#include "boolean/arrangement.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include <fmt/format.h>
+
+#include "base/error.hpp"
+#include "geom/closest_point.hpp"
+#include "geom/reparametrization.hpp"
+#include "geom/splitting.hpp"
+
+namespace brep::boolean {
+
+namespace {
+
+using geom::NurbsCurve2;
+using geom::Vec2;
+
+struct DirectedEdge {
+  NurbsCurve2 curve;  // oriented as traversed
+  bool cut = false;
+  int from = -1, to = -1;
+  double angle = 0.0;  // of the departure direction at `from`
+  bool used = false;
+};
+
+class Vertices {
+ public:
+  explicit Vertices(double tol) : tol_(tol) {}
+  int at(const Vec2& p) {
+    for (std::size_t i = 0; i < points_.size(); ++i) {
+      if ((points_[i] - p).norm() <= tol_) return static_cast<int>(i);
+    }
+    points_.push_back(p);
+    return static_cast<int>(points_.size()) - 1;
+  }
+
+ private:
+  double tol_;
+  std::vector<Vec2> points_;
+};
+
+// The direction the curve leaves its start in: the first derivative, or where it vanishes (a
+// degenerate start) the chord to a nearby point.
+double departure_angle(const NurbsCurve2& c) {
+  Vec2 d = c.derivative(c.first_param(), 1);
+  if (!(d.norm() > 0.0)) d = c.evaluate(c.first_param() + 1e-6 * (c.last_param() - c.first_param())) - c.evaluate(c.first_param());
+  return std::atan2(d.y(), d.x());
+}
+
+// The trim segment cut at the parameters of the cut ends that lie on it.
+std::vector<NurbsCurve2> split_at(const NurbsCurve2& c, const std::vector<Vec2>& ends, double ptol) {
+  std::vector<double> at;
+  const double span = c.last_param() - c.first_param();
+  for (const Vec2& p : ends) {
+    const geom::CurveProjection<2> q = geom::closest_point(c, p);
+    if (q.distance > ptol) continue;
+    if (q.u <= c.first_param() + 1e-12 * span || q.u >= c.last_param() - 1e-12 * span) continue;
+    at.push_back(q.u);
+  }
+  std::sort(at.begin(), at.end());
+  std::vector<NurbsCurve2> pieces;
+  double start = c.first_param();
+  for (double u : at) {
+    if (u - start <= 1e-12 * span) continue;
+    pieces.push_back(geom::segment(c, start, u));
+    start = u;
+  }
+  pieces.push_back(start == c.first_param() ? c : geom::segment(c, start, c.last_param()));
+  return pieces;
+}
+
+}  // namespace
+
+std::vector<Cycle> arrange(const TrimmedPatch& patch, const std::vector<NurbsCurve2>& cuts, double ptol) {
+  std::vector<Cycle> cycles;
+  std::vector<Vec2> ends;
+  std::vector<const NurbsCurve2*> open;
+  for (const NurbsCurve2& c : cuts) {
+    const Vec2 a = c.evaluate(c.first_param()), b = c.evaluate(c.last_param());
+    if ((a - b).norm() <= ptol) {
+      // A closed cut: the boundary of the disc it encloses and a hole in the face around it.
+      Cycle inner{TrimLoop({TrimSegment{c, {}}}), {true}};
+      Cycle outer{inner.loop.reversed(), {true}};
+      cycles.push_back(std::move(inner));
+      cycles.push_back(std::move(outer));
+      continue;
+    }
+    ends.push_back(a);
+    ends.push_back(b);
+    open.push_back(&c);
+  }
+  Vertices vertices(ptol);
+  std::vector<DirectedEdge> edges;
+  auto add = [&](NurbsCurve2 curve, bool cut) {
+    DirectedEdge e{std::move(curve), cut};
+    e.from = vertices.at(e.curve.evaluate(e.curve.first_param()));
+    e.to = vertices.at(e.curve.evaluate(e.curve.last_param()));
+    e.angle = departure_angle(e.curve);
+    edges.push_back(std::move(e));
+  };
+  for (const CsgNode& node : patch.region.nodes()) {
+    for (const TrimSegment& s : node.loop.segments()) {
+      for (NurbsCurve2& piece : split_at(s.curve, ends, ptol)) add(std::move(piece), false);
+    }
+  }
+  for (const NurbsCurve2* c : open) {
+    add(*c, true);
+    add(geom::reversed(*c), true);
+  }
+  // Faces on the left: arriving at a vertex, leave by the first edge clockwise from the way back.
+  std::vector<std::vector<int>> outgoing;
+  for (std::size_t i = 0; i < edges.size(); ++i) {
+    const auto v = static_cast<std::size_t>(edges[i].from);
+    if (outgoing.size() <= v) outgoing.resize(v + 1);
+    outgoing[v].push_back(static_cast<int>(i));
+  }
+  const double two_pi = 2.0 * std::numbers::pi;
+  for (std::size_t start = 0; start < edges.size(); ++start) {
+    if (edges[start].used) continue;
+    Cycle cycle;
+    std::vector<TrimSegment> segments;
+    int e = static_cast<int>(start);
+    for (std::size_t guard = 0; guard <= edges.size(); ++guard) {
+      DirectedEdge& cur = edges[static_cast<std::size_t>(e)];
+      if (cur.used) break;
+      cur.used = true;
+      segments.push_back({cur.curve, {}});
+      cycle.is_cut.push_back(cur.cut);
+      const Vec2 back = -cur.curve.derivative(cur.curve.last_param(), 1);
+      const double back_angle = std::atan2(back.y(), back.x());
+      const auto v = static_cast<std::size_t>(cur.to);
+      if (v >= outgoing.size() || outgoing[v].empty()) {
+        throw Error(ErrorCode::kNotConverged, fmt::format("boolean: a curve ends at ({:.9g}, {:.9g}) in the domain "
+                                                          "without meeting a trim or another curve",
+                                                          cur.curve.evaluate(cur.curve.last_param()).x(),
+                                                          cur.curve.evaluate(cur.curve.last_param()).y()));
+      }
+      int best = -1;
+      double best_turn = 0.0;
+      for (int o : outgoing[v]) {
+        // Clockwise angle from the way back to this edge's departure, in (0, 2 pi].
+        double turn = std::fmod(back_angle - edges[static_cast<std::size_t>(o)].angle, two_pi);
+        if (turn <= 1e-12) turn += two_pi;
+        if (best < 0 || turn < best_turn) {
+          best = o;
+          best_turn = turn;
+        }
+      }
+      e = best;
+      if (e == static_cast<int>(start)) break;
+    }
+    cycle.loop = TrimLoop(std::move(segments));
+    cycles.push_back(std::move(cycle));
+  }
+  return cycles;
+}
+
+}  // namespace brep::boolean

@@ -1,0 +1,181 @@
+#include "boolean/boolean.hpp"
+
+#include <algorithm>
+#include <optional>
+
+#include <fmt/format.h>
+#include <tbb/global_control.h>
+#include <tbb/parallel_for.h>
+
+#include "base/error.hpp"
+#include "boolean/arrangement.hpp"
+#include "boolean/cut_curves.hpp"
+#include "geom/bounds.hpp"
+#include "geom/closest_point.hpp"
+#include "pmc/classify.hpp"
+
+namespace brep::boolean {
+
+namespace {
+
+// Ends of cut curves and trims within this many linear tolerances (in the domain) are one vertex.
+constexpr double kVertexReach = 10.0;
+
+struct Side {
+  const Solid& solid;
+  std::vector<std::vector<geom::NurbsCurve2>> cuts;  // per patch, the cut curves on it
+};
+
+enum class Fate { kDrop, kKeep, kFlip };
+
+// What the boundary formula does with a piece of one operand's boundary (`first`: of A) that
+// lies `where` the other solid is.
+Fate fate(Operation op, bool first, Containment where) {
+  const bool in = where == Containment::kIn;
+  switch (op) {
+    case Operation::kUnion: return in ? Fate::kDrop : Fate::kKeep;
+    case Operation::kIntersection: return in ? Fate::kKeep : Fate::kDrop;
+    case Operation::kDifference:
+      if (first) return in ? Fate::kDrop : Fate::kKeep;
+      return in ? Fate::kFlip : Fate::kDrop;
+  }
+  return Fate::kDrop;
+}
+
+// A point of the face to the left of the cycle, well inside it: next to the middle of one of its
+// segments (a cut one where there is one), as far to the left as stays clear of every curve.
+std::optional<geom::Vec2> face_point(const TrimmedPatch& patch, const Cycle& cycle,
+                                     const std::vector<geom::NurbsCurve2>& curves, double ptol) {
+  const geom::Box2 domain = [&] {
+    geom::Box2 b;
+    b.extend(geom::Vec2(patch.surface.first_u(), patch.surface.first_v()));
+    b.extend(geom::Vec2(patch.surface.last_u(), patch.surface.last_v()));
+    return b;
+  }();
+  std::vector<int> order;
+  for (int k = 0; k < cycle.loop.size(); ++k) {
+    if (cycle.is_cut[static_cast<std::size_t>(k)]) order.push_back(k);
+  }
+  for (int k = 0; k < cycle.loop.size(); ++k) {
+    if (!cycle.is_cut[static_cast<std::size_t>(k)]) order.push_back(k);
+  }
+  for (int k : order) {
+    const geom::NurbsCurve2& c = cycle.loop.segments()[static_cast<std::size_t>(k)].curve;
+    const double tm = 0.5 * (c.first_param() + c.last_param());
+    const geom::Vec2 p = c.evaluate(tm), d = c.derivative(tm, 1);
+    if (!(d.norm() > 0.0)) continue;
+    const geom::Vec2 left(-d.y() / d.norm(), d.x() / d.norm());
+    for (double delta = 1e-2 * domain.diagonal(); delta > 10.0 * ptol; delta *= 0.25) {
+      const geom::Vec2 q = p + delta * left;
+      if (patch.region.classify(q, ptol) != Containment::kIn) continue;
+      const bool clear = std::all_of(curves.begin(), curves.end(), [&](const geom::NurbsCurve2& other) {
+        return geom::closest_point(other, q).distance >= 0.5 * delta;
+      });
+      if (clear) return q;
+    }
+  }
+  return std::nullopt;
+}
+
+// The kept pieces of one patch: its domain split by the cut curves, each face classified.
+void keep_pieces(Operation op, bool first, const TrimmedPatch& patch, int index,
+                 const std::vector<geom::NurbsCurve2>& cuts, const pmc::SolidClassifier& other, double tol,
+                 std::vector<TrimmedPatch>& out) {
+  const double ptol = parametric_tolerance(patch.surface, kVertexReach * tol);
+  const std::vector<Cycle> cycles = arrange(patch, cuts, ptol);
+  std::vector<geom::NurbsCurve2> curves = cuts;
+  for (const CsgNode& node : patch.region.nodes()) {
+    for (const TrimSegment& s : node.loop.segments()) curves.push_back(s.curve);
+  }
+  std::vector<TrimLoop> keep_straight, keep_flipped;
+  for (const Cycle& cycle : cycles) {
+    const std::optional<geom::Vec2> q = face_point(patch, cycle, curves, ptol);
+    if (!q) {
+      throw Error(ErrorCode::kNotConverged,
+                  fmt::format("boolean: patch {} of {}: no point found inside a face of its split domain", index,
+                              first ? "A" : "B"));
+    }
+    const Containment where = other.classify(patch.surface.evaluate((*q)[0], (*q)[1]));
+    if (where == Containment::kOn) {
+      throw Error(ErrorCode::kUnsupported,
+                  fmt::format("boolean: patch {} of {} lies on the other solid's boundary there (coincident faces "
+                              "are not handled yet)",
+                              index, first ? "A" : "B"));
+    }
+    switch (fate(op, first, where)) {
+      case Fate::kDrop: break;
+      case Fate::kKeep: keep_straight.push_back(cycle.loop); break;
+      case Fate::kFlip: keep_flipped.push_back(cycle.loop); break;
+    }
+  }
+  for (auto* loops : {&keep_straight, &keep_flipped}) {
+    if (loops->empty()) continue;
+    const bool flipped = loops == &keep_flipped;
+    out.push_back({patch.surface, CsgTree2D::from_handedness(std::move(*loops), ptol),
+                   flipped ? !patch.reversed : patch.reversed});
+  }
+}
+
+}  // namespace
+
+std::string_view to_string(Operation op) {
+  switch (op) {
+    case Operation::kUnion: return "union";
+    case Operation::kIntersection: return "intersection";
+    case Operation::kDifference: return "difference";
+  }
+  return "union";
+}
+
+Model combine(Operation op, const Solid& a, const Solid& b, const BooleanOptions& options, BooleanStats* stats) {
+  const double tol = options.tolerance;
+  std::vector<geom::Box3> boxes_a, boxes_b;
+  for (const TrimmedPatch& p : a.patches()) boxes_a.push_back(geom::tight_box(p.surface));
+  for (const TrimmedPatch& p : b.patches()) boxes_b.push_back(geom::tight_box(p.surface));
+  std::vector<std::pair<int, int>> pairs;
+  for (std::size_t i = 0; i < boxes_a.size(); ++i) {
+    for (std::size_t j = 0; j < boxes_b.size(); ++j) {
+      if (boxes_a[i].overlaps(boxes_b[j], tol)) pairs.emplace_back(static_cast<int>(i), static_cast<int>(j));
+    }
+  }
+  std::vector<PatchCuts> found(pairs.size());
+  {
+    std::optional<tbb::global_control> limit;
+    if (options.threads > 0) limit.emplace(tbb::global_control::max_allowed_parallelism, options.threads);
+    tbb::parallel_for(std::size_t{0}, pairs.size(), [&](std::size_t k) {
+      const auto [i, j] = pairs[k];
+      try {
+        found[k] = cut_curves(a.patch(i), b.patch(j), tol);
+      } catch (const Error& e) {
+        throw Error(e.code(), fmt::format("boolean: patch {} of A with patch {} of B: {}", i, j, e.what()));
+      }
+    });
+  }
+  Side sa{a, std::vector<std::vector<geom::NurbsCurve2>>(a.patches().size())};
+  Side sb{b, std::vector<std::vector<geom::NurbsCurve2>>(b.patches().size())};
+  BooleanStats s;
+  s.patch_pairs = static_cast<int>(pairs.size());
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    s.branches += found[k].branches;
+    s.cuts += static_cast<int>(found[k].cuts.size());
+    for (const CutCurve& c : found[k].cuts) {
+      sa.cuts[static_cast<std::size_t>(pairs[k].first)].push_back(c.on_a);
+      sb.cuts[static_cast<std::size_t>(pairs[k].second)].push_back(c.on_b);
+    }
+  }
+  if (stats) *stats = s;
+  const pmc::SolidClassifier in_a(a, {tol}), in_b(b, {tol});
+  std::vector<TrimmedPatch> patches;
+  for (std::size_t i = 0; i < a.patches().size(); ++i) {
+    keep_pieces(op, true, a.patches()[i], static_cast<int>(i), sa.cuts[i], in_b, tol, patches);
+  }
+  for (std::size_t j = 0; j < b.patches().size(); ++j) {
+    keep_pieces(op, false, b.patches()[j], static_cast<int>(j), sb.cuts[j], in_a, tol, patches);
+  }
+  Model result;
+  result.tolerance = tol;
+  if (!patches.empty()) result.solids.push_back(link_by_geometry(std::move(patches), kVertexReach * tol));
+  return result;
+}
+
+}  // namespace brep::boolean

@@ -1,0 +1,38 @@
+#pragma once
+// Boolean set operations on closed trimmed-NURBS solids by the boundary formula
+//   b(A u B) = (bA n cB) u (bB n cA),  b(A n B) = (bA n iB) u (bB n iA),
+//   b(A - B) = (bA n cB) u (bB n iA)
+// (the seed's section 5): the untrimmed surfaces of every overlapping patch pair are
+// intersected (ssi/), the branches cut down to both trimmed regions, each patch's domain split
+// along them, every piece classified by one interior point against the other solid (pmc/),
+// the pieces the formula keeps collected as the result's patches, and their boundaries linked.
+
+#include <string>
+
+#include "brep/solid.hpp"
+
+namespace brep::boolean {
+
+enum class Operation { kUnion, kIntersection, kDifference };
+
+// "union", "intersection", "difference"; and back (nullopt for anything else).
+std::string_view to_string(Operation op);
+
+struct BooleanOptions {
+  double tolerance = 1e-7;  // linear: linking edges, classification's "on" band
+  int threads = 0;          // surface pairs in parallel; 0: all cores
+};
+
+struct BooleanStats {
+  int patch_pairs = 0;  // pairs of patches whose boxes overlap
+  int branches = 0;     // SSI branches over all pairs
+  int cuts = 0;         // pieces of branches inside both trimmed regions
+};
+
+// A op B for closed solids. The result may be empty (no solid) or hold several shells in one
+// solid. Throws brep::Error naming the patches where a step fails (an SSI bound, a region that
+// cannot be classified).
+Model combine(Operation op, const Solid& a, const Solid& b, const BooleanOptions& options = {},
+              BooleanStats* stats = nullptr);
+
+}  // namespace brep::boolean

@@ -1,0 +1,28 @@
+#pragma once
+// The intersection curves of two patches: the SSI branches of their untrimmed surfaces cut
+// down to the parts that lie inside both trimmed regions.
+
+#include <vector>
+
+#include "brep/trimmed_patch.hpp"
+#include "geom/nurbs_curve.hpp"
+
+namespace brep::boolean {
+
+// One piece of an intersection branch inside both trimmed regions; curve, on_a and on_b share
+// one parameter.
+struct CutCurve {
+  geom::NurbsCurve3 curve;
+  geom::NurbsCurve2 on_a, on_b;
+  bool closed = false;  // a loop inside both regions, touching neither's trims
+};
+
+struct PatchCuts {
+  std::vector<CutCurve> cuts;
+  int branches = 0;  // SSI branches before cutting
+};
+
+// `tol`: linear tolerance (model units).
+PatchCuts cut_curves(const TrimmedPatch& a, const TrimmedPatch& b, double tol);
+
+}  // namespace brep::boolean

@@ -1,0 +1,90 @@
+// Boolean operations against closed forms, with the result's validity.
+
+#include <cmath>
+#include <numbers>
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include "boolean/boolean.hpp"
+#include "brep/mass_properties.hpp"
+#include "brep/primitives.hpp"
+#include "brep/validity.hpp"
+
+namespace brep::boolean {
+namespace {
+
+using geom::Vec3;
+const double kPi = std::numbers::pi;
+
+double volume(const Model& m) {
+  double v = 0.0;
+  for (const Solid& s : m.solids) v += mass_properties(s).volume;
+  return v;
+}
+
+void expect_valid(const Model& m) {
+  for (const Solid& s : m.solids) {
+    const std::vector<Defect> defects = check(s);
+    for (const Defect& d : defects) ADD_FAILURE() << d.message;
+  }
+}
+
+struct Expected {
+  double union_volume, intersection_volume, difference_volume;
+};
+
+void check_all(const Solid& a, const Solid& b, const Expected& want, double rel = 1e-9) {
+  const Model u = combine(Operation::kUnion, a, b);
+  const Model i = combine(Operation::kIntersection, a, b);
+  const Model d = combine(Operation::kDifference, a, b);
+  expect_valid(u);
+  expect_valid(i);
+  expect_valid(d);
+  EXPECT_NEAR(volume(u), want.union_volume, rel * want.union_volume) << "union";
+  EXPECT_NEAR(volume(i), want.intersection_volume, rel * std::max(want.intersection_volume, 1.0)) << "intersection";
+  EXPECT_NEAR(volume(d), want.difference_volume, rel * std::max(want.difference_volume, 1.0)) << "difference";
+}
+
+TEST(Boolean, OverlappingBoxes) {
+  const Solid a = make_box(Vec3(2, 2, 2));
+  Placement at;
+  at.origin = Vec3(1, 0.5, 0.25);
+  const Solid b = make_box(Vec3(2, 2, 2), at);
+  const double common = 1.0 * 1.5 * 1.75;
+  check_all(a, b, {16.0 - common, common, 8.0 - common});
+}
+
+TEST(Boolean, SphereThroughABoxFace) {
+  const Solid box = make_box(Vec3(2, 2, 2));
+  Placement at;
+  at.origin = Vec3(1, 1, 2);  // centred on the top face
+  const Solid sphere = make_sphere(0.8, at);
+  const double half = 2.0 / 3.0 * kPi * 0.8 * 0.8 * 0.8;
+  check_all(box, sphere, {8.0 + half, half, 8.0 - half});
+}
+
+TEST(Boolean, TwoSpheresMakeALens) {
+  const Solid a = make_sphere(1.0);
+  Placement at;
+  at.origin = Vec3(1.2, 0.1, -0.05);
+  const Solid b = make_sphere(0.9, at);
+  // Lens of two spheres radii r1, r2 at distance d.
+  const double r1 = 1.0, r2 = 0.9, d = at.origin.norm();
+  const double lens = kPi * std::pow(r1 + r2 - d, 2) * (d * d + 2 * d * r2 - 3 * r2 * r2 + 2 * d * r1 + 6 * r1 * r2 - 3 * r1 * r1) / (12 * d);
+  const double va = 4.0 / 3.0 * kPi, vb = 4.0 / 3.0 * kPi * 0.729;
+  check_all(a, b, {va + vb - lens, lens, va - lens});
+}
+
+TEST(Boolean, CylinderDrilledThroughABox) {
+  const Solid box = make_box(Vec3(2, 2, 2));
+  Placement at;
+  at.origin = Vec3(1, 1, -1);
+  const Solid drill = make_cylinder(0.5, 4.0, at);
+  const double hole = kPi * 0.25 * 2.0;
+  const double cyl = kPi * 0.25 * 4.0;
+  check_all(box, drill, {8.0 + cyl - hole, hole, 8.0 - hole});
+}
+
+}  // namespace
+}  // namespace brep::boolean
