@@ -74,9 +74,10 @@ std::vector<NurbsCurve2> split_at(const NurbsCurve2& c, const std::vector<Vec2>&
 
 }  // namespace
 
-std::vector<Cycle> arrange(const TrimmedPatch& patch, const std::vector<NurbsCurve2>& cuts, double ptol) {
+std::vector<Cycle> arrange(const TrimmedPatch& patch, const std::vector<NurbsCurve2>& cuts,
+                           const std::vector<Vec2>& splits, double ptol) {
   std::vector<Cycle> cycles;
-  std::vector<Vec2> ends;
+  std::vector<Vec2> ends = splits;
   std::vector<const NurbsCurve2*> open;
   for (const NurbsCurve2& c : cuts) {
     const Vec2 a = c.evaluate(c.first_param()), b = c.evaluate(c.last_param());

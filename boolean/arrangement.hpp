@@ -17,8 +17,10 @@ struct Cycle {
 };
 
 // `cuts`: curves in the patch's domain that run inside its trimmed region from boundary to
-// boundary (or to each other's ends), or are closed. `ptol`: the parametric tolerance at which
-// ends meet. Throws brep::Error when the arrangement does not close up (a dangling end).
-std::vector<Cycle> arrange(const TrimmedPatch& patch, const std::vector<geom::NurbsCurve2>& cuts, double ptol);
+// boundary (or to each other's ends), or are closed; `splits`: more points on the trims where
+// they must be cut (ends of edges that run along them). `ptol`: the parametric tolerance at
+// which ends meet. Throws brep::Error when the arrangement does not close up (a dangling end).
+std::vector<Cycle> arrange(const TrimmedPatch& patch, const std::vector<geom::NurbsCurve2>& cuts,
+                           const std::vector<geom::Vec2>& splits, double ptol);
 
 }  // namespace brep::boolean

@@ -1,6 +1,8 @@
 #include "boolean/boolean.hpp"
 
 #include <algorithm>
+#include <cstdint>
+#include <cstring>
 #include <optional>
 
 #include <fmt/format.h>
@@ -23,7 +25,8 @@ constexpr double kVertexReach = 10.0;
 
 struct Side {
   const Solid& solid;
-  std::vector<std::vector<geom::NurbsCurve2>> cuts;  // per patch, the cut curves on it
+  std::vector<std::vector<geom::NurbsCurve2>> cuts;    // per patch, the cut curves across it
+  std::vector<std::vector<geom::NurbsCurve2>> along;   // per patch, cut curves along its trims
 };
 
 enum class Fate { kDrop, kKeep, kFlip };
@@ -79,10 +82,16 @@ std::optional<geom::Vec2> face_point(const TrimmedPatch& patch, const Cycle& cyc
 
 // The kept pieces of one patch: its domain split by the cut curves, each face classified.
 void keep_pieces(Operation op, bool first, const TrimmedPatch& patch, int index,
-                 const std::vector<geom::NurbsCurve2>& cuts, const pmc::SolidClassifier& other, double tol,
-                 std::vector<TrimmedPatch>& out) {
+                 const std::vector<geom::NurbsCurve2>& cuts, const std::vector<geom::NurbsCurve2>& along,
+                 const pmc::SolidClassifier& other, double tol, std::vector<TrimmedPatch>& out) {
   const double ptol = parametric_tolerance(patch.surface, kVertexReach * tol);
-  const std::vector<Cycle> cycles = arrange(patch, cuts, ptol);
+  // Curves along the trims split them where they end (there an edge of the other patch starts).
+  std::vector<geom::Vec2> splits;
+  for (const geom::NurbsCurve2& c : along) {
+    splits.push_back(c.evaluate(c.first_param()));
+    splits.push_back(c.evaluate(c.last_param()));
+  }
+  const std::vector<Cycle> cycles = arrange(patch, cuts, splits, ptol);
   std::vector<geom::NurbsCurve2> curves = cuts;
   for (const CsgNode& node : patch.region.nodes()) {
     for (const TrimSegment& s : node.loop.segments()) curves.push_back(s.curve);
@@ -116,6 +125,24 @@ void keep_pieces(Operation op, bool first, const TrimmedPatch& patch, int index,
   }
 }
 
+// A hash of the solid's geometry: the order in which a symmetric operation takes its operands,
+// so that A u B and B u A run the same computation and give the same bits.
+std::uint64_t fingerprint(const Solid& s) {
+  std::uint64_t h = 1469598103934665603ull;
+  auto mix = [&](double x) {
+    std::uint64_t bits;
+    std::memcpy(&bits, &x, sizeof bits);
+    h = (h ^ bits) * 1099511628211ull;
+  };
+  for (const TrimmedPatch& p : s.patches()) {
+    for (const geom::Vec4& c : p.surface.homogeneous_points()) {
+      for (int k = 0; k < 4; ++k) mix(c[k]);
+    }
+    mix(p.reversed ? 1.0 : 0.0);
+  }
+  return h;
+}
+
 }  // namespace
 
 std::string_view to_string(Operation op) {
@@ -127,7 +154,11 @@ std::string_view to_string(Operation op) {
   return "union";
 }
 
-Model combine(Operation op, const Solid& a, const Solid& b, const BooleanOptions& options, BooleanStats* stats) {
+Model combine(Operation op, const Solid& first, const Solid& second, const BooleanOptions& options,
+              BooleanStats* stats) {
+  const bool swap = op != Operation::kDifference && fingerprint(second) < fingerprint(first);
+  const Solid& a = swap ? second : first;
+  const Solid& b = swap ? first : second;
   const double tol = options.tolerance;
   std::vector<geom::Box3> boxes_a, boxes_b;
   for (const TrimmedPatch& p : a.patches()) boxes_a.push_back(geom::tight_box(p.surface));
@@ -151,26 +182,29 @@ Model combine(Operation op, const Solid& a, const Solid& b, const BooleanOptions
       }
     });
   }
-  Side sa{a, std::vector<std::vector<geom::NurbsCurve2>>(a.patches().size())};
-  Side sb{b, std::vector<std::vector<geom::NurbsCurve2>>(b.patches().size())};
+  Side sa{a, std::vector<std::vector<geom::NurbsCurve2>>(a.patches().size()),
+          std::vector<std::vector<geom::NurbsCurve2>>(a.patches().size())};
+  Side sb{b, std::vector<std::vector<geom::NurbsCurve2>>(b.patches().size()),
+          std::vector<std::vector<geom::NurbsCurve2>>(b.patches().size())};
   BooleanStats s;
   s.patch_pairs = static_cast<int>(pairs.size());
   for (std::size_t k = 0; k < pairs.size(); ++k) {
     s.branches += found[k].branches;
     s.cuts += static_cast<int>(found[k].cuts.size());
     for (const CutCurve& c : found[k].cuts) {
-      sa.cuts[static_cast<std::size_t>(pairs[k].first)].push_back(c.on_a);
-      sb.cuts[static_cast<std::size_t>(pairs[k].second)].push_back(c.on_b);
+      const auto i = static_cast<std::size_t>(pairs[k].first), j = static_cast<std::size_t>(pairs[k].second);
+      (c.along_a ? sa.along[i] : sa.cuts[i]).push_back(c.on_a);
+      (c.along_b ? sb.along[j] : sb.cuts[j]).push_back(c.on_b);
     }
   }
   if (stats) *stats = s;
   const pmc::SolidClassifier in_a(a, {tol}), in_b(b, {tol});
   std::vector<TrimmedPatch> patches;
   for (std::size_t i = 0; i < a.patches().size(); ++i) {
-    keep_pieces(op, true, a.patches()[i], static_cast<int>(i), sa.cuts[i], in_b, tol, patches);
+    keep_pieces(op, true, a.patches()[i], static_cast<int>(i), sa.cuts[i], sa.along[i], in_b, tol, patches);
   }
   for (std::size_t j = 0; j < b.patches().size(); ++j) {
-    keep_pieces(op, false, b.patches()[j], static_cast<int>(j), sb.cuts[j], in_a, tol, patches);
+    keep_pieces(op, false, b.patches()[j], static_cast<int>(j), sb.cuts[j], sb.along[j], in_a, tol, patches);
   }
   Model result;
   result.tolerance = tol;

@@ -1,8 +1,11 @@
 #include "boolean/cut_curves.hpp"
 
 #include <algorithm>
+#include <limits>
 
+#include "geom/closest_point.hpp"
 #include "geom/curve_intersection.hpp"
+#include "geom/joining.hpp"
 #include "geom/splitting.hpp"
 #include "ssi/ssi.hpp"
 
@@ -26,8 +29,35 @@ void trim_crossings(const geom::NurbsCurve2& pcurve, const TrimmedPatch& patch, 
   }
 }
 
-bool inside(const TrimmedPatch& patch, const geom::Vec2& uv, double tol) {
-  return patch.region.classify(uv, parametric_tolerance(patch.surface, tol)) == Containment::kIn;
+Containment where(const TrimmedPatch& patch, const geom::Vec2& uv, double tol) {
+  return patch.region.classify(uv, parametric_tolerance(patch.surface, tol));
+}
+
+// A closed piece that runs along one of the patch's closed trims (a seam circle) starts where
+// that trim starts, so that the two are one edge end to end.
+CutCurve aligned(const CutCurve& c, const TrimmedPatch& patch, const geom::NurbsCurve2& pcurve) {
+  const double tm = 0.5 * (pcurve.first_param() + pcurve.last_param());
+  const geom::Vec2 mid = pcurve.evaluate(tm);
+  const TrimSegment* nearest = nullptr;
+  double best = std::numeric_limits<double>::infinity();
+  for (const CsgNode& node : patch.region.nodes()) {
+    for (const TrimSegment& s : node.loop.segments()) {
+      const double d = geom::closest_point(s.curve, mid).distance;
+      if (d < best) {
+        best = d;
+        nearest = &s;
+      }
+    }
+  }
+  if (!nearest) return c;
+  const geom::Vec2 start = nearest->start();
+  const geom::Vec3 p = patch.surface.evaluate(start[0], start[1]);
+  const double t = geom::closest_point(c.curve, p).u;
+  CutCurve out = c;
+  out.curve = geom::rotated(c.curve, t);
+  out.on_a = geom::rotated(c.on_a, t);
+  out.on_b = geom::rotated(c.on_b, t);
+  return out;
 }
 
 }  // namespace
@@ -48,20 +78,24 @@ PatchCuts cut_curves(const TrimmedPatch& a, const TrimmedPatch& b, double tol) {
       if (t < t0 || t > t1) continue;
       if (at.empty() || t - at.back() > min_gap) at.push_back(t);
     }
-    if (br.closed && at.size() == 2) {
-      // A loop that crosses no trim: inside both regions or not at all.
-      const double tm = 0.5 * (t0 + t1);
-      if (inside(a, br.pcurve_a.evaluate(tm), tol) && inside(b, br.pcurve_b.evaluate(tm), tol)) {
-        out.cuts.push_back({br.curve, br.pcurve_a, br.pcurve_b, true});
-      }
-      continue;
-    }
-    for (std::size_t k = 0; k + 1 < at.size(); ++k) {
-      const double s0 = at[k], s1 = at[k + 1];
+    const bool loop = br.closed && at.size() == 2;  // crosses no trim: in or out as a whole
+    if (loop) at.push_back(t1);
+    for (std::size_t k = 0; k + 1 < at.size() - (loop ? 1 : 0); ++k) {
+      const double s0 = loop ? t0 : at[k], s1 = loop ? t1 : at[k + 1];
       const double tm = 0.5 * (s0 + s1);
-      if (!inside(a, br.pcurve_a.evaluate(tm), tol) || !inside(b, br.pcurve_b.evaluate(tm), tol)) continue;
-      out.cuts.push_back({geom::segment(br.curve, s0, s1), geom::segment(br.pcurve_a, s0, s1),
-                          geom::segment(br.pcurve_b, s0, s1), false});
+      const Containment in_a = where(a, br.pcurve_a.evaluate(tm), tol);
+      const Containment in_b = where(b, br.pcurve_b.evaluate(tm), tol);
+      // Outside either region, or along trims of both (an edge on an edge): no new edge.
+      if (in_a == Containment::kOut || in_b == Containment::kOut) continue;
+      if (in_a == Containment::kOn && in_b == Containment::kOn) continue;
+      CutCurve c = loop ? CutCurve{br.curve, br.pcurve_a, br.pcurve_b, true}
+                        : CutCurve{geom::segment(br.curve, s0, s1), geom::segment(br.pcurve_a, s0, s1),
+                                   geom::segment(br.pcurve_b, s0, s1), false};
+      c.along_a = in_a == Containment::kOn;
+      c.along_b = in_b == Containment::kOn;
+      if (loop && c.along_a) c = aligned(c, a, c.on_a);
+      if (loop && c.along_b) c = aligned(c, b, c.on_b);
+      out.cuts.push_back(std::move(c));
     }
   }
   return out;

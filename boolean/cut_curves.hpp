@@ -14,7 +14,10 @@ namespace brep::boolean {
 struct CutCurve {
   geom::NurbsCurve3 curve;
   geom::NurbsCurve2 on_a, on_b;
-  bool closed = false;  // a loop inside both regions, touching neither's trims
+  bool closed = false;  // a loop, touching no trim it crosses
+  // The piece runs along a trim of that patch (a seam, an edge) rather than through its
+  // region: it splits the other patch only, and is an edge of this one already.
+  bool along_a = false, along_b = false;
 };
 
 struct PatchCuts {

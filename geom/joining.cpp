@@ -7,6 +7,8 @@
 
 #include "base/error.hpp"
 #include "geom/degree_elevation.hpp"
+#include "geom/reparametrization.hpp"
+#include "geom/splitting.hpp"
 
 namespace brep::geom {
 
@@ -44,6 +46,18 @@ NurbsCurve<Dim> join(std::span<const NurbsCurve<Dim>> pieces, double tolerance) 
   return NurbsCurve<Dim>::from_homogeneous(degree, std::move(knots), std::move(points));
 }
 
+template <int Dim>
+NurbsCurve<Dim> rotated(const NurbsCurve<Dim>& c, double t) {
+  const double a = c.first_param(), b = c.last_param();
+  const double eps = 1e-12 * (b - a);
+  if (t <= a + eps || t >= b - eps) return c;
+  const std::vector<NurbsCurve<Dim>> halves{segment(c, t, b), reparametrized(segment(c, a, t), b, b + (t - a))};
+  const double gap = (c.evaluate(a) - c.evaluate(b)).norm();
+  return join<Dim>(halves, 1e-9 * (1.0 + c.evaluate(a).norm()) + gap);
+}
+
+template NurbsCurve<2> rotated<2>(const NurbsCurve<2>&, double);
+template NurbsCurve<3> rotated<3>(const NurbsCurve<3>&, double);
 template NurbsCurve<2> join<2>(std::span<const NurbsCurve<2>>, double);
 template NurbsCurve<3> join<3>(std::span<const NurbsCurve<3>>, double);
 

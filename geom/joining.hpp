@@ -15,4 +15,9 @@ namespace brep::geom {
 template <int Dim>
 NurbsCurve<Dim> join(std::span<const NurbsCurve<Dim>> pieces, double tolerance);
 
+// A closed curve (ending where it starts) restarted at parameter t: the same loop from c(t)
+// round to c(t), over [t, t + last - first]; C0 at the old start. t at either end: c itself.
+template <int Dim>
+NurbsCurve<Dim> rotated(const NurbsCurve<Dim>& c, double t);
+
 }  // namespace brep::geom

@@ -30,6 +30,14 @@ void expect_valid(const Model& m) {
   }
 }
 
+Placement placed(const Vec3& origin, const Vec3& axis = Vec3::UnitZ(), const Vec3& ref = Vec3::UnitX()) {
+  Placement p;
+  p.origin = origin;
+  p.axis = axis;
+  p.ref_direction = ref;
+  return p;
+}
+
 struct Expected {
   double union_volume, intersection_volume, difference_volume;
 };
@@ -48,9 +56,7 @@ void check_all(const Solid& a, const Solid& b, const Expected& want, double rel 
 
 TEST(Boolean, OverlappingBoxes) {
   const Solid a = make_box(Vec3(2, 2, 2));
-  Placement at;
-  at.origin = Vec3(1, 0.5, 0.25);
-  const Solid b = make_box(Vec3(2, 2, 2), at);
+  const Solid b = make_box(Vec3(2, 2, 2), placed(Vec3(1, 0.5, 0.25)));
   const double common = 1.0 * 1.5 * 1.75;
   check_all(a, b, {16.0 - common, common, 8.0 - common});
 }
@@ -84,6 +90,58 @@ TEST(Boolean, CylinderDrilledThroughABox) {
   const double hole = kPi * 0.25 * 2.0;
   const double cyl = kPi * 0.25 * 4.0;
   check_all(box, drill, {8.0 + cyl - hole, hole, 8.0 - hole});
+}
+
+
+// The box holds the quarter x, y >= 0 of the torus: its faces x = 0 and y = 0 cut the torus
+// along meridians, one of them on the torus's seam.
+TEST(Boolean, BoxTakesAQuarterOfATorus) {
+  const Solid torus = make_torus(2.0, 0.5);
+  const Solid box = make_box(Vec3(3, 3, 3), placed(Vec3(0, 0, -1)));
+  const double vt = 2 * kPi * kPi * 2.0 * 0.25, quarter = vt / 4;
+  check_all(torus, box, {vt + 27.0 - quarter, quarter, vt - quarter});
+}
+
+TEST(Boolean, DisjointAndNestedSolids) {
+  const Solid a = make_box(Vec3(1, 1, 1));
+  check_all(a, make_box(Vec3(1, 1, 1), placed(Vec3(3, 0, 0))), {2.0, 0.0, 1.0});
+  const Solid big = make_box(Vec3(3, 3, 3));
+  const Solid ball = make_sphere(1.0, placed(Vec3(1.5, 1.5, 1.5)));
+  const double vs = 4.0 / 3.0 * kPi;
+  check_all(big, ball, {27.0, vs, 27.0 - vs});
+  // An empty result is an empty model, not an error.
+  EXPECT_TRUE(combine(Operation::kIntersection, a, make_box(Vec3(1, 1, 1), placed(Vec3(3, 0, 0)))).solids.empty());
+  EXPECT_TRUE(combine(Operation::kDifference, ball, big).solids.empty());
+}
+
+// Inclusion-exclusion and A - B = A - (A n B) on pairs without a closed form.
+TEST(Boolean, VolumesAddUpOnFreeFormAndCurvedPairs) {
+  struct Pair {
+    const char* name;
+    Solid a, b;
+  };
+  const std::vector<Pair> pairs{
+      {"blob / sphere", make_blob(1.0, 0.2, 3), make_sphere(0.7, placed(Vec3(0.6, 0.2, 0.1)))},
+      {"cone / tilted cylinder", make_cone(1.0, 0.0, 2.0),
+       make_cylinder(0.4, 3.0, placed(Vec3(0.3, 0, -0.5), Vec3(1, 0, 0.2).normalized(), Vec3::UnitY()))},
+      {"torus / sphere", make_torus(2.0, 0.6), make_sphere(1.0, placed(Vec3(2, 0, 0.3)))},
+  };
+  for (const Pair& p : pairs) {
+    SCOPED_TRACE(p.name);
+    const double va = mass_properties(p.a).volume, vb = mass_properties(p.b).volume;
+    const Model u = combine(Operation::kUnion, p.a, p.b);
+    const Model i = combine(Operation::kIntersection, p.a, p.b);
+    const Model d = combine(Operation::kDifference, p.a, p.b);
+    expect_valid(u);
+    expect_valid(i);
+    expect_valid(d);
+    EXPECT_GT(volume(i), 1e-3);
+    EXPECT_NEAR(volume(u) + volume(i), va + vb, 1e-9 * (va + vb));
+    EXPECT_NEAR(volume(d), va - volume(i), 1e-9 * va);
+    // Union and intersection do not depend on the order, to the bit.
+    EXPECT_EQ(volume(combine(Operation::kUnion, p.b, p.a)), volume(u));
+    EXPECT_EQ(volume(combine(Operation::kIntersection, p.b, p.a)), volume(i));
+  }
 }
 
 }  // namespace
