@@ -232,11 +232,13 @@ class SolidBuilder {
   template <class VertexAt>
   std::vector<TopoDS_Face> make_faces(int p, const VertexAt& vertex_at) {
     const TrimmedPatch& patch = solid_.patch(p);
-    const Handle(Geom_Surface) surface = to_occt(patch.surface);
     std::vector<TopoDS_Face> faces;
     for (int island = 0; island < patch.region.size(); ++island) {
       const CsgNode& node = patch.region.nodes()[static_cast<std::size_t>(island)];
       if (!node.island()) continue;
+      // One surface per face: OCCT keys an edge's pcurves by surface, and two islands of one
+      // patch can share an edge (a region cut by the seam) with a pcurve on each side.
+      const Handle(Geom_Surface) surface = to_occt(patch.surface);
       TopoDS_Face face;
       builder_.MakeFace(face, surface, tol_);
       std::vector<int> loops{island};

@@ -1,0 +1,66 @@
+// Boolean results against OCCT: the engine's result exported to OCCT is valid with no free
+// edges, and its volume agrees with BRepAlgoAPI's on the same (exactly converted) inputs.
+
+#include <cmath>
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include "boolean/boolean.hpp"
+#include "brep/mass_properties.hpp"
+#include "brep/primitives.hpp"
+#include "io_step/oracle.hpp"
+
+namespace brep {
+namespace {
+
+using geom::Vec3;
+
+Placement placed(const Vec3& origin, const Vec3& axis = Vec3::UnitZ(), const Vec3& ref = Vec3::UnitX()) {
+  Placement p;
+  p.origin = origin;
+  p.axis = axis;
+  p.ref_direction = ref;
+  return p;
+}
+
+double volume(const Model& m) {
+  double v = 0.0;
+  for (const Solid& s : m.solids) v += mass_properties(s).volume;
+  return v;
+}
+
+TEST(BooleanOracle, ResultsAreValidForOcctAndAgreeWithItsVolumes) {
+  struct Pair {
+    const char* name;
+    Solid a, b;
+  };
+  const std::vector<Pair> pairs{
+      {"rotated boxes", make_box(Vec3(2, 2, 2)),
+       make_box(Vec3(2, 2, 2), placed(Vec3(1, 0.3, 0.2), Vec3(1, 1, 1).normalized(), Vec3(1, -1, 0).normalized()))},
+      {"sphere / cylinder", make_sphere(1.0), make_cylinder(0.5, 3.0, placed(Vec3(0.2, 0.1, -1.5)))},
+      {"perpendicular cylinders", make_cylinder(1.0, 4.0, placed(Vec3(0, 0, -2))),
+       make_cylinder(0.5, 4.0, placed(Vec3(-2, 0, 0), Vec3::UnitX(), Vec3::UnitY()))},
+      {"torus / box", make_torus(2.0, 0.5), make_box(Vec3(3, 3, 3), placed(Vec3(0, 0, -1)))},
+  };
+  const io::OracleOperation ops[3] = {io::OracleOperation::kUnion, io::OracleOperation::kIntersection,
+                                      io::OracleOperation::kDifference};
+  for (const Pair& p : pairs) {
+    for (int k = 0; k < 3; ++k) {
+      SCOPED_TRACE(fmt::format("{} {}", p.name, boolean::to_string(static_cast<boolean::Operation>(k))));
+      const Model ours = boolean::combine(static_cast<boolean::Operation>(k), p.a, p.b);
+      const io::OracleCheck check = io::oracle_check(ours);
+      EXPECT_TRUE(check.valid);
+      for (const std::string& problem : check.problems) ADD_FAILURE() << problem;
+      EXPECT_EQ(check.free_edges, 0);
+      const Model theirs = io::oracle_boolean(ops[k], p.a, p.b, 1e-7);
+      const double v = volume(ours), w = volume(theirs);
+      EXPECT_NEAR(v, w, 1e-6 * std::max(1.0, std::abs(w)));
+      ASSERT_EQ(check.solids.size(), 1u);
+      EXPECT_NEAR(check.solids[0].volume, v, 1e-6 * std::max(1.0, std::abs(v)));
+    }
+  }
+}
+
+}  // namespace
+}  // namespace brep
