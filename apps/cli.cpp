@@ -29,6 +29,7 @@ constexpr Command kCommands[] = {
     {"convert", "any model format to another (.btx, STEP, IGES, BREP)", convert_command},
     {"classify", "points in, on or out of a solid", classify_command},
     {"intersect", "intersection curves of the faces of two models", intersect_command},
+    {"boolean", "union, intersection or difference of two solids", boolean_command},
     {"version", "print the version", [](Args, std::ostream& out, std::ostream&) {
        out << "brep " << kVersion << "\n";
        return kExitOk;

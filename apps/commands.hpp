@@ -15,5 +15,6 @@ int check_command(Args args, std::ostream& out, std::ostream& err);
 int convert_command(Args args, std::ostream& out, std::ostream& err);
 int classify_command(Args args, std::ostream& out, std::ostream& err);
 int intersect_command(Args args, std::ostream& out, std::ostream& err);
+int boolean_command(Args args, std::ostream& out, std::ostream& err);
 
 }  // namespace brep::cli

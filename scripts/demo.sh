@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The main job: set up, build, and run the engine on the bundled example data, writing the
-# results to out/. Until Booleans land, the job is the tour of the NURBS kernel (geom/) and
-# exact primitives made, checked and measured through the command line.
+# results to out/: a Boolean on the bundled solids (a free-form blob drilled by a cylinder)
+# written as STEP and checked, then the tour of the NURBS kernel and exact primitives. STL and
+# a picture of the result join once tess/ and render/ exist.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 bash "$root/scripts/setup.sh"
@@ -12,6 +13,9 @@ mkdir -p "$root/out"
 "$build/examples/geom_tour" "$root/examples/data/vase_profile.txt" "$root/out"
 echo
 brep="$build/apps/brep"
+"$brep" boolean difference "$root/examples/data/blob.btx" "$root/examples/data/drill.btx" -o "$root/out/drilled_blob.step"
+"$brep" check "$root/out/drilled_blob.step"
+echo
 "$brep" make sphere --radius 2 --center 0,0,1 -o "$root/out/sphere.btx"
 "$brep" make torus --major 3 --minor 0.75 --axis 1,1,0 -o "$root/out/torus.btx"
 "$brep" make blob --radius 1.5 --seed 7 -o "$root/out/blob.step"

@@ -1,0 +1,101 @@
+// brep boolean OP A B -o OUT: union, intersection or difference of two models' solids.
+
+#include <chrono>
+#include <ostream>
+
+#include <fmt/format.h>
+
+#include "apps/arguments.hpp"
+#include "apps/cli.hpp"
+#include "apps/commands.hpp"
+#include "apps/json_writer.hpp"
+#include "apps/model_files.hpp"
+#include "apps/model_summary.hpp"
+#include "base/error.hpp"
+#include "boolean/boolean.hpp"
+
+namespace brep::cli {
+
+namespace {
+
+constexpr const char* kHelp = R"(usage: brep boolean union|intersection|difference A B -o OUT [--json] [--threads N] [--schema ap214|ap242]
+
+The Boolean of the solids of A and B (formats: {}; each file's first solid), written to OUT
+in A's length unit. Prints the result's summary (solids, patches, volume, area, validity) and
+the time taken; an empty result is written as an empty model where the format allows it, and
+reported.
+  --threads N   surface pairs in parallel; 0 for all cores [0]
+  --json        the summary as JSON, with "op", "milliseconds" and the SSI statistics
+  --schema      the STEP schema of OUT [ap214]
+)";
+
+boolean::Operation operation_of(const std::string& name) {
+  if (name == "union") return boolean::Operation::kUnion;
+  if (name == "intersection") return boolean::Operation::kIntersection;
+  if (name == "difference") return boolean::Operation::kDifference;
+  throw UsageError(fmt::format("the operation must be union, intersection or difference, not '{}'", name));
+}
+
+const Solid& only_solid(const Model& m, const std::string& path) {
+  if (m.solids.empty()) {
+    throw Error(ErrorCode::kInvalidArgument, fmt::format("{}: no closed solid to combine", path));
+  }
+  return m.solids.front();
+}
+
+}  // namespace
+
+int boolean_command(Args args, std::ostream& out, std::ostream& err) {
+  const Arguments a(args, {"-o", "--threads", "--schema"}, {"--help", "--json"});
+  if (a.flag("--help")) {
+    out << fmt::format(kHelp, model_formats());
+    return kExitOk;
+  }
+  a.require_positional(3, "OP, A and B");
+  const boolean::Operation op = operation_of(a.positional()[0]);
+  const std::optional<std::string> output = a.value("-o");
+  if (!output) throw UsageError("expected -o OUT");
+  const long threads = a.integer("--threads", 0);
+  if (threads < 0) throw UsageError("option '--threads' must not be negative");
+  const SaveOptions save = save_options(a.value("--schema"));
+  const Model ma = load_model(a.positional()[1], Tolerance{}.linear, false, &err);
+  const Model mb = load_model(a.positional()[2], Tolerance{}.linear, false, &err);
+  if (ma.solids.size() > 1 || mb.solids.size() > 1) {
+    err << "warning: only the first solid of each model takes part\n";
+  }
+  boolean::BooleanOptions options;
+  options.tolerance = std::max(ma.tolerance, mb.tolerance);
+  options.threads = static_cast<int>(threads);
+  boolean::BooleanStats stats;
+  const auto start = std::chrono::steady_clock::now();
+  Model result = boolean::combine(op, only_solid(ma, a.positional()[1]), only_solid(mb, a.positional()[2]), options,
+                                  &stats);
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  result.length_unit = ma.length_unit;
+  if (!result.solids.empty()) save_model(*output, result, save);
+  const ModelSummary summary = summarize(result, Tolerance{options.tolerance});
+  if (a.flag("--json")) {
+    JsonWriter j(out);
+    j.begin_object();
+    j.key("op").value(boolean::to_string(op));
+    j.key("milliseconds").value(ms);
+    j.key("patch_pairs").value(stats.patch_pairs).key("branches").value(stats.branches).key("cuts").value(stats.cuts);
+    j.key("empty").value(result.solids.empty());
+    j.key("volume").value(summary.volume).key("area").value(summary.area);
+    j.key("patches").value(summary.patches).key("valid").value(summary.valid());
+    j.end_object();
+    out << "\n";
+  } else {
+    out << fmt::format("{} of {} and {}: {:.1f} ms, {} patch pairs, {} intersection curves\n", boolean::to_string(op),
+                       a.positional()[1], a.positional()[2], ms, stats.patch_pairs, stats.cuts);
+    if (result.solids.empty()) {
+      out << "the result is empty: nothing written\n";
+    } else {
+      print_text(out, summary, true);
+      out << fmt::format("wrote {}\n", *output);
+    }
+  }
+  return summary.valid() ? kExitOk : kExitFailure;
+}
+
+}  // namespace brep::cli
