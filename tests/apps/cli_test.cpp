@@ -213,4 +213,28 @@ TEST(Cli, IntersectWritesTheCurvesOfEveryFacePair) {
   EXPECT_NE(missing.output.find("ssi_none.btx"), std::string::npos) << missing.output;
 }
 
+TEST(Cli, BooleanDrillsABoxAndReportsEmptyResults) {
+  ASSERT_EQ(run_cli("make box --size 2,2,2 -o " + temp("bool_box.btx")).exit_code, 0);
+  ASSERT_EQ(run_cli("make cylinder --radius 0.5 --height 4 --center 1,1,-1 -o " + temp("bool_drill.btx")).exit_code, 0);
+  const std::string pair = temp("bool_box.btx") + " " + temp("bool_drill.btx");
+  const CliRun cut = run_cli("boolean difference " + pair + " -o " + temp("bool_drilled.btx"));
+  ASSERT_EQ(cut.exit_code, 0) << cut.output;
+  const double pi = 3.14159265358979323846;
+  const CliRun info = run_cli("info " + temp("bool_drilled.btx"));
+  EXPECT_NEAR(printed_volume(info.output), 8.0 - pi * 0.25 * 2.0, 1e-9 * 8.0) << info.output;
+  EXPECT_NE(info.output.find("valid: yes"), std::string::npos) << info.output;
+  const CliRun json = run_cli("boolean union " + pair + " -o " + temp("bool_union.btx") + " --json");
+  ASSERT_EQ(json.exit_code, 0) << json.output;
+  EXPECT_NE(json.output.find("\"op\":\"union\""), std::string::npos) << json.output;
+  EXPECT_NE(json.output.find("\"valid\":true"), std::string::npos) << json.output;
+  // Disjoint operands: an empty intersection is reported, not an error.
+  ASSERT_EQ(run_cli("make sphere --center 9,9,9 -o " + temp("bool_far.btx")).exit_code, 0);
+  const CliRun empty = run_cli("boolean intersection " + temp("bool_box.btx") + " " + temp("bool_far.btx") + " -o " +
+                               temp("bool_empty.btx"));
+  EXPECT_EQ(empty.exit_code, 0) << empty.output;
+  EXPECT_NE(empty.output.find("empty"), std::string::npos) << empty.output;
+  EXPECT_EQ(run_cli("boolean xor " + pair + " -o " + temp("bool_x.btx")).exit_code, 2);
+  EXPECT_EQ(run_cli("boolean union " + pair).exit_code, 2);
+}
+
 }  // namespace
