@@ -19,3 +19,8 @@ add_executable(ssi_bench ssi_bench.cpp ${PROJECT_SOURCE_DIR}/tests/support/analy
 target_link_libraries(ssi_bench PRIVATE brep::io brep::ssi fmt::fmt)
 target_compile_options(ssi_bench PRIVATE ${BREP_WARNINGS})
 brep_use_occt(ssi_bench ${BREP_OCCT_LIBS})
+
+add_executable(boolean_bench boolean_bench.cpp)
+target_link_libraries(boolean_bench PRIVATE brep::io brep::boolean fmt::fmt)
+target_compile_options(boolean_bench PRIVATE ${BREP_WARNINGS})
+brep_use_occt(boolean_bench ${BREP_OCCT_LIBS})

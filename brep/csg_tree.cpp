@@ -1,3 +1,4 @@
+#include <algorithm>
 #include "brep/csg_tree.hpp"
 
 #include <fmt/format.h>
@@ -13,9 +14,16 @@ namespace {
 // both sides: the loops cross.
 int side(const TrimLoop& outer, const TrimLoop& inner, int outer_index, int inner_index, double tol) {
   constexpr int kSamplesPerPiece = 5;
+  // Loops that do not cross lie wholly on one side: a few dozen samples spread along the inner
+  // loop decide, and catch crossings all the same where they are not tiny.
+  constexpr std::size_t kMaxSamples = 64;
   bool in = false, out = false;
-  for (const geom::Vec2& p : inner.sample_points(kSamplesPerPiece)) {
-    const auto w = outer.winding_number(p, tol);
+  const std::vector<geom::NurbsCurve2> pieces = outer.bezier_pieces();
+  const std::vector<geom::Vec2> samples = inner.sample_points(kSamplesPerPiece);
+  const std::size_t stride = std::max<std::size_t>(1, samples.size() / kMaxSamples);
+  for (std::size_t k = 0; k < samples.size(); k += stride) {
+    const geom::Vec2& p = samples[k];
+    const auto w = TrimLoop::winding_number(pieces, p, tol);
     if (!w) continue;
     (*w != 0 ? in : out) = true;
     if (in && out) {

@@ -1,11 +1,13 @@
 #include "brep/trim_loop.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
 #include "geom/adaptive_quadrature.hpp"
 #include "geom/bounds.hpp"
 #include "geom/closest_point.hpp"
+#include "geom/gauss_legendre.hpp"
 #include "geom/reparametrization.hpp"
 #include "geom/splitting.hpp"
 
@@ -31,6 +33,16 @@ double TrimLoop::signed_area() const {
   for (const TrimSegment& s : segments_) {
     for (const auto& piece : geom::bezier_segments(s.curve)) {
       Vec2 d[2];
+      if (!piece.is_rational() && piece.degree() <= 16) {
+        // u v' - v u' of a polynomial piece has degree 2p - 1: p Gauss points are exact.
+        const geom::QuadratureRule rule = geom::gauss_legendre(std::max(1, piece.degree()));
+        const double a = piece.first_param(), len = piece.last_param() - a;
+        for (std::size_t k = 0; k < rule.nodes.size(); ++k) {
+          piece.derivatives(a + len * rule.nodes[k], 1, d);
+          area += rule.weights[k] * len * 0.5 * (d[0].x() * d[1].y() - d[0].y() * d[1].x());
+        }
+        continue;
+      }
       area += geom::integrate(
           [&](double t) {
             piece.derivatives(t, 1, d);
@@ -78,11 +90,23 @@ bool sweep(const geom::NurbsCurve2& piece, const Vec2& p, double tol, int depth,
 }  // namespace
 
 std::optional<int> TrimLoop::winding_number(const Vec2& p, double tol) const {
-  double angle = 0.0;
+  // Outside the box of the control points the loop cannot wind around p.
+  if (!bounds().contains(p, tol)) return 0;
+  return winding_number(bezier_pieces(), p, tol);
+}
+
+std::vector<geom::NurbsCurve2> TrimLoop::bezier_pieces() const {
+  std::vector<geom::NurbsCurve2> out;
   for (const TrimSegment& s : segments_) {
-    for (const auto& bez : geom::bezier_segments(s.curve)) {
-      if (!sweep(bez, p, tol, 0, angle)) return std::nullopt;
-    }
+    for (auto& bez : geom::bezier_segments(s.curve)) out.push_back(std::move(bez));
+  }
+  return out;
+}
+
+std::optional<int> TrimLoop::winding_number(std::span<const geom::NurbsCurve2> pieces, const Vec2& p, double tol) {
+  double angle = 0.0;
+  for (const geom::NurbsCurve2& bez : pieces) {
+    if (!sweep(bez, p, tol, 0, angle)) return std::nullopt;
   }
   // A loop whose ends do not quite meet still winds a whole number of times up to its gap.
   return static_cast<int>(std::lround(angle / (2.0 * std::numbers::pi)));

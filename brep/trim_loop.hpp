@@ -4,6 +4,7 @@
 // Queries follow the curves themselves, never a polyline.
 
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "brep/trim_segment.hpp"
@@ -34,6 +35,9 @@ class TrimLoop {
   // lies within `tol` of the loop, where no answer is stable. Exact: Bezier pieces whose box
   // keeps clear of p contribute the angle between their ends; the others are subdivided.
   std::optional<int> winding_number(const geom::Vec2& p, double tol) const;
+  // The same over the loop's Bezier pieces, for many points against one loop.
+  std::vector<geom::NurbsCurve2> bezier_pieces() const;
+  static std::optional<int> winding_number(std::span<const geom::NurbsCurve2> pieces, const geom::Vec2& p, double tol);
   // Distance from p to the loop.
   double distance(const geom::Vec2& p) const;
   // A few points on the loop, spread along every Bezier piece (for nesting and crossing tests).

@@ -16,12 +16,26 @@ void check_inside(double t, double a, double b, const char* what) {
   }
 }
 
+// Knot insertion mixes weights as alpha w + (1 - alpha) w, which rounds: a polynomial input's
+// pieces get weights of 1 - 1e-16 and would count as rational (slower, and inexact tests).
+template <class P>
+void keep_polynomial(std::vector<P>& points, int dim) {
+  for (P& h : points) {
+    h.head(dim) /= h[dim];
+    h[dim] = 1.0;
+  }
+}
+
 }  // namespace
 
 template <int Dim>
 std::pair<NurbsCurve<Dim>, NurbsCurve<Dim>> split(const NurbsCurve<Dim>& c, double u) {
   check_inside(u, c.first_param(), c.last_param(), "split (curve)");
   auto [left, right] = detail::split(detail::as_spline(c), u);
+  if (!c.is_rational()) {
+    keep_polynomial(left.points, Dim);
+    keep_polynomial(right.points, Dim);
+  }
   return {detail::as_curve<Dim>(std::move(left)), detail::as_curve<Dim>(std::move(right))};
 }
 
@@ -46,7 +60,10 @@ std::pair<NurbsSurface, NurbsSurface> split(const NurbsSurface& s, Direction d, 
 template <int Dim>
 std::vector<NurbsCurve<Dim>> bezier_segments(const NurbsCurve<Dim>& c) {
   std::vector<NurbsCurve<Dim>> out;
-  for (auto& seg : detail::bezier_segments(detail::as_spline(c))) out.push_back(detail::as_curve<Dim>(std::move(seg)));
+  for (auto& seg : detail::bezier_segments(detail::as_spline(c))) {
+    if (!c.is_rational()) keep_polynomial(seg.points, Dim);
+    out.push_back(detail::as_curve<Dim>(std::move(seg)));
+  }
   return out;
 }
 
@@ -68,6 +85,7 @@ std::vector<BezierPatch> bezier_patches(const NurbsSurface& s) {
           net[static_cast<std::size_t>(i * nv + j)] = piece.points[static_cast<std::size_t>(j)].segment<4>(4 * i);
         }
       }
+      if (!s.is_rational()) keep_polynomial(net, 3);
       out.emplace_back(strip.degree_u(), strip.degree_v(), std::move(net), u0, u1, v0, v1);
     }
   }

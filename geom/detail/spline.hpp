@@ -109,17 +109,49 @@ std::pair<Spline<P>, Spline<P>> split(Spline<P> s, double u) {
 // The Bezier segments of a clamped spline, in order, each with knots [a]*(p+1) + [b]*(p+1).
 template <class P>
 std::vector<Spline<P>> bezier_segments(Spline<P> s) {
+  // The NURBS Book, A5.6: each span's missing knots inserted locally, O(n p^2) in all (inserting
+  // them one by one into the whole curve would be O(n^2 p)).
   const int p = s.degree;
-  for (double b : interior_breaks(s.knots, p)) raise_multiplicity(s, b, p);
+  const auto& U = s.knots;
+  const auto& pw = s.points;
+  const int m = static_cast<int>(U.size()) - 1;
   std::vector<Spline<P>> out;
-  const int n = s.size();
-  for (int k = p; k < n; ++k) {
-    if (s.knots[k] == s.knots[k + 1]) continue;
-    Spline<P> seg{p, {}, {}};
-    seg.knots.insert(seg.knots.end(), static_cast<std::size_t>(p + 1), s.knots[k]);
-    seg.knots.insert(seg.knots.end(), static_cast<std::size_t>(p + 1), s.knots[k + 1]);
-    seg.points.assign(s.points.begin() + (k - p), s.points.begin() + (k + 1));
-    out.push_back(std::move(seg));
+  std::vector<P> q(pw.begin(), pw.begin() + (p + 1)), next(static_cast<std::size_t>(p + 1), pw[0]);
+  std::vector<double> alphas(static_cast<std::size_t>(p + 1));
+  int a = p, b = p + 1;
+  while (b < m) {
+    const int i = b;
+    while (b < m && U[static_cast<std::size_t>(b + 1)] == U[static_cast<std::size_t>(b)]) ++b;
+    const int mult = b - i + 1;
+    const double lo = U[static_cast<std::size_t>(a)], hi = U[static_cast<std::size_t>(b)];
+    if (mult < p) {
+      const double numer = hi - lo;
+      for (int j = p; j > mult; --j) {
+        alphas[static_cast<std::size_t>(j - mult - 1)] = numer / (U[static_cast<std::size_t>(a + j)] - lo);
+      }
+      const int r = p - mult;
+      for (int j = 1; j <= r; ++j) {
+        const int save = r - j, start = mult + j;
+        for (int k = p; k >= start; --k) {
+          const double alpha = alphas[static_cast<std::size_t>(k - start)];
+          q[static_cast<std::size_t>(k)] = alpha * q[static_cast<std::size_t>(k)] + (1.0 - alpha) * q[static_cast<std::size_t>(k - 1)];
+        }
+        if (b < m) next[static_cast<std::size_t>(save)] = q[static_cast<std::size_t>(p)];
+      }
+    }
+    if (hi > lo) {
+      Spline<P> seg{p, {}, {}};
+      seg.knots.insert(seg.knots.end(), static_cast<std::size_t>(p + 1), lo);
+      seg.knots.insert(seg.knots.end(), static_cast<std::size_t>(p + 1), hi);
+      seg.points = q;
+      out.push_back(std::move(seg));
+    }
+    if (b < m) {
+      for (int k = p - mult; k <= p; ++k) next[static_cast<std::size_t>(k)] = pw[static_cast<std::size_t>(b - p + k)];
+      q = next;
+      a = b;
+      ++b;
+    }
   }
   return out;
 }
