@@ -31,18 +31,45 @@ struct Side {
 
 enum class Fate { kDrop, kKeep, kFlip };
 
-// What the boundary formula does with a piece of one operand's boundary (`first`: of A) that
-// lies `where` the other solid is.
-Fate fate(Operation op, bool first, Containment where) {
-  const bool in = where == Containment::kIn;
+// Where a piece of one operand's boundary lies against the other solid; on its boundary, with
+// the outward normals agreeing or opposed.
+enum class Where { kIn, kOut, kOnSame, kOnOpposite };
+
+// What the boundary formula does with a piece of one operand's boundary (`first`: of A). Pieces
+// on the other's boundary: with agreeing normals the two solids share that face, kept once (A's)
+// by union and intersection and by neither in A - B; with opposed normals the solids touch
+// there, and only A - B keeps A's piece (B's material ends where A's goes on).
+Fate fate(Operation op, bool first, Where where) {
   switch (op) {
-    case Operation::kUnion: return in ? Fate::kDrop : Fate::kKeep;
-    case Operation::kIntersection: return in ? Fate::kKeep : Fate::kDrop;
+    case Operation::kUnion:
+      if (where == Where::kOut) return Fate::kKeep;
+      return where == Where::kOnSame && first ? Fate::kKeep : Fate::kDrop;
+    case Operation::kIntersection:
+      if (where == Where::kIn) return Fate::kKeep;
+      return where == Where::kOnSame && first ? Fate::kKeep : Fate::kDrop;
     case Operation::kDifference:
-      if (first) return in ? Fate::kDrop : Fate::kKeep;
-      return in ? Fate::kFlip : Fate::kDrop;
+      if (first) return where == Where::kOut || where == Where::kOnOpposite ? Fate::kKeep : Fate::kDrop;
+      return where == Where::kIn ? Fate::kFlip : Fate::kDrop;
   }
   return Fate::kDrop;
+}
+
+// Where the point p of a face with outward normal n lies against the other solid: inside,
+// outside, or on a patch of its boundary, comparing the normals there. Nothing when p is on the
+// other's boundary but on no patch's interior (an edge): a face cannot be decided from there.
+std::optional<Where> locate(const geom::Vec3& p, const geom::Vec3& n, const Solid& other,
+                            const pmc::SolidClassifier& classifier, double tol) {
+  const Containment c = classifier.classify(p);
+  if (c == Containment::kIn) return Where::kIn;
+  if (c == Containment::kOut) return Where::kOut;
+  for (const TrimmedPatch& q : other.patches()) {
+    if (!geom::tight_box(q.surface).contains(p, kVertexReach * tol)) continue;
+    const geom::SurfaceProjection foot = geom::closest_point(q.surface, p);
+    if (foot.distance > kVertexReach * tol) continue;
+    if (q.region.classify(geom::Vec2(foot.u, foot.v), parametric_tolerance(q.surface, tol)) != Containment::kIn) continue;
+    return n.dot(q.outward_normal(foot.u, foot.v)) > 0.0 ? Where::kOnSame : Where::kOnOpposite;
+  }
+  return std::nullopt;
 }
 
 // A point of the face to the left of the cycle, well inside it: next to the middle of one of its
@@ -83,7 +110,8 @@ std::optional<geom::Vec2> face_point(const TrimmedPatch& patch, const Cycle& cyc
 // The kept pieces of one patch: its domain split by the cut curves, each face classified.
 void keep_pieces(Operation op, bool first, const TrimmedPatch& patch, int index,
                  const std::vector<geom::NurbsCurve2>& cuts, const std::vector<geom::NurbsCurve2>& along,
-                 const pmc::SolidClassifier& other, double tol, std::vector<TrimmedPatch>& out) {
+                 const Solid& other_solid, const pmc::SolidClassifier& other, double tol,
+                 std::vector<TrimmedPatch>& out) {
   const double ptol = parametric_tolerance(patch.surface, kVertexReach * tol);
   // Curves along the trims split them where they end (there an edge of the other patch starts).
   std::vector<geom::Vec2> splits;
@@ -104,14 +132,15 @@ void keep_pieces(Operation op, bool first, const TrimmedPatch& patch, int index,
                   fmt::format("boolean: patch {} of {}: no point found inside a face of its split domain", index,
                               first ? "A" : "B"));
     }
-    const Containment where = other.classify(patch.surface.evaluate((*q)[0], (*q)[1]));
-    if (where == Containment::kOn) {
+    const geom::Vec3 point = patch.surface.evaluate((*q)[0], (*q)[1]);
+    const std::optional<Where> where = locate(point, patch.outward_normal((*q)[0], (*q)[1]), other_solid, other, tol);
+    if (!where) {
       throw Error(ErrorCode::kUnsupported,
-                  fmt::format("boolean: patch {} of {} lies on the other solid's boundary there (coincident faces "
-                              "are not handled yet)",
-                              index, first ? "A" : "B"));
+                  fmt::format("boolean: patch {} of {} touches the other solid along an edge at ({:.9g}, {:.9g}, "
+                              "{:.9g}): not handled yet",
+                              index, first ? "A" : "B", point.x(), point.y(), point.z()));
     }
-    switch (fate(op, first, where)) {
+    switch (fate(op, first, *where)) {
       case Fate::kDrop: break;
       case Fate::kKeep: keep_straight.push_back(cycle.loop); break;
       case Fate::kFlip: keep_flipped.push_back(cycle.loop); break;
@@ -201,10 +230,10 @@ Model combine(Operation op, const Solid& first, const Solid& second, const Boole
   const pmc::SolidClassifier in_a(a, {tol}), in_b(b, {tol});
   std::vector<TrimmedPatch> patches;
   for (std::size_t i = 0; i < a.patches().size(); ++i) {
-    keep_pieces(op, true, a.patches()[i], static_cast<int>(i), sa.cuts[i], sa.along[i], in_b, tol, patches);
+    keep_pieces(op, true, a.patches()[i], static_cast<int>(i), sa.cuts[i], sa.along[i], b, in_b, tol, patches);
   }
   for (std::size_t j = 0; j < b.patches().size(); ++j) {
-    keep_pieces(op, false, b.patches()[j], static_cast<int>(j), sb.cuts[j], sb.along[j], in_a, tol, patches);
+    keep_pieces(op, false, b.patches()[j], static_cast<int>(j), sb.cuts[j], sb.along[j], a, in_a, tol, patches);
   }
   Model result;
   result.tolerance = tol;

@@ -144,5 +144,37 @@ TEST(Boolean, VolumesAddUpOnFreeFormAndCurvedPairs) {
   }
 }
 
+// Coincident faces: kept once where the solids share them (normals agree), dropped where they
+// touch (normals opposed), A's kept by A - B where B's material ends.
+TEST(Boolean, BoxesSharingAWholeFace) {
+  check_all(make_box(Vec3(1, 1, 1)), make_box(Vec3(1, 1, 1), placed(Vec3(1, 0, 0))), {2.0, 0.0, 1.0});
+}
+
+TEST(Boolean, CoplanarOverlappingFaces) {
+  // Both top faces in z = 1, overlapping in [1, 2]^2; the bottoms likewise in z = 0.
+  check_all(make_box(Vec3(2, 2, 1)), make_box(Vec3(2, 2, 1), placed(Vec3(1, 1, 0))), {7.0, 1.0, 3.0});
+}
+
+TEST(Boolean, IdenticalSolids) {
+  const Solid box = make_box(Vec3(1, 2, 3));
+  check_all(box, box, {6.0, 6.0, 0.0});
+  const Solid ball = make_sphere(1.5);
+  const double v = 4.0 / 3.0 * kPi * 1.5 * 1.5 * 1.5;
+  check_all(ball, ball, {v, v, 0.0});
+  EXPECT_TRUE(combine(Operation::kDifference, ball, ball).solids.empty());
+}
+
+TEST(Boolean, SpheresTouchingAtAPoint) {
+  const double v = 4.0 / 3.0 * kPi;
+  check_all(make_sphere(1.0), make_sphere(1.0, placed(Vec3(2, 0, 0))), {2 * v, 0.0, v});
+}
+
+// A cylinder along the sphere's pole axis: both poles inside it (the napkin ring).
+TEST(Boolean, CylinderThroughTheSpherePoles) {
+  const double r = 0.3, vs = 4.0 / 3.0 * kPi, vc = kPi * r * r * 4.0;
+  const double ring = vs * std::pow(1.0 - r * r, 1.5), inside = vs - ring;
+  check_all(make_sphere(1.0), make_cylinder(r, 4.0, placed(Vec3(0, 0, -2))), {vs + vc - inside, inside, ring});
+}
+
 }  // namespace
 }  // namespace brep::boolean

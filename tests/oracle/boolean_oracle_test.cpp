@@ -42,6 +42,8 @@ TEST(BooleanOracle, ResultsAreValidForOcctAndAgreeWithItsVolumes) {
       {"perpendicular cylinders", make_cylinder(1.0, 4.0, placed(Vec3(0, 0, -2))),
        make_cylinder(0.5, 4.0, placed(Vec3(-2, 0, 0), Vec3::UnitX(), Vec3::UnitY()))},
       {"torus / box", make_torus(2.0, 0.5), make_box(Vec3(3, 3, 3), placed(Vec3(0, 0, -1)))},
+      {"coplanar boxes", make_box(Vec3(2, 2, 1)), make_box(Vec3(2, 2, 1), placed(Vec3(1, 1, 0)))},
+      {"cylinder through the poles", make_sphere(1.0), make_cylinder(0.3, 4.0, placed(Vec3(0, 0, -2)))},
   };
   const io::OracleOperation ops[3] = {io::OracleOperation::kUnion, io::OracleOperation::kIntersection,
                                       io::OracleOperation::kDifference};
