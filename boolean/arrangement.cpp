@@ -18,6 +18,9 @@ namespace {
 using geom::NurbsCurve2;
 using geom::Vec2;
 
+// How far along a curve (fraction of its parameter range) its direction at an end is taken.
+constexpr double kChordFraction = 1e-3;
+
 struct DirectedEdge {
   NurbsCurve2 curve;  // oriented as traversed
   bool cut = false;
@@ -42,11 +45,19 @@ class Vertices {
   std::vector<Vec2> points_;
 };
 
-// The direction the curve leaves its start in: the first derivative, or where it vanishes (a
-// degenerate start) the chord to a nearby point.
+// The direction the curve leaves its start in, as the chord to a point a little way along it:
+// at a crossing of branches the fitted curves' first spans are short and their end tangents
+// loose, and where a curve starts degenerate (at a pole) it has no tangent at all.
 double departure_angle(const NurbsCurve2& c) {
-  Vec2 d = c.derivative(c.first_param(), 1);
-  if (!(d.norm() > 0.0)) d = c.evaluate(c.first_param() + 1e-6 * (c.last_param() - c.first_param())) - c.evaluate(c.first_param());
+  const double a = c.first_param(), b = c.last_param();
+  const Vec2 d = c.evaluate(a + kChordFraction * (b - a)) - c.evaluate(a);
+  return std::atan2(d.y(), d.x());
+}
+
+// The same at the end, looking back along the curve.
+double arrival_back_angle(const NurbsCurve2& c) {
+  const double a = c.first_param(), b = c.last_param();
+  const Vec2 d = c.evaluate(b - kChordFraction * (b - a)) - c.evaluate(b);
   return std::atan2(d.y(), d.x());
 }
 
@@ -130,8 +141,7 @@ std::vector<Cycle> arrange(const TrimmedPatch& patch, const std::vector<NurbsCur
       cur.used = true;
       segments.push_back({cur.curve, {}});
       cycle.is_cut.push_back(cur.cut);
-      const Vec2 back = -cur.curve.derivative(cur.curve.last_param(), 1);
-      const double back_angle = std::atan2(back.y(), back.x());
+      const double back_angle = arrival_back_angle(cur.curve);
       const auto v = static_cast<std::size_t>(cur.to);
       if (v >= outgoing.size() || outgoing[v].empty()) {
         throw Error(ErrorCode::kNotConverged, fmt::format("boolean: a curve ends at ({:.9g}, {:.9g}) in the domain "

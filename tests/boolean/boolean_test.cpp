@@ -176,5 +176,26 @@ TEST(Boolean, CylinderThroughTheSpherePoles) {
   check_all(make_sphere(1.0), make_cylinder(r, 4.0, placed(Vec3(0, 0, -2))), {vs + vc - inside, inside, ring});
 }
 
+// Equal perpendicular cylinders: the intersection curves cross at two singular points.
+TEST(Boolean, EqualPerpendicularCylindersMakeABicylinder) {
+  const Solid a = make_cylinder(1.0, 4.0, placed(Vec3(0, 0, -2)));
+  const Solid b = make_cylinder(1.0, 4.0, placed(Vec3(-2, 0, 0), Vec3::UnitX(), Vec3::UnitY()));
+  const double vc = 4.0 * kPi, bi = 16.0 / 3.0;
+  check_all(a, b, {2 * vc - bi, bi, vc - bi});
+}
+
+// A box face in the plane of the sphere's seam (and through both poles), and one through the
+// poles off the seam: each takes a hemisphere.
+TEST(Boolean, BoxFacesOnTheSeamAndThroughThePoles) {
+  const Solid ball = make_sphere(1.0);
+  const double vs = 4.0 / 3.0 * kPi, half = vs / 2;
+  check_all(ball, make_box(Vec3(4, 2, 4), placed(Vec3(-2, 0, -2))), {vs + 32.0 - half, half, half});
+  check_all(ball, make_box(Vec3(2, 4, 4), placed(Vec3(0, -2, -2))), {vs + 32.0 - half, half, half});
+  // A cap off the poles: height 0.7. The cut circle is fitted to 1e-9 of the model's size (the
+  // box's diagonal, 6): the cap's volume to about 1.5e-9.
+  const double cap = kPi * 0.49 * (3.0 - 0.7) / 3.0;
+  check_all(ball, make_box(Vec3(2, 4, 4), placed(Vec3(0.3, -2, -2))), {vs + 32.0 - cap, cap, vs - cap}, 3e-9);
+}
+
 }  // namespace
 }  // namespace brep::boolean
