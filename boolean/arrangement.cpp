@@ -18,13 +18,14 @@ namespace {
 using geom::NurbsCurve2;
 using geom::Vec2;
 
-// How far along a curve (fraction of its parameter range) its direction at an end is taken.
+// How far along a cut curve (fraction of its parameter range) its direction at an end is taken.
 constexpr double kChordFraction = 1e-3;
 
 struct DirectedEdge {
   NurbsCurve2 curve;  // oriented as traversed
   bool cut = false;
   int from = -1, to = -1;
+  int twin = -1;       // the same cut curve the other way
   double angle = 0.0;  // of the departure direction at `from`
   bool used = false;
 };
@@ -45,20 +46,18 @@ class Vertices {
   std::vector<Vec2> points_;
 };
 
-// The direction the curve leaves its start in, as the chord to a point a little way along it:
-// at a crossing of branches the fitted curves' first spans are short and their end tangents
-// loose, and where a curve starts degenerate (at a pole) it has no tangent at all.
-double departure_angle(const NurbsCurve2& c) {
+// The direction a curve leaves an end in (looking along it from that end). Trims are exact:
+// their tangent (or, where degenerate, the chord to a point a little way along). Cut curves
+// are fitted, and their end spans can be tiny and loose (a branch ended exactly on a crossing
+// point by one short extra span): the chord to a point a little way along.
+Vec2 end_direction(const NurbsCurve2& c, bool at_start, bool cut) {
   const double a = c.first_param(), b = c.last_param();
-  const Vec2 d = c.evaluate(a + kChordFraction * (b - a)) - c.evaluate(a);
-  return std::atan2(d.y(), d.x());
-}
-
-// The same at the end, looking back along the curve.
-double arrival_back_angle(const NurbsCurve2& c) {
-  const double a = c.first_param(), b = c.last_param();
-  const Vec2 d = c.evaluate(b - kChordFraction * (b - a)) - c.evaluate(b);
-  return std::atan2(d.y(), d.x());
+  const double t = at_start ? a : b, sign = at_start ? 1.0 : -1.0;
+  if (!cut) {
+    const Vec2 d = sign * c.derivative(t, 1);
+    if (d.norm() > 0.0) return d;
+  }
+  return c.evaluate(t + sign * kChordFraction * (b - a)) - c.evaluate(t);
 }
 
 // The trim segment cut at the parameters of the cut ends that lie on it.
@@ -110,7 +109,8 @@ std::vector<Cycle> arrange(const TrimmedPatch& patch, const std::vector<NurbsCur
     DirectedEdge e{std::move(curve), cut};
     e.from = vertices.at(e.curve.evaluate(e.curve.first_param()));
     e.to = vertices.at(e.curve.evaluate(e.curve.last_param()));
-    e.angle = departure_angle(e.curve);
+    const Vec2 d = end_direction(e.curve, true, cut);
+    e.angle = std::atan2(d.y(), d.x());
     edges.push_back(std::move(e));
   };
   for (const CsgNode& node : patch.region.nodes()) {
@@ -121,6 +121,9 @@ std::vector<Cycle> arrange(const TrimmedPatch& patch, const std::vector<NurbsCur
   for (const NurbsCurve2* c : open) {
     add(*c, true);
     add(geom::reversed(*c), true);
+    const int n = static_cast<int>(edges.size());
+    edges[static_cast<std::size_t>(n - 2)].twin = n - 1;
+    edges[static_cast<std::size_t>(n - 1)].twin = n - 2;
   }
   // Faces on the left: arriving at a vertex, leave by the first edge clockwise from the way back.
   std::vector<std::vector<int>> outgoing;
@@ -141,7 +144,8 @@ std::vector<Cycle> arrange(const TrimmedPatch& patch, const std::vector<NurbsCur
       cur.used = true;
       segments.push_back({cur.curve, {}});
       cycle.is_cut.push_back(cur.cut);
-      const double back_angle = arrival_back_angle(cur.curve);
+      const Vec2 back = end_direction(cur.curve, false, cur.cut);
+      const double back_angle = std::atan2(back.y(), back.x());
       const auto v = static_cast<std::size_t>(cur.to);
       if (v >= outgoing.size() || outgoing[v].empty()) {
         throw Error(ErrorCode::kNotConverged, fmt::format("boolean: a curve ends at ({:.9g}, {:.9g}) in the domain "
@@ -153,8 +157,10 @@ std::vector<Cycle> arrange(const TrimmedPatch& patch, const std::vector<NurbsCur
       double best_turn = 0.0;
       for (int o : outgoing[v]) {
         // Clockwise angle from the way back to this edge's departure, in (0, 2 pi].
-        double turn = std::fmod(back_angle - edges[static_cast<std::size_t>(o)].angle, two_pi);
-        if (turn <= 1e-12) turn += two_pi;
+        // Going back the way it came (the cut's twin) only when nothing else leaves here: its
+        // direction equals the way back only up to rounding.
+        double turn = o == cur.twin ? two_pi : std::fmod(back_angle - edges[static_cast<std::size_t>(o)].angle, two_pi);
+        if (turn <= 0.0) turn += two_pi;
         if (best < 0 || turn < best_turn) {
           best = o;
           best_turn = turn;

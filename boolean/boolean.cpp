@@ -22,6 +22,8 @@ namespace {
 
 // Ends of cut curves and trims within this many linear tolerances (in the domain) are one vertex.
 constexpr double kVertexReach = 10.0;
+// Open edges named in the error about a solid that is not closed.
+constexpr int kNamedOpenEdges = 5;
 
 struct Side {
   const Solid& solid;
@@ -172,6 +174,26 @@ std::uint64_t fingerprint(const Solid& s) {
   return h;
 }
 
+// The set operation needs closed solids: an edge with one use is a hole in the boundary.
+void require_closed(const Solid& s, const char* name) {
+  std::string open;
+  int count = 0;
+  for (std::size_t e = 0; e < s.edges().size(); ++e) {
+    const Edge& edge = s.edges()[e];
+    if (edge.degenerate || edge.uses.size() != 1) continue;
+    if (++count <= kNamedOpenEdges) {
+      const SegmentUse& u = edge.uses.front();
+      open += fmt::format("{}edge {} (patch {} loop {} segment {})", open.empty() ? "" : ", ", e, u.patch, u.loop,
+                          u.segment);
+    }
+  }
+  if (count > 0) {
+    throw Error(ErrorCode::kInvalidArgument,
+                fmt::format("boolean: solid {} is not closed: {} open edge(s): {}{}", name, count, open,
+                            count > kNamedOpenEdges ? ", ..." : ""));
+  }
+}
+
 }  // namespace
 
 std::string_view to_string(Operation op) {
@@ -185,6 +207,8 @@ std::string_view to_string(Operation op) {
 
 Model combine(Operation op, const Solid& first, const Solid& second, const BooleanOptions& options,
               BooleanStats* stats) {
+  require_closed(first, "A");
+  require_closed(second, "B");
   const bool swap = op != Operation::kDifference && fingerprint(second) < fingerprint(first);
   const Solid& a = swap ? second : first;
   const Solid& b = swap ? first : second;

@@ -9,6 +9,7 @@
 #include "boolean/boolean.hpp"
 #include "brep/mass_properties.hpp"
 #include "brep/primitives.hpp"
+#include "base/error.hpp"
 #include "brep/validity.hpp"
 
 namespace brep::boolean {
@@ -195,6 +196,29 @@ TEST(Boolean, BoxFacesOnTheSeamAndThroughThePoles) {
   // box's diagonal, 6): the cap's volume to about 1.5e-9.
   const double cap = kPi * 0.49 * (3.0 - 0.7) / 3.0;
   check_all(ball, make_box(Vec3(2, 4, 4), placed(Vec3(0.3, -2, -2))), {vs + 32.0 - cap, cap, vs - cap}, 3e-9);
+}
+
+TEST(Boolean, SameBitsOnOneThreadAndOnAll) {
+  const Solid a = make_blob(1.0, 0.2, 5);
+  const Solid b = make_torus(0.8, 0.3, placed(Vec3(0.3, 0.1, 0.2), Vec3(0.2, 1, 0.3).normalized(), Vec3::UnitX()));
+  BooleanOptions one, all;
+  one.threads = 1;
+  all.threads = 0;
+  for (Operation op : {Operation::kUnion, Operation::kIntersection, Operation::kDifference}) {
+    EXPECT_EQ(volume(combine(op, a, b, one)), volume(combine(op, a, b, all))) << to_string(op);
+  }
+}
+
+TEST(Boolean, OpenInputIsAnErrorNamingItsOpenEdges) {
+  const Solid box = make_box(Vec3(1, 1, 1));
+  std::vector<TrimmedPatch> five(box.patches().begin(), box.patches().end() - 1);
+  const Solid open = link_by_geometry(std::move(five), 1e-7);
+  try {
+    combine(Operation::kUnion, open, make_sphere(0.5));
+    ADD_FAILURE() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("solid A is not closed: 4 open edge(s): edge"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
