@@ -20,8 +20,8 @@ namespace {
 
 constexpr const char* kHelp = R"(usage: brep boolean union|intersection|difference A B -o OUT [--json] [--threads N] [--schema ap214|ap242]
 
-The Boolean of the solids of A and B (formats: {}; each file's first solid), written to OUT
-in A's length unit. Prints the result's summary (solids, patches, volume, area, validity) and
+The Boolean of the solids of A and B (formats: {}; a model with several solids stands for
+their union), written to OUT in A's length unit. Prints the result's summary (solids, patches, volume, area, validity) and
 the time taken; an empty result is written as an empty model where the format allows it, and
 reported.
   --threads N   surface pairs in parallel; 0 for all cores [0]
@@ -36,11 +36,11 @@ boolean::Operation operation_of(const std::string& name) {
   throw UsageError(fmt::format("the operation must be union, intersection or difference, not '{}'", name));
 }
 
-const Solid& only_solid(const Model& m, const std::string& path) {
+const Model& only_solids(const Model& m, const std::string& path) {
   if (m.solids.empty()) {
     throw Error(ErrorCode::kInvalidArgument, fmt::format("{}: no closed solid to combine", path));
   }
-  return m.solids.front();
+  return m;
 }
 
 }  // namespace
@@ -60,15 +60,12 @@ int boolean_command(Args args, std::ostream& out, std::ostream& err) {
   const SaveOptions save = save_options(a.value("--schema"));
   const Model ma = load_model(a.positional()[1], Tolerance{}.linear, false, &err);
   const Model mb = load_model(a.positional()[2], Tolerance{}.linear, false, &err);
-  if (ma.solids.size() > 1 || mb.solids.size() > 1) {
-    err << "warning: only the first solid of each model takes part\n";
-  }
   boolean::BooleanOptions options;
   options.tolerance = std::max(ma.tolerance, mb.tolerance);
   options.threads = static_cast<int>(threads);
   boolean::BooleanStats stats;
   const auto start = std::chrono::steady_clock::now();
-  Model result = boolean::combine(op, only_solid(ma, a.positional()[1]), only_solid(mb, a.positional()[2]), options,
+  Model result = boolean::combine(op, only_solids(ma, a.positional()[1]), only_solids(mb, a.positional()[2]), options,
                                   &stats);
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   result.length_unit = ma.length_unit;

@@ -30,6 +30,7 @@ constexpr Command kCommands[] = {
     {"classify", "points in, on or out of a solid", classify_command},
     {"intersect", "intersection curves of the faces of two models", intersect_command},
     {"boolean", "union, intersection or difference of two solids", boolean_command},
+    {"compare", "a Boolean by the engine and by OCCT: volumes, times, validity", compare_command},
     {"version", "print the version", [](Args, std::ostream& out, std::ostream&) {
        out << "brep " << kVersion << "\n";
        return kExitOk;

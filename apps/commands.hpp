@@ -16,5 +16,6 @@ int convert_command(Args args, std::ostream& out, std::ostream& err);
 int classify_command(Args args, std::ostream& out, std::ostream& err);
 int intersect_command(Args args, std::ostream& out, std::ostream& err);
 int boolean_command(Args args, std::ostream& out, std::ostream& err);
+int compare_command(Args args, std::ostream& out, std::ostream& err);
 
 }  // namespace brep::cli

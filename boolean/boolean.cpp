@@ -265,4 +265,20 @@ Model combine(Operation op, const Solid& first, const Solid& second, const Boole
   return result;
 }
 
+Solid unite(const Model& m, const BooleanOptions& options) {
+  if (m.solids.empty()) throw Error(ErrorCode::kInvalidArgument, "boolean: the model has no closed solid");
+  Solid acc = m.solids.front();
+  for (std::size_t k = 1; k < m.solids.size(); ++k) {
+    Model u = combine(Operation::kUnion, acc, m.solids[k], options);
+    acc = std::move(u.solids.front());  // a union of non-empty solids is not empty
+  }
+  return acc;
+}
+
+Model combine(Operation op, const Model& a, const Model& b, const BooleanOptions& options, BooleanStats* stats) {
+  Model result = combine(op, unite(a, options), unite(b, options), options, stats);
+  result.length_unit = a.length_unit;
+  return result;
+}
+
 }  // namespace brep::boolean

@@ -35,4 +35,13 @@ struct BooleanStats {
 Model combine(Operation op, const Solid& a, const Solid& b, const BooleanOptions& options = {},
               BooleanStats* stats = nullptr);
 
+// The union of a model's solids, as one solid (several shells where they do not meet). Throws
+// brep::Error when the model has none.
+Solid unite(const Model& m, const BooleanOptions& options = {});
+
+// Models: each stands for the union of its solids (an assembly's parts merged first), then the
+// operation. Throws brep::Error when a model has no solid.
+Model combine(Operation op, const Model& a, const Model& b, const BooleanOptions& options = {},
+              BooleanStats* stats = nullptr);
+
 }  // namespace brep::boolean

@@ -237,4 +237,30 @@ TEST(Cli, BooleanDrillsABoxAndReportsEmptyResults) {
   EXPECT_EQ(run_cli("boolean union " + pair).exit_code, 2);
 }
 
+TEST(Cli, CompareRunsTheEngineAndOcctOnTheSameBoolean) {
+  ASSERT_EQ(run_cli("make box --size 2,2,2 -o " + temp("cmp_box.btx")).exit_code, 0);
+  ASSERT_EQ(run_cli("make sphere --radius 0.8 --center 1,1,2 -o " + temp("cmp_ball.btx")).exit_code, 0);
+  const CliRun c = run_cli("compare difference " + temp("cmp_box.btx") + " " + temp("cmp_ball.btx") + " --json");
+  if (!BREP_WITH_OCCT) {
+    EXPECT_EQ(c.exit_code, 1);
+    return;
+  }
+  ASSERT_EQ(c.exit_code, 0) << c.output;
+  EXPECT_NE(c.output.find("\"valid\":true"), std::string::npos) << c.output;
+  const auto at = c.output.find("\"volume_difference\":");
+  ASSERT_NE(at, std::string::npos) << c.output;
+  EXPECT_LT(std::abs(std::stod(c.output.substr(at + 20))), 1e-6) << c.output;
+}
+
+// The union of disjoint boxes is one solid of two shells, and takes part in the next Boolean.
+TEST(Cli, BooleansChainThroughSolidsOfSeveralShells) {
+  ASSERT_EQ(run_cli("make box --size 1,1,1 -o " + temp("two_a.btx")).exit_code, 0);
+  ASSERT_EQ(run_cli("make box --size 1,1,1 --center 3,0,0 -o " + temp("two_b.btx")).exit_code, 0);
+  ASSERT_EQ(run_cli("boolean union " + temp("two_a.btx") + " " + temp("two_b.btx") + " -o " + temp("two.btx")).exit_code, 0);
+  ASSERT_EQ(run_cli("make box --size 5,0.5,0.5 --center -1,0.25,0.25 -o " + temp("bar.btx")).exit_code, 0);
+  const CliRun r = run_cli("boolean difference " + temp("two.btx") + " " + temp("bar.btx") + " -o " + temp("two_cut.btx"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NEAR(printed_volume(run_cli("info " + temp("two_cut.btx")).output), 2.0 - 2 * 0.25, 1e-9);
+}
+
 }  // namespace

@@ -209,6 +209,17 @@ TEST(Boolean, SameBitsOnOneThreadAndOnAll) {
   }
 }
 
+TEST(Boolean, AModelStandsForTheUnionOfItsSolids) {
+  Model two;
+  two.solids.push_back(make_box(Vec3(1, 1, 1)));
+  two.solids.push_back(make_box(Vec3(1, 1, 1), placed(Vec3(0.5, 0, 0))));  // overlapping the first by half
+  Model bar;
+  bar.solids.push_back(make_box(Vec3(3, 0.5, 0.5), placed(Vec3(-1, 0.25, 0.25))));
+  EXPECT_NEAR(volume(combine(Operation::kDifference, two, bar)), 1.5 - 1.5 * 0.25, 1e-12);
+  EXPECT_NEAR(volume(combine(Operation::kIntersection, two, bar)), 1.5 * 0.25, 1e-12);
+  EXPECT_THROW(combine(Operation::kUnion, Model{}, bar), Error);
+}
+
 TEST(Boolean, OpenInputIsAnErrorNamingItsOpenEdges) {
   const Solid box = make_box(Vec3(1, 1, 1));
   std::vector<TrimmedPatch> five(box.patches().begin(), box.patches().end() - 1);
