@@ -1,6 +1,7 @@
 #include "boolean/arrangement.hpp"
 
 #include <algorithm>
+#include <map>
 #include <cmath>
 #include <numbers>
 
@@ -73,13 +74,40 @@ std::vector<NurbsCurve2> split_at(const NurbsCurve2& c, const std::vector<Vec2>&
   std::sort(at.begin(), at.end());
   std::vector<NurbsCurve2> pieces;
   double start = c.first_param();
+  const Vec2 end = c.evaluate(c.last_param());
   for (double u : at) {
-    if (u - start <= 1e-12 * span) continue;
+    // Points within the tolerance of each other or of an end are one vertex: no sliver pieces.
+    const Vec2 p = c.evaluate(u);
+    if (u - start <= 1e-12 * span || (p - c.evaluate(start)).norm() <= ptol || (p - end).norm() <= ptol) continue;
     pieces.push_back(geom::segment(c, start, u));
     start = u;
   }
   pieces.push_back(start == c.first_param() ? c : geom::segment(c, start, c.last_param()));
   return pieces;
+}
+
+// A cut with an end that meets nothing (a tangent line touching a face inside it, whose ends
+// are where the other solid's caps touch the face at single points) bounds no face: dropped,
+// repeatedly, as the cuts it leaves dangling. Marked used so that no cycle starts on it.
+void prune_dangling_cuts(std::vector<DirectedEdge>& edges) {
+  for (bool changed = true; changed;) {
+    changed = false;
+    std::map<int, int> degree;  // undirected: each trim piece and each cut (both copies) once
+    for (const DirectedEdge& e : edges) {
+      if (e.used || (e.cut && e.twin < 0)) continue;
+      if (e.cut && &e > &edges[static_cast<std::size_t>(e.twin)]) continue;
+      ++degree[e.from];
+      ++degree[e.to];
+    }
+    for (DirectedEdge& e : edges) {
+      if (e.used || !e.cut) continue;
+      if (degree[e.from] == 1 || degree[e.to] == 1) {
+        e.used = true;
+        edges[static_cast<std::size_t>(e.twin)].used = true;
+        changed = true;
+      }
+    }
+  }
 }
 
 }  // namespace
@@ -125,9 +153,11 @@ std::vector<Cycle> arrange(const TrimmedPatch& patch, const std::vector<NurbsCur
     edges[static_cast<std::size_t>(n - 2)].twin = n - 1;
     edges[static_cast<std::size_t>(n - 1)].twin = n - 2;
   }
+  prune_dangling_cuts(edges);
   // Faces on the left: arriving at a vertex, leave by the first edge clockwise from the way back.
   std::vector<std::vector<int>> outgoing;
   for (std::size_t i = 0; i < edges.size(); ++i) {
+    if (edges[i].used) continue;  // pruned
     const auto v = static_cast<std::size_t>(edges[i].from);
     if (outgoing.size() <= v) outgoing.resize(v + 1);
     outgoing[v].push_back(static_cast<int>(i));

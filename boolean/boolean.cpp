@@ -1,6 +1,7 @@
 #include "boolean/boolean.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <optional>
@@ -29,7 +30,68 @@ struct Side {
   const Solid& solid;
   std::vector<std::vector<geom::NurbsCurve2>> cuts;    // per patch, the cut curves across it
   std::vector<std::vector<geom::NurbsCurve2>> along;   // per patch, cut curves along its trims
+  std::vector<std::vector<geom::Vec2>> splits;         // per patch, more points that split its trims
 };
+
+// The point of the trim curve whose image on the surface is nearest x: samples, then golden
+// section around the best one.
+std::pair<geom::Vec2, double> nearest_on_trim(const geom::NurbsSurface& s, const geom::NurbsCurve2& c, const geom::Vec3& x) {
+  auto dist = [&](double t) {
+    const geom::Vec2 uv = c.evaluate(t);
+    return (s.evaluate(uv[0], uv[1]) - x).norm();
+  };
+  const double a = c.first_param(), b = c.last_param();
+  constexpr int kSamples = 64;
+  int best = 0;
+  double best_d = dist(a);
+  for (int k = 1; k <= kSamples; ++k) {
+    const double d = dist(a + (b - a) * k / kSamples);
+    if (d < best_d) {
+      best_d = d;
+      best = k;
+    }
+  }
+  double lo = a + (b - a) * std::max(0, best - 1) / kSamples, hi = a + (b - a) * std::min(kSamples, best + 1) / kSamples;
+  const double g = 0.5 * (std::sqrt(5.0) - 1.0);
+  for (int k = 0; k < 80 && hi - lo > 1e-15 * (b - a); ++k) {
+    const double m1 = hi - g * (hi - lo), m2 = lo + g * (hi - lo);
+    (dist(m1) < dist(m2) ? hi : lo) = dist(m1) < dist(m2) ? m2 : m1;
+  }
+  const double t = 0.5 * (lo + hi);
+  return {c.evaluate(t), dist(t)};
+}
+
+// Where a cut ends on a trim it splits the edge there, on every patch that uses the edge (the
+// twin segment of a neighbouring patch, or the seam's other side), not only on the patch it cuts.
+void propagate_splits(const Solid& solid, Side& side, double tol) {
+  for (std::size_t p = 0; p < solid.patches().size(); ++p) {
+    const TrimmedPatch& patch = solid.patches()[p];
+    const double ptol = parametric_tolerance(patch.surface, kVertexReach * tol);
+    std::vector<geom::Vec2> ends;
+    for (const auto* list : {&side.cuts[p], &side.along[p]}) {
+      for (const geom::NurbsCurve2& c : *list) {
+        ends.push_back(c.evaluate(c.first_param()));
+        ends.push_back(c.evaluate(c.last_param()));
+      }
+    }
+    for (const geom::Vec2& q : ends) {
+      for (int l = 0; l < patch.region.size(); ++l) {
+        const auto& segments = patch.region.loop(l).segments();
+        for (int k = 0; k < static_cast<int>(segments.size()); ++k) {
+          const TrimSegment& seg = segments[static_cast<std::size_t>(k)];
+          if (!seg.edge.valid() || geom::closest_point(seg.curve, q).distance > ptol) continue;
+          const geom::Vec3 x = patch.surface.evaluate(q[0], q[1]);
+          for (const SegmentUse& use : solid.edge(seg.edge).uses) {
+            if (use.patch == static_cast<int>(p) && use.loop == l && use.segment == k) continue;
+            const TrimmedPatch& other = solid.patch(use.patch);
+            const auto [uv, d] = nearest_on_trim(other.surface, solid.segment(use).curve, x);
+            if (d <= kVertexReach * tol) side.splits[static_cast<std::size_t>(use.patch)].push_back(uv);
+          }
+        }
+      }
+    }
+  }
+}
 
 enum class Fate { kDrop, kKeep, kFlip };
 
@@ -112,11 +174,11 @@ std::optional<geom::Vec2> face_point(const TrimmedPatch& patch, const Cycle& cyc
 // The kept pieces of one patch: its domain split by the cut curves, each face classified.
 void keep_pieces(Operation op, bool first, const TrimmedPatch& patch, int index,
                  const std::vector<geom::NurbsCurve2>& cuts, const std::vector<geom::NurbsCurve2>& along,
-                 const Solid& other_solid, const pmc::SolidClassifier& other, double tol,
-                 std::vector<TrimmedPatch>& out) {
+                 const std::vector<geom::Vec2>& extra_splits, const Solid& other_solid,
+                 const pmc::SolidClassifier& other, double tol, std::vector<TrimmedPatch>& out) {
   const double ptol = parametric_tolerance(patch.surface, kVertexReach * tol);
   // Curves along the trims split them where they end (there an edge of the other patch starts).
-  std::vector<geom::Vec2> splits;
+  std::vector<geom::Vec2> splits = extra_splits;
   for (const geom::NurbsCurve2& c : along) {
     splits.push_back(c.evaluate(c.first_param()));
     splits.push_back(c.evaluate(c.last_param()));
@@ -236,9 +298,11 @@ Model combine(Operation op, const Solid& first, const Solid& second, const Boole
     });
   }
   Side sa{a, std::vector<std::vector<geom::NurbsCurve2>>(a.patches().size()),
-          std::vector<std::vector<geom::NurbsCurve2>>(a.patches().size())};
+          std::vector<std::vector<geom::NurbsCurve2>>(a.patches().size()),
+          std::vector<std::vector<geom::Vec2>>(a.patches().size())};
   Side sb{b, std::vector<std::vector<geom::NurbsCurve2>>(b.patches().size()),
-          std::vector<std::vector<geom::NurbsCurve2>>(b.patches().size())};
+          std::vector<std::vector<geom::NurbsCurve2>>(b.patches().size()),
+          std::vector<std::vector<geom::Vec2>>(b.patches().size())};
   BooleanStats s;
   s.patch_pairs = static_cast<int>(pairs.size());
   for (std::size_t k = 0; k < pairs.size(); ++k) {
@@ -251,13 +315,17 @@ Model combine(Operation op, const Solid& first, const Solid& second, const Boole
     }
   }
   if (stats) *stats = s;
+  propagate_splits(a, sa, tol);
+  propagate_splits(b, sb, tol);
   const pmc::SolidClassifier in_a(a, {tol}), in_b(b, {tol});
   std::vector<TrimmedPatch> patches;
   for (std::size_t i = 0; i < a.patches().size(); ++i) {
-    keep_pieces(op, true, a.patches()[i], static_cast<int>(i), sa.cuts[i], sa.along[i], b, in_b, tol, patches);
+    keep_pieces(op, true, a.patches()[i], static_cast<int>(i), sa.cuts[i], sa.along[i], sa.splits[i], b, in_b, tol,
+                patches);
   }
   for (std::size_t j = 0; j < b.patches().size(); ++j) {
-    keep_pieces(op, false, b.patches()[j], static_cast<int>(j), sb.cuts[j], sb.along[j], a, in_a, tol, patches);
+    keep_pieces(op, false, b.patches()[j], static_cast<int>(j), sb.cuts[j], sb.along[j], sb.splits[j], a, in_a, tol,
+                patches);
   }
   Model result;
   result.tolerance = tol;

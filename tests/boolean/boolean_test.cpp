@@ -198,6 +198,30 @@ TEST(Boolean, BoxFacesOnTheSeamAndThroughThePoles) {
   check_all(ball, make_box(Vec3(2, 4, 4), placed(Vec3(0.3, -2, -2))), {vs + 32.0 - cap, cap, vs - cap}, 3e-9);
 }
 
+// Tangent contact along lines: a cylinder inside a box touching two of its faces.
+TEST(Boolean, CylinderTouchingBoxFacesAlongLines) {
+  const Solid box = make_box(Vec3(2, 1, 1));
+  const Solid cyl = make_cylinder(0.5, 0.6, placed(Vec3(1, 0.5, 0.2)));
+  const double vc = kPi * 0.25 * 0.6;
+  check_all(box, cyl, {2.0, vc, 2.0 - vc});
+}
+
+// Three orthogonal cylinders, the third cutting the bicylinder: 8 (2 - sqrt 2) r^3.
+TEST(Boolean, TricylinderFromARepeatedBoolean) {
+  const Model bi = combine(Operation::kIntersection, make_cylinder(1.0, 4.0, placed(Vec3(0, 0, -2))),
+                           make_cylinder(1.0, 4.0, placed(Vec3(-2, 0, 0), Vec3::UnitX(), Vec3::UnitY())));
+  ASSERT_EQ(bi.solids.size(), 1u);
+  const Solid third = make_cylinder(1.0, 4.0, placed(Vec3(0, -2, 0), Vec3::UnitY(), Vec3::UnitZ()));
+  const double tri = 8.0 * (2.0 - std::sqrt(2.0));
+  const Model m = combine(Operation::kIntersection, bi.solids[0], third);
+  expect_valid(m);
+  // Two fits in a row (each within 1e-9 of the model's size): 3e-9.
+  EXPECT_NEAR(volume(m), tri, 3e-9 * tri);
+  const Model d = combine(Operation::kDifference, bi.solids[0], third);
+  expect_valid(d);
+  EXPECT_NEAR(volume(d), 16.0 / 3.0 - tri, 3e-9 * tri);
+}
+
 TEST(Boolean, SameBitsOnOneThreadAndOnAll) {
   const Solid a = make_blob(1.0, 0.2, 5);
   const Solid b = make_torus(0.8, 0.3, placed(Vec3(0.3, 0.1, 0.2), Vec3(0.2, 1, 0.3).normalized(), Vec3::UnitX()));
