@@ -9,7 +9,9 @@
 #include "boolean/boolean.hpp"
 #include "brep/mass_properties.hpp"
 #include "brep/primitives.hpp"
+#include "io_step/import.hpp"
 #include "io_step/oracle.hpp"
+#include "tests/oracle/samples.hpp"
 
 namespace brep {
 namespace {
@@ -61,6 +63,36 @@ TEST(BooleanOracle, ResultsAreValidForOcctAndAgreeWithItsVolumes) {
       ASSERT_EQ(check.solids.size(), 1u);
       EXPECT_NEAR(check.solids[0].volume, v, 1e-6 * std::max(1.0, std::abs(v)));
     }
+  }
+}
+
+// Sample parts from occt-misc drilled by cylinders, against OCCT on the same solids.
+TEST(BooleanOracle, DrilledSamplePartsAgreeWithOcct) {
+  struct Drill {
+    const char* file;
+    Vec3 origin, axis, ref;
+    double radius, length;
+  };
+  const std::vector<Drill> drills{
+      {"step/screw.step", Vec3(-40, 0, -10), Vec3::UnitX(), Vec3::UnitY(), 3.0, 80.0},
+      {"occ/Pump_Nut.brep", Vec3(82, 270, -50), Vec3::UnitZ(), Vec3::UnitX(), 4.0, 100.0},
+  };
+  for (const Drill& d : drills) {
+    SCOPED_TRACE(d.file);
+    const std::string path = test::kSampleData + d.file;
+    const Model part = io::import_model(path);
+    ASSERT_EQ(part.solids.size(), 1u);
+    const Solid drill = make_cylinder(d.radius, d.length, placed(d.origin, d.axis, d.ref));
+    boolean::BooleanOptions options;
+    options.tolerance = std::max(part.tolerance, 1e-7);
+    const Model ours = boolean::combine(boolean::Operation::kDifference, part.solids[0], drill, options);
+    const Model theirs = io::oracle_boolean(io::OracleOperation::kDifference, part.solids[0], drill, options.tolerance);
+    const io::OracleCheck check = io::oracle_check(ours);
+    EXPECT_TRUE(check.valid);
+    EXPECT_EQ(check.free_edges, 0);
+    const double v = volume(ours), w = volume(theirs);
+    EXPECT_LT(v, volume(part) - 1.0);  // the drill took material away
+    EXPECT_NEAR(v, w, 1e-6 * w);
   }
 }
 
