@@ -9,6 +9,7 @@ brep_add_library(brep_geom geom
     closest_point.cpp
     degree_elevation.cpp
     detail/collocation.cpp
+    direction_cone.cpp
     fitting.cpp
     gauss_legendre.cpp
     interpolation.cpp

@@ -11,6 +11,7 @@
 #include "geom/closest_point.hpp"
 #include "geom/detail/binomial.hpp"
 #include "geom/detail/de_casteljau.hpp"
+#include "geom/direction_cone.hpp"
 #include "geom/splitting.hpp"
 
 namespace brep::geom {
@@ -24,11 +25,7 @@ using HPoint = NurbsCurve2::HPoint;
 constexpr double kCoincidenceCone = 0.1;
 constexpr int kNewtonIterations = 30;
 
-struct Cone {
-  Vec2 axis = Vec2::Zero();
-  double angle = 0.0;
-  bool valid = false;
-};
+using Cone = DirectionCone<2>;
 
 struct Piece {
   std::vector<HPoint> h;  // homogeneous Bezier control points
@@ -61,31 +58,15 @@ std::vector<Vec2> tangent_numerator(const std::vector<HPoint>& h) {
   return out;
 }
 
-Cone cone_of(const std::vector<HPoint>& h) {
+Cone tangent_cone(const std::vector<HPoint>& h) {
   const std::vector<Vec2> d = tangent_numerator(h);
-  Cone c;
-  double largest = 0.0;
-  for (const Vec2& v : d) largest = std::max(largest, v.norm());
-  if (!(largest > 0.0)) return c;
-  Vec2 sum = Vec2::Zero();
-  for (const Vec2& v : d) {
-    if (!(v.norm() > 1e-12 * largest)) return c;
-    sum += v.normalized();
-  }
-  if (!(sum.norm() > 0.0)) return c;
-  c.axis = sum.normalized();
-  double min_cos = 1.0;
-  for (const Vec2& v : d) min_cos = std::min(min_cos, c.axis.dot(v.normalized()));
-  if (!(min_cos > 0.0)) return c;
-  c.angle = std::acos(std::min(1.0, min_cos));
-  c.valid = true;
-  return c;
+  return cone_of<2>(d);
 }
 
 Piece make_piece(std::vector<HPoint> h, double t0, double t1, int depth) {
   Piece p;
   for (const HPoint& x : h) p.box.extend(Vec2(x.head<2>() / x[2]));
-  p.cone = cone_of(h);
+  p.cone = tangent_cone(h);
   p.h = std::move(h);
   p.t0 = t0;
   p.t1 = t1;
@@ -99,11 +80,6 @@ std::pair<Piece, Piece> split(const Piece& p) {
   detail::de_casteljau_split(p.h.data(), 1, n, 0.5, left.data(), right.data());
   const double mid = 0.5 * (p.t0 + p.t1);
   return {make_piece(std::move(left), p.t0, mid, p.depth + 1), make_piece(std::move(right), mid, p.t1, p.depth + 1)};
-}
-
-bool separated(const Cone& a, const Cone& b) {
-  if (!a.valid || !b.valid) return false;
-  return a.angle + b.angle < std::acos(std::min(1.0, std::abs(a.axis.dot(b.axis))));
 }
 
 double width(const Cone& c) { return c.valid ? c.angle : 4.0; }
@@ -137,7 +113,7 @@ class Search {
                                 o_.max_pairs, p.t0, q.t0));
       }
       if (!p.box.overlaps(q.box, o_.tolerance)) continue;
-      if (separated(p.cone, q.cone)) {
+      if (separated_as_lines(p.cone, q.cone)) {
         // At most one crossing: Newton, else split until it converges or the pieces are tiny.
         if (newton_crossing(p, q)) continue;
       } else if (width(p.cone) < kCoincidenceCone && width(q.cone) < kCoincidenceCone && coincide(p, q)) {

@@ -164,31 +164,8 @@ std::pair<NormalNumerator, NormalNumerator> NormalNumerator::split(geom::Directi
   return halves;
 }
 
-NormalCone NormalNumerator::cone() const {
-  NormalCone cone;
-  double largest = 0.0;
-  for (const Vec3& c : m_) largest = std::max(largest, c.norm());
-  if (!(largest > 0.0)) return cone;
-  Vec3 sum = Vec3::Zero();
-  for (const Vec3& c : m_) {
-    const double n = c.norm();
-    if (!(n > kVanishing * largest)) return cone;
-    sum += c / n;
-  }
-  if (!(sum.norm() > 0.0)) return cone;
-  cone.axis = sum.normalized();
-  double min_cos = 1.0;
-  for (const Vec3& c : m_) min_cos = std::min(min_cos, cone.axis.dot(c) / c.norm());
-  if (!(min_cos > 0.0)) return cone;
-  cone.angle = std::acos(std::min(1.0, min_cos));
-  cone.valid = true;
-  return cone;
-}
+NormalCone NormalNumerator::cone() const { return geom::cone_of<3>(m_); }
 
-bool cones_separated(const NormalCone& a, const NormalCone& b) {
-  if (!a.valid || !b.valid) return false;
-  const double gamma = std::acos(std::min(1.0, std::abs(a.axis.dot(b.axis))));
-  return a.angle + b.angle < gamma;
-}
+bool cones_separated(const NormalCone& a, const NormalCone& b) { return geom::separated_as_lines(a, b); }
 
 }  // namespace brep::ssi

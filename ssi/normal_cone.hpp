@@ -11,14 +11,12 @@
 #include <vector>
 
 #include "geom/bezier_patch.hpp"
+#include "geom/direction_cone.hpp"
 
 namespace brep::ssi {
 
-struct NormalCone {
-  geom::Vec3 axis = geom::Vec3::Zero();
-  double angle = 0.0;  // half-angle in radians
-  bool valid = false;  // false when M has a zero or the coefficients span a half-space
-};
+// Invalid where M has a zero or its coefficients span a half-space.
+using NormalCone = geom::DirectionCone<3>;
 
 class NormalNumerator {
  public:

@@ -31,14 +31,6 @@ void expect_valid(const Model& m) {
   }
 }
 
-Placement placed(const Vec3& origin, const Vec3& axis = Vec3::UnitZ(), const Vec3& ref = Vec3::UnitX()) {
-  Placement p;
-  p.origin = origin;
-  p.axis = axis;
-  p.ref_direction = ref;
-  return p;
-}
-
 struct Expected {
   double union_volume, intersection_volume, difference_volume;
 };
@@ -57,7 +49,7 @@ void check_all(const Solid& a, const Solid& b, const Expected& want, double rel 
 
 TEST(Boolean, OverlappingBoxes) {
   const Solid a = make_box(Vec3(2, 2, 2));
-  const Solid b = make_box(Vec3(2, 2, 2), placed(Vec3(1, 0.5, 0.25)));
+  const Solid b = make_box(Vec3(2, 2, 2), Placement{Vec3(1, 0.5, 0.25)});
   const double common = 1.0 * 1.5 * 1.75;
   check_all(a, b, {16.0 - common, common, 8.0 - common});
 }
@@ -98,20 +90,20 @@ TEST(Boolean, CylinderDrilledThroughABox) {
 // along meridians, one of them on the torus's seam.
 TEST(Boolean, BoxTakesAQuarterOfATorus) {
   const Solid torus = make_torus(2.0, 0.5);
-  const Solid box = make_box(Vec3(3, 3, 3), placed(Vec3(0, 0, -1)));
+  const Solid box = make_box(Vec3(3, 3, 3), Placement{Vec3(0, 0, -1)});
   const double vt = 2 * kPi * kPi * 2.0 * 0.25, quarter = vt / 4;
   check_all(torus, box, {vt + 27.0 - quarter, quarter, vt - quarter});
 }
 
 TEST(Boolean, DisjointAndNestedSolids) {
   const Solid a = make_box(Vec3(1, 1, 1));
-  check_all(a, make_box(Vec3(1, 1, 1), placed(Vec3(3, 0, 0))), {2.0, 0.0, 1.0});
+  check_all(a, make_box(Vec3(1, 1, 1), Placement{Vec3(3, 0, 0)}), {2.0, 0.0, 1.0});
   const Solid big = make_box(Vec3(3, 3, 3));
-  const Solid ball = make_sphere(1.0, placed(Vec3(1.5, 1.5, 1.5)));
+  const Solid ball = make_sphere(1.0, Placement{Vec3(1.5, 1.5, 1.5)});
   const double vs = 4.0 / 3.0 * kPi;
   check_all(big, ball, {27.0, vs, 27.0 - vs});
   // An empty result is an empty model, not an error.
-  EXPECT_TRUE(combine(Operation::kIntersection, a, make_box(Vec3(1, 1, 1), placed(Vec3(3, 0, 0)))).solids.empty());
+  EXPECT_TRUE(combine(Operation::kIntersection, a, make_box(Vec3(1, 1, 1), Placement{Vec3(3, 0, 0)})).solids.empty());
   EXPECT_TRUE(combine(Operation::kDifference, ball, big).solids.empty());
 }
 
@@ -122,10 +114,10 @@ TEST(Boolean, VolumesAddUpOnFreeFormAndCurvedPairs) {
     Solid a, b;
   };
   const std::vector<Pair> pairs{
-      {"blob / sphere", make_blob(1.0, 0.2, 3), make_sphere(0.7, placed(Vec3(0.6, 0.2, 0.1)))},
+      {"blob / sphere", make_blob(1.0, 0.2, 3), make_sphere(0.7, Placement{Vec3(0.6, 0.2, 0.1)})},
       {"cone / tilted cylinder", make_cone(1.0, 0.0, 2.0),
-       make_cylinder(0.4, 3.0, placed(Vec3(0.3, 0, -0.5), Vec3(1, 0, 0.2).normalized(), Vec3::UnitY()))},
-      {"torus / sphere", make_torus(2.0, 0.6), make_sphere(1.0, placed(Vec3(2, 0, 0.3)))},
+       make_cylinder(0.4, 3.0, Placement{Vec3(0.3, 0, -0.5), Vec3(1, 0, 0.2).normalized(), Vec3::UnitY()})},
+      {"torus / sphere", make_torus(2.0, 0.6), make_sphere(1.0, Placement{Vec3(2, 0, 0.3)})},
   };
   for (const Pair& p : pairs) {
     SCOPED_TRACE(p.name);
@@ -148,12 +140,12 @@ TEST(Boolean, VolumesAddUpOnFreeFormAndCurvedPairs) {
 // Coincident faces: kept once where the solids share them (normals agree), dropped where they
 // touch (normals opposed), A's kept by A - B where B's material ends.
 TEST(Boolean, BoxesSharingAWholeFace) {
-  check_all(make_box(Vec3(1, 1, 1)), make_box(Vec3(1, 1, 1), placed(Vec3(1, 0, 0))), {2.0, 0.0, 1.0});
+  check_all(make_box(Vec3(1, 1, 1)), make_box(Vec3(1, 1, 1), Placement{Vec3(1, 0, 0)}), {2.0, 0.0, 1.0});
 }
 
 TEST(Boolean, CoplanarOverlappingFaces) {
   // Both top faces in z = 1, overlapping in [1, 2]^2; the bottoms likewise in z = 0.
-  check_all(make_box(Vec3(2, 2, 1)), make_box(Vec3(2, 2, 1), placed(Vec3(1, 1, 0))), {7.0, 1.0, 3.0});
+  check_all(make_box(Vec3(2, 2, 1)), make_box(Vec3(2, 2, 1), Placement{Vec3(1, 1, 0)}), {7.0, 1.0, 3.0});
 }
 
 TEST(Boolean, IdenticalSolids) {
@@ -167,20 +159,20 @@ TEST(Boolean, IdenticalSolids) {
 
 TEST(Boolean, SpheresTouchingAtAPoint) {
   const double v = 4.0 / 3.0 * kPi;
-  check_all(make_sphere(1.0), make_sphere(1.0, placed(Vec3(2, 0, 0))), {2 * v, 0.0, v});
+  check_all(make_sphere(1.0), make_sphere(1.0, Placement{Vec3(2, 0, 0)}), {2 * v, 0.0, v});
 }
 
 // A cylinder along the sphere's pole axis: both poles inside it (the napkin ring).
 TEST(Boolean, CylinderThroughTheSpherePoles) {
   const double r = 0.3, vs = 4.0 / 3.0 * kPi, vc = kPi * r * r * 4.0;
   const double ring = vs * std::pow(1.0 - r * r, 1.5), inside = vs - ring;
-  check_all(make_sphere(1.0), make_cylinder(r, 4.0, placed(Vec3(0, 0, -2))), {vs + vc - inside, inside, ring});
+  check_all(make_sphere(1.0), make_cylinder(r, 4.0, Placement{Vec3(0, 0, -2)}), {vs + vc - inside, inside, ring});
 }
 
 // Equal perpendicular cylinders: the intersection curves cross at two singular points.
 TEST(Boolean, EqualPerpendicularCylindersMakeABicylinder) {
-  const Solid a = make_cylinder(1.0, 4.0, placed(Vec3(0, 0, -2)));
-  const Solid b = make_cylinder(1.0, 4.0, placed(Vec3(-2, 0, 0), Vec3::UnitX(), Vec3::UnitY()));
+  const Solid a = make_cylinder(1.0, 4.0, Placement{Vec3(0, 0, -2)});
+  const Solid b = make_cylinder(1.0, 4.0, Placement{Vec3(-2, 0, 0), Vec3::UnitX(), Vec3::UnitY()});
   const double vc = 4.0 * kPi, bi = 16.0 / 3.0;
   check_all(a, b, {2 * vc - bi, bi, vc - bi});
 }
@@ -190,28 +182,28 @@ TEST(Boolean, EqualPerpendicularCylindersMakeABicylinder) {
 TEST(Boolean, BoxFacesOnTheSeamAndThroughThePoles) {
   const Solid ball = make_sphere(1.0);
   const double vs = 4.0 / 3.0 * kPi, half = vs / 2;
-  check_all(ball, make_box(Vec3(4, 2, 4), placed(Vec3(-2, 0, -2))), {vs + 32.0 - half, half, half});
-  check_all(ball, make_box(Vec3(2, 4, 4), placed(Vec3(0, -2, -2))), {vs + 32.0 - half, half, half});
+  check_all(ball, make_box(Vec3(4, 2, 4), Placement{Vec3(-2, 0, -2)}), {vs + 32.0 - half, half, half});
+  check_all(ball, make_box(Vec3(2, 4, 4), Placement{Vec3(0, -2, -2)}), {vs + 32.0 - half, half, half});
   // A cap off the poles: height 0.7. The cut circle is fitted to 1e-9 of the model's size (the
   // box's diagonal, 6): the cap's volume to about 1.5e-9.
   const double cap = kPi * 0.49 * (3.0 - 0.7) / 3.0;
-  check_all(ball, make_box(Vec3(2, 4, 4), placed(Vec3(0.3, -2, -2))), {vs + 32.0 - cap, cap, vs - cap}, 3e-9);
+  check_all(ball, make_box(Vec3(2, 4, 4), Placement{Vec3(0.3, -2, -2)}), {vs + 32.0 - cap, cap, vs - cap}, 3e-9);
 }
 
 // Tangent contact along lines: a cylinder inside a box touching two of its faces.
 TEST(Boolean, CylinderTouchingBoxFacesAlongLines) {
   const Solid box = make_box(Vec3(2, 1, 1));
-  const Solid cyl = make_cylinder(0.5, 0.6, placed(Vec3(1, 0.5, 0.2)));
+  const Solid cyl = make_cylinder(0.5, 0.6, Placement{Vec3(1, 0.5, 0.2)});
   const double vc = kPi * 0.25 * 0.6;
   check_all(box, cyl, {2.0, vc, 2.0 - vc});
 }
 
 // Three orthogonal cylinders, the third cutting the bicylinder: 8 (2 - sqrt 2) r^3.
 TEST(Boolean, TricylinderFromARepeatedBoolean) {
-  const Model bi = combine(Operation::kIntersection, make_cylinder(1.0, 4.0, placed(Vec3(0, 0, -2))),
-                           make_cylinder(1.0, 4.0, placed(Vec3(-2, 0, 0), Vec3::UnitX(), Vec3::UnitY())));
+  const Model bi = combine(Operation::kIntersection, make_cylinder(1.0, 4.0, Placement{Vec3(0, 0, -2)}),
+                           make_cylinder(1.0, 4.0, Placement{Vec3(-2, 0, 0), Vec3::UnitX(), Vec3::UnitY()}));
   ASSERT_EQ(bi.solids.size(), 1u);
-  const Solid third = make_cylinder(1.0, 4.0, placed(Vec3(0, -2, 0), Vec3::UnitY(), Vec3::UnitZ()));
+  const Solid third = make_cylinder(1.0, 4.0, Placement{Vec3(0, -2, 0), Vec3::UnitY(), Vec3::UnitZ()});
   const double tri = 8.0 * (2.0 - std::sqrt(2.0));
   const Model m = combine(Operation::kIntersection, bi.solids[0], third);
   expect_valid(m);
@@ -224,7 +216,7 @@ TEST(Boolean, TricylinderFromARepeatedBoolean) {
 
 TEST(Boolean, SameBitsOnOneThreadAndOnAll) {
   const Solid a = make_blob(1.0, 0.2, 5);
-  const Solid b = make_torus(0.8, 0.3, placed(Vec3(0.3, 0.1, 0.2), Vec3(0.2, 1, 0.3).normalized(), Vec3::UnitX()));
+  const Solid b = make_torus(0.8, 0.3, Placement{Vec3(0.3, 0.1, 0.2), Vec3(0.2, 1, 0.3).normalized(), Vec3::UnitX()});
   BooleanOptions one, all;
   one.threads = 1;
   all.threads = 0;
@@ -236,9 +228,9 @@ TEST(Boolean, SameBitsOnOneThreadAndOnAll) {
 TEST(Boolean, AModelStandsForTheUnionOfItsSolids) {
   Model two;
   two.solids.push_back(make_box(Vec3(1, 1, 1)));
-  two.solids.push_back(make_box(Vec3(1, 1, 1), placed(Vec3(0.5, 0, 0))));  // overlapping the first by half
+  two.solids.push_back(make_box(Vec3(1, 1, 1), Placement{Vec3(0.5, 0, 0)}));  // overlapping the first by half
   Model bar;
-  bar.solids.push_back(make_box(Vec3(3, 0.5, 0.5), placed(Vec3(-1, 0.25, 0.25))));
+  bar.solids.push_back(make_box(Vec3(3, 0.5, 0.5), Placement{Vec3(-1, 0.25, 0.25)}));
   EXPECT_NEAR(volume(combine(Operation::kDifference, two, bar)), 1.5 - 1.5 * 0.25, 1e-12);
   EXPECT_NEAR(volume(combine(Operation::kIntersection, two, bar)), 1.5 * 0.25, 1e-12);
   EXPECT_THROW(combine(Operation::kUnion, Model{}, bar), Error);

@@ -18,14 +18,6 @@ namespace {
 
 using geom::Vec3;
 
-Placement placed(const Vec3& origin, const Vec3& axis = Vec3::UnitZ(), const Vec3& ref = Vec3::UnitX()) {
-  Placement p;
-  p.origin = origin;
-  p.axis = axis;
-  p.ref_direction = ref;
-  return p;
-}
-
 double volume(const Model& m) {
   double v = 0.0;
   for (const Solid& s : m.solids) v += mass_properties(s).volume;
@@ -39,13 +31,13 @@ TEST(BooleanOracle, ResultsAreValidForOcctAndAgreeWithItsVolumes) {
   };
   const std::vector<Pair> pairs{
       {"rotated boxes", make_box(Vec3(2, 2, 2)),
-       make_box(Vec3(2, 2, 2), placed(Vec3(1, 0.3, 0.2), Vec3(1, 1, 1).normalized(), Vec3(1, -1, 0).normalized()))},
-      {"sphere / cylinder", make_sphere(1.0), make_cylinder(0.5, 3.0, placed(Vec3(0.2, 0.1, -1.5)))},
-      {"perpendicular cylinders", make_cylinder(1.0, 4.0, placed(Vec3(0, 0, -2))),
-       make_cylinder(0.5, 4.0, placed(Vec3(-2, 0, 0), Vec3::UnitX(), Vec3::UnitY()))},
-      {"torus / box", make_torus(2.0, 0.5), make_box(Vec3(3, 3, 3), placed(Vec3(0, 0, -1)))},
-      {"coplanar boxes", make_box(Vec3(2, 2, 1)), make_box(Vec3(2, 2, 1), placed(Vec3(1, 1, 0)))},
-      {"cylinder through the poles", make_sphere(1.0), make_cylinder(0.3, 4.0, placed(Vec3(0, 0, -2)))},
+       make_box(Vec3(2, 2, 2), Placement{Vec3(1, 0.3, 0.2), Vec3(1, 1, 1).normalized(), Vec3(1, -1, 0).normalized()})},
+      {"sphere / cylinder", make_sphere(1.0), make_cylinder(0.5, 3.0, Placement{Vec3(0.2, 0.1, -1.5)})},
+      {"perpendicular cylinders", make_cylinder(1.0, 4.0, Placement{Vec3(0, 0, -2)}),
+       make_cylinder(0.5, 4.0, Placement{Vec3(-2, 0, 0), Vec3::UnitX(), Vec3::UnitY()})},
+      {"torus / box", make_torus(2.0, 0.5), make_box(Vec3(3, 3, 3), Placement{Vec3(0, 0, -1)})},
+      {"coplanar boxes", make_box(Vec3(2, 2, 1)), make_box(Vec3(2, 2, 1), Placement{Vec3(1, 1, 0)})},
+      {"cylinder through the poles", make_sphere(1.0), make_cylinder(0.3, 4.0, Placement{Vec3(0, 0, -2)})},
   };
   const io::OracleOperation ops[3] = {io::OracleOperation::kUnion, io::OracleOperation::kIntersection,
                                       io::OracleOperation::kDifference};
@@ -82,7 +74,7 @@ TEST(BooleanOracle, DrilledSamplePartsAgreeWithOcct) {
     const std::string path = test::kSampleData + d.file;
     const Model part = io::import_model(path);
     ASSERT_EQ(part.solids.size(), 1u);
-    const Solid drill = make_cylinder(d.radius, d.length, placed(d.origin, d.axis, d.ref));
+    const Solid drill = make_cylinder(d.radius, d.length, Placement{d.origin, d.axis, d.ref});
     boolean::BooleanOptions options;
     options.tolerance = std::max(part.tolerance, 1e-7);
     const Model ours = boolean::combine(boolean::Operation::kDifference, part.solids[0], drill, options);

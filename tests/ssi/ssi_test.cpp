@@ -217,6 +217,12 @@ TEST(SsiTest, EqualPerpendicularCylindersCrossAtTwoSingularPoints) {
   }
 }
 
+double rectangles_area(const std::vector<std::pair<Vec2, Vec2>>& rects) {
+  double sum = 0.0;
+  for (const auto& [lo, hi] : rects) sum += (hi - lo).prod();
+  return sum;
+}
+
 bool all_tangential(const ssi::SsiResult& r) {
   for (const ssi::SsiBranch& b : r.branches) {
     if (b.tangential.size() != 1 || b.tangential[0] != std::pair<int, int>{0, static_cast<int>(b.points.size()) - 1}) {
@@ -283,13 +289,8 @@ TEST(SsiTest, OverlappingCoplanarRectanglesAreARegion) {
   ASSERT_EQ(r.regions.size(), 1u);
   EXPECT_TRUE(r.regions[0].same_orientation);
   // The overlap is x in [1, 2]: u in [0.5, 1] on A and [0, 0.5] on B, the whole of v.
-  auto area = [](const std::vector<std::pair<Vec2, Vec2>>& rects) {
-    double sum = 0.0;
-    for (const auto& [lo, hi] : rects) sum += (hi - lo).prod();
-    return sum;
-  };
-  EXPECT_NEAR(area(r.regions[0].rectangles_a), 0.5, 1e-12);
-  EXPECT_NEAR(area(r.regions[0].rectangles_b), 0.5, 1e-12);
+  EXPECT_NEAR(rectangles_area(r.regions[0].rectangles_a), 0.5, 1e-12);
+  EXPECT_NEAR(rectangles_area(r.regions[0].rectangles_b), 0.5, 1e-12);
   for (const auto& [lo, hi] : r.regions[0].rectangles_a) EXPECT_GE(lo[0], 0.5 - 1e-12);
   for (const auto& [lo, hi] : r.regions[0].rectangles_b) EXPECT_LE(hi[0], 0.5 + 1e-12);
 }
@@ -302,13 +303,8 @@ TEST(SsiTest, SphereAndItsRotatedCopyCoincideEverywhere) {
   ASSERT_EQ(r.regions.size(), 1u);
   EXPECT_TRUE(r.regions[0].same_orientation);
   // Every piece of each lies on the other: the rectangles tile both domains.
-  auto area = [](const std::vector<std::pair<Vec2, Vec2>>& rects) {
-    double sum = 0.0;
-    for (const auto& [lo, hi] : rects) sum += (hi - lo).prod();
-    return sum;
-  };
-  EXPECT_NEAR(area(r.regions[0].rectangles_a), 2 * std::numbers::pi * std::numbers::pi, 1e-9);
-  EXPECT_NEAR(area(r.regions[0].rectangles_b), 2 * std::numbers::pi * std::numbers::pi, 1e-9);
+  EXPECT_NEAR(rectangles_area(r.regions[0].rectangles_a), 2 * std::numbers::pi * std::numbers::pi, 1e-9);
+  EXPECT_NEAR(rectangles_area(r.regions[0].rectangles_b), 2 * std::numbers::pi * std::numbers::pi, 1e-9);
 }
 
 // A unit sphere sunk 1e-8 into a gently curved paraboloid at a generic place: a loop of
