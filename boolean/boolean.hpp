@@ -30,8 +30,8 @@ struct BooleanStats {
 };
 
 // A op B for closed solids. The result may be empty (no solid) or hold several shells in one
-// solid. Throws brep::Error naming the patches where a step fails (an SSI bound, a region that
-// cannot be classified).
+// solid. Throws brep::Error naming the open edges of an operand that is not closed, and the
+// patches where a step fails (an SSI bound, a region that cannot be classified).
 Model combine(Operation op, const Solid& a, const Solid& b, const BooleanOptions& options = {},
               BooleanStats* stats = nullptr);
 
