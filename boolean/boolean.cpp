@@ -159,7 +159,7 @@ std::optional<geom::Vec2> face_point(const TrimmedPatch& patch, const Cycle& cyc
     const geom::Vec2 p = c.evaluate(tm), d = c.derivative(tm, 1);
     if (!(d.norm() > 0.0)) continue;
     const geom::Vec2 left(-d.y() / d.norm(), d.x() / d.norm());
-    for (double delta = 1e-2 * domain.diagonal(); delta > 10.0 * ptol; delta *= 0.25) {
+    for (double delta = 1e-2 * domain.diagonal(); delta > 2.0 * ptol; delta *= 0.5) {
       const geom::Vec2 q = p + delta * left;
       if (patch.region.classify(q, ptol) != Containment::kIn) continue;
       const bool clear = std::all_of(curves.begin(), curves.end(), [&](const geom::NurbsCurve2& other) {
