@@ -31,8 +31,6 @@ std::vector<double> chord_parameters(const std::vector<SsiPoint>& points, bool c
 // Points closer than this (x L) are one point to the fit.
 constexpr double kSamePoint = 1e-10;
 
-State state_of(const SsiPoint& p) { return State(p.uv_a[0], p.uv_a[1], p.uv_b[0], p.uv_b[1]); }
-
 // Knot lines across which a surface is at most C1: the pcurves (and the curve, where the
 // surface's shape changes there) have a jump in a second derivative, which a smooth cubic
 // cannot follow; the fitted curves get a join there instead. Slots 0-3 of the state.

@@ -200,13 +200,6 @@ class Marcher {
     return std::min(0.5 * h, 1e-3 * h + across);
   }
 
-  static double distance_to_segment(const Vec3& x, const Vec3& a, const Vec3& b) {
-    const Vec3 ab = b - a;
-    const double len2 = ab.squaredNorm();
-    const double t = len2 > 0.0 ? std::clamp((x - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-    return (x - (a + t * ab)).norm();
-  }
-
   double step_limit(const PairFrame& f, const Vec3& t, double previous) const {
     const double kappa = intersection_curvature(f, t);
     double h = std::min(previous, 0.05 * size_);

@@ -63,15 +63,6 @@ bool on_bound(const SurfacePair& s, const State& x, int i) {
   return x[i] <= s.low()[i] + eps || x[i] >= s.high()[i] - eps;
 }
 
-State p_state(const SsiPoint& p) { return State(p.uv_a[0], p.uv_a[1], p.uv_b[0], p.uv_b[1]); }
-
-double distance_to_segment(const Vec3& x, const Vec3& a, const Vec3& b, double& along) {
-  const Vec3 ab = b - a;
-  const double len2 = ab.squaredNorm();
-  along = len2 > 0.0 ? std::clamp((x - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-  return (x - (a + along * ab)).norm();
-}
-
 // Seeds on the traced branch are used up: within the chord's sagitta of a segment, and with
 // parameters between the segment's ends on both surfaces.
 void consume_seeds(const SurfacePair& s, const std::vector<SsiPoint>& points, const std::vector<double>& curvature,
@@ -86,14 +77,14 @@ void consume_seeds(const SurfacePair& s, const std::vector<SsiPoint>& points, co
       const SsiPoint& p = points[k];
       const SsiPoint& q = points[(k + 1) % n];
       double along = 0.0;
-      const double d = distance_to_segment(seed.at.point, p.point, q.point, along);
+      const double d = distance_to_segment(seed.at.point, p.point, q.point, &along);
       const double h = (q.point - p.point).norm();
       const double kappa = std::max(curvature[k], curvature[(k + 1) % n]);
       if (d > 0.25 * h * h * kappa + slack) continue;
       // On the segment's parameters too, within the larger parameter change of each surface
       // (which also covers the bulge of the arc beyond its ends' box).
-      const State mid = p_state(p) + along * (p_state(q) - p_state(p));
-      const State delta = (p_state(q) - p_state(p)).cwiseAbs();
+      const State mid = state_of(p) + along * (state_of(q) - state_of(p));
+      const State delta = (state_of(q) - state_of(p)).cwiseAbs();
       const double reach_a = std::max(delta[0], delta[1]) + 1e-9 * std::max(span[0], span[1]);
       const double reach_b = std::max(delta[2], delta[3]) + 1e-9 * std::max(span[2], span[3]);
       State off = (seed.x - mid).cwiseAbs();
@@ -102,7 +93,7 @@ void consume_seeds(const SurfacePair& s, const std::vector<SsiPoint>& points, co
       // So is a branch that runs along the seam itself (both ends of the segment on it).
       for (int i = 0; i < 4; ++i) {
         if (!(s.period(i) > 0.0)) continue;
-        const bool along_seam = on_bound(s, p_state(p), i) && on_bound(s, p_state(q), i);
+        const bool along_seam = on_bound(s, state_of(p), i) && on_bound(s, state_of(q), i);
         if (modulo_periods || along_seam) off[i] = std::min(off[i], std::abs(off[i] - s.period(i)));
       }
       if (std::max(off[0], off[1]) <= reach_a && std::max(off[2], off[3]) <= reach_b) {

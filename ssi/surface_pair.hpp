@@ -3,6 +3,7 @@
 // context shared by seeding, marching and fitting. A state x = (ua, va, ub, vb) names a point
 // on each surface; the corrector moves it onto the intersection.
 
+#include <algorithm>
 #include <optional>
 
 #include <Eigen/Core>
@@ -79,6 +80,19 @@ Vec2 local_foot(const geom::NurbsSurface& s, Vec2 uv, const Vec3& p, int iterati
 // The largest absolute principal curvature of the surface at s (unit normal n); zero where
 // the surface is degenerate.
 double max_principal_curvature(const geom::SurfaceD2& s, const Vec3& n);
+
+// The state of a point (its parameters on both surfaces).
+inline State state_of(const SsiPoint& p) { return State(p.uv_a[0], p.uv_a[1], p.uv_b[0], p.uv_b[1]); }
+
+// Distance from x to the segment [a, b]; `along` gets the fraction of the way from a to the
+// nearest point.
+inline double distance_to_segment(const Vec3& x, const Vec3& a, const Vec3& b, double* along = nullptr) {
+  const Vec3 ab = b - a;
+  const double len2 = ab.squaredNorm();
+  const double t = len2 > 0.0 ? std::clamp((x - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  if (along) *along = t;
+  return (x - (a + t * ab)).norm();
+}
 
 // Rates (du, dv) on a surface for the 3D direction t in its tangent plane.
 Vec2 surface_rates(const Vec3& su, const Vec3& sv, const Vec3& t);
