@@ -26,10 +26,11 @@ constexpr Command kCommands[] = {
     {"info", "solids, patches, loops, volume, area, bounding box, validity", info_command},
     {"check", "validity defects; exit 0 valid, 1 invalid", check_command},
     {"make", "primitives: box, sphere, cylinder, cone, torus, blob", make_command},
-    {"convert", "any model format to another (.btx, STEP, IGES, BREP)", convert_command},
+    {"convert", "any model format to another (.btx, STEP, IGES, BREP; meshes)", convert_command},
     {"classify", "points in, on or out of a solid", classify_command},
     {"intersect", "intersection curves of the faces of two models", intersect_command},
     {"boolean", "union, intersection or difference of two solids", boolean_command},
+    {"mesh", "a watertight triangle mesh of a model (.stl .obj .ply .glb)", mesh_command},
     {"compare", "a Boolean by the engine and by OCCT: volumes, times, validity", compare_command},
     {"version", "print the version", [](Args, std::ostream& out, std::ostream&) {
        out << "brep " << kVersion << "\n";

@@ -18,6 +18,7 @@ namespace {
 constexpr const char* kHelp = R"(usage: brep convert IN OUT [--schema ap214|ap242] [--tolerance T] [--skip-bad-faces] [--json]
 
 Reads IN and writes OUT, each in the format of its extension: {}
+OUT may also be a mesh ({}), tessellated with `brep mesh`'s defaults.
 Faces keep their exact NURBS surfaces and trim curves; shared edges stay shared.
   --schema ap214|ap242   the STEP schema of OUT [ap214]
   --tolerance T          the linear tolerance [1e-7] (imported files may raise it to their own)
@@ -31,7 +32,7 @@ OUT is written under a temporary name and renamed: a failure leaves no half-writ
 int convert_command(Args args, std::ostream& out, std::ostream& err) {
   const Arguments a(args, {"--schema", "--tolerance"}, {"--help", "--json", "--skip-bad-faces"});
   if (a.flag("--help")) {
-    out << fmt::format(kHelp, model_formats());
+    out << fmt::format(kHelp, model_formats(), mesh_formats());
     return kExitOk;
   }
   a.require_positional(2, "IN and OUT");

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "apps/arguments.hpp"
+#include "tess/mesh_files.hpp"
 #include "base/error.hpp"
 #include "base/file_extension.hpp"
 #include "brep/text_format.hpp"
@@ -24,7 +25,8 @@ namespace {
   const bool exchange = ext == ".step" || ext == ".stp" || ext == ".iges" || ext == ".igs" || ext == ".brep";
   throw Error(ErrorCode::kUnsupported,
               fmt::format("{}: the '{}' format is not supported{} (supported: {})", path, ext,
-                          exchange ? " by this build (it was built without OCCT)" : "", model_formats()));
+                          exchange ? " by this build (it was built without OCCT)" : "",
+                          fmt::format("{}; meshes {}", model_formats(), mesh_formats())));
 }
 
 }  // namespace
@@ -61,12 +63,30 @@ Model load_model(const std::string& path, double tolerance, bool skip_bad_faces,
 
 SaveOptions save_options(const std::optional<std::string>& schema) {
   if (!schema || *schema == "ap214" || *schema == "AP214") return {};
-  if (*schema == "ap242" || *schema == "AP242") return {true};
+  if (*schema == "ap242" || *schema == "AP242") {
+    SaveOptions options;
+    options.ap242 = true;
+    return options;
+  }
   throw UsageError(fmt::format("option '--schema' must be ap214 or ap242, not '{}'", *schema));
+}
+
+const char* mesh_formats() { return ".stl (binary, or ASCII with --ascii), .obj, .ply, .glb (binary glTF)"; }
+
+tess::Mesh mesh_of(const Model& model, const std::string& path, const tess::TessOptions& options,
+                   tess::TessStats* stats) {
+  try {
+    return tess::tessellate(model, options, stats);
+  } catch (const Error& e) {
+    throw Error(e.code(), fmt::format("{}: cannot be meshed: {}", path, e.what()));
+  }
 }
 
 void save_model(const std::string& path, const Model& model, const SaveOptions& options) {
   const std::string ext = lowercase_extension(path);
+  if (tess::mesh_format_of(path)) {
+    return tess::write_mesh(path, mesh_of(model, path, options.mesh), {options.ascii_stl, model.length_unit});
+  }
   if (ext == kTextFormatExtension) return save_text(path, model);
 #if BREP_WITH_OCCT
   if (io::is_export_format(path)) {

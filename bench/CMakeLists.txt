@@ -24,3 +24,8 @@ add_executable(boolean_bench boolean_bench.cpp)
 target_link_libraries(boolean_bench PRIVATE brep::io brep::boolean fmt::fmt)
 target_compile_options(boolean_bench PRIVATE ${BREP_WARNINGS})
 brep_use_occt(boolean_bench ${BREP_OCCT_LIBS})
+
+add_executable(tess_bench tess_bench.cpp)
+target_link_libraries(tess_bench PRIVATE brep::io brep::boolean brep::tess fmt::fmt)
+target_compile_options(tess_bench PRIVATE ${BREP_WARNINGS})
+brep_use_occt(tess_bench ${BREP_OCCT_LIBS})

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The main job: set up, build, and run the engine on the bundled example data, writing the
 # results to out/: a Boolean on the bundled solids (a free-form blob drilled by a cylinder)
-# written as STEP and checked, then the tour of the NURBS kernel and exact primitives. STL and
-# a picture of the result join once tess/ and render/ exist.
+# written as STEP and checked, and meshed as a watertight STL; then the tour of the NURBS kernel
+# and exact primitives. A picture of the result joins once render/ exists.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 bash "$root/scripts/setup.sh"
@@ -15,6 +15,7 @@ echo
 brep="$build/apps/brep"
 "$brep" boolean difference "$root/examples/data/blob.btx" "$root/examples/data/drill.btx" -o "$root/out/drilled_blob.step"
 "$brep" check "$root/out/drilled_blob.step"
+"$brep" mesh "$root/out/drilled_blob.step" -o "$root/out/drilled_blob.stl"
 echo
 "$brep" make sphere --radius 2 --center 0,0,1 -o "$root/out/sphere.btx"
 "$brep" make torus --major 3 --minor 0.75 --axis 1,1,0 -o "$root/out/torus.btx"

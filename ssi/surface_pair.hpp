@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 
 #include "geom/nurbs_surface.hpp"
+#include "geom/segment_distance.hpp"
 #include "ssi/ssi.hpp"
 
 namespace brep::ssi {
@@ -84,15 +85,7 @@ double max_principal_curvature(const geom::SurfaceD2& s, const Vec3& n);
 // The state of a point (its parameters on both surfaces).
 inline State state_of(const SsiPoint& p) { return State(p.uv_a[0], p.uv_a[1], p.uv_b[0], p.uv_b[1]); }
 
-// Distance from x to the segment [a, b]; `along` gets the fraction of the way from a to the
-// nearest point.
-inline double distance_to_segment(const Vec3& x, const Vec3& a, const Vec3& b, double* along = nullptr) {
-  const Vec3 ab = b - a;
-  const double len2 = ab.squaredNorm();
-  const double t = len2 > 0.0 ? std::clamp((x - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-  if (along) *along = t;
-  return (x - (a + t * ab)).norm();
-}
+using geom::distance_to_segment;
 
 // Rates (du, dv) on a surface for the 3D direction t in its tangent plane.
 Vec2 surface_rates(const Vec3& su, const Vec3& sv, const Vec3& t);

@@ -1,7 +1,8 @@
 include(GoogleTest)
 
 # Shared test helpers: random NURBS entities and shape comparisons.
-add_library(brep_test_support STATIC support/analytic_surfaces.cpp support/random_nurbs.cpp support/shape_compare.cpp)
+add_library(brep_test_support STATIC support/analytic_surfaces.cpp support/random_nurbs.cpp support/shape_compare.cpp
+            support/mesh_readers.cpp)
 target_include_directories(brep_test_support PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(brep_test_support PUBLIC brep::geom GTest::gtest)
 target_compile_options(brep_test_support PRIVATE ${BREP_WARNINGS})
@@ -62,3 +63,9 @@ brep_add_test(ssi_test SOURCES
 brep_add_test(boolean_test SOURCES
   boolean/boolean_test.cpp
   DEPS brep::boolean fmt::fmt)
+
+brep_add_test(tess_test SOURCES
+  tess/domain_triangulation_test.cpp
+  tess/tessellate_test.cpp
+  tess/mesh_files_test.cpp
+  DEPS brep::tess brep::boolean fmt::fmt)

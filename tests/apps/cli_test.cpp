@@ -136,9 +136,9 @@ TEST(Cli, ConvertErrorsNameTheFileAndWriteNothing) {
   EXPECT_NE(missing.output.find("nothing.step: no such file"), std::string::npos) << missing.output;
   EXPECT_FALSE(std::ifstream(temp("out.igs")).good());
   ASSERT_EQ(run_cli("make box -o " + temp("box.btx")).exit_code, 0);
-  const CliRun format = run_cli("convert " + temp("box.btx") + " " + temp("box.obj"));
+  const CliRun format = run_cli("convert " + temp("box.btx") + " " + temp("box.xyz"));
   EXPECT_EQ(format.exit_code, 1);
-  EXPECT_NE(format.output.find("box.obj"), std::string::npos) << format.output;
+  EXPECT_NE(format.output.find("box.xyz"), std::string::npos) << format.output;
   std::remove(temp("unwritten.step").c_str());
   const CliRun schema = run_cli("convert " + temp("box.btx") + " " + temp("unwritten.step") + " --schema ap999");
   EXPECT_EQ(schema.exit_code, 2);
@@ -235,6 +235,40 @@ TEST(Cli, BooleanDrillsABoxAndReportsEmptyResults) {
   EXPECT_NE(empty.output.find("empty"), std::string::npos) << empty.output;
   EXPECT_EQ(run_cli("boolean xor " + pair + " -o " + temp("bool_x.btx")).exit_code, 2);
   EXPECT_EQ(run_cli("boolean union " + pair).exit_code, 2);
+}
+
+TEST(Cli, MeshWritesAClosedMeshOfABooleanResult) {
+  ASSERT_EQ(run_cli("make box --size 2,2,2 -o " + temp("mesh_box.btx")).exit_code, 0);
+  ASSERT_EQ(run_cli("make cylinder --radius 0.5 --height 4 --center 1,1,-1 -o " + temp("mesh_drill.btx")).exit_code, 0);
+  ASSERT_EQ(run_cli("boolean difference " + temp("mesh_box.btx") + " " + temp("mesh_drill.btx") + " -o " +
+                    temp("mesh_drilled.btx")).exit_code, 0);
+  const CliRun mesh = run_cli("mesh " + temp("mesh_drilled.btx") + " -o " + temp("mesh_drilled.stl") + " --tol 0.001 --json");
+  ASSERT_EQ(mesh.exit_code, 0) << mesh.output;
+  EXPECT_NE(mesh.output.find("\"closed\":true"), std::string::npos) << mesh.output;
+  EXPECT_NE(mesh.output.find("\"oriented\":true"), std::string::npos) << mesh.output;
+  // The binary STL holds 50 bytes per triangle after its 84-byte header.
+  std::ifstream stl(temp("mesh_drilled.stl"), std::ios::binary | std::ios::ate);
+  ASSERT_TRUE(stl.good());
+  const long bytes = static_cast<long>(stl.tellg());
+  const std::size_t at = mesh.output.find("\"triangles\":");
+  ASSERT_NE(at, std::string::npos);
+  EXPECT_EQ(bytes, 84 + 50 * std::stol(mesh.output.substr(at + 12)));
+  // The mesh volume is the drilled box's within the tolerance times the area.
+  const std::size_t v = mesh.output.find("\"volume\":");
+  const double pi = 3.14159265358979323846;
+  EXPECT_NEAR(std::stod(mesh.output.substr(v + 9)), 8.0 - pi * 0.25 * 2.0, 0.001 * 30.0) << mesh.output;
+  const CliRun text = run_cli("mesh " + temp("mesh_drilled.btx") + " -o " + temp("mesh_drilled.obj") + " --angle 10");
+  ASSERT_EQ(text.exit_code, 0) << text.output;
+  EXPECT_NE(text.output.find("closed: yes, oriented: yes"), std::string::npos) << text.output;
+  // convert writes meshes too; bad arguments are usage errors, and nothing is written.
+  EXPECT_EQ(run_cli("convert " + temp("mesh_drilled.btx") + " " + temp("mesh_drilled.glb")).exit_code, 0);
+  EXPECT_EQ(run_cli("mesh " + temp("mesh_drilled.btx") + " -o " + temp("mesh_drilled.xyz")).exit_code, 2);
+  EXPECT_EQ(run_cli("mesh " + temp("mesh_drilled.btx") + " -o " + temp("mesh_bad.stl") + " --angle 95").exit_code, 2);
+  EXPECT_EQ(run_cli("mesh " + temp("mesh_drilled.btx") + " -o " + temp("mesh_bad.stl") + " --tol -1").exit_code, 2);
+  EXPECT_FALSE(std::ifstream(temp("mesh_bad.stl")).good());
+  const CliRun missing = run_cli("mesh " + temp("no_such_model.btx") + " -o " + temp("mesh_bad.stl"));
+  EXPECT_EQ(missing.exit_code, 1) << missing.output;
+  EXPECT_NE(missing.output.find("no_such_model.btx"), std::string::npos) << missing.output;
 }
 
 TEST(Cli, CompareRunsTheEngineAndOcctOnTheSameBoolean) {
