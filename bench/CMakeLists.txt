@@ -29,3 +29,8 @@ add_executable(tess_bench tess_bench.cpp)
 target_link_libraries(tess_bench PRIVATE brep::io brep::boolean brep::tess fmt::fmt)
 target_compile_options(tess_bench PRIVATE ${BREP_WARNINGS})
 brep_use_occt(tess_bench ${BREP_OCCT_LIBS})
+
+add_executable(render_bench render_bench.cpp)
+target_link_libraries(render_bench PRIVATE brep::io brep::boolean brep::render fmt::fmt)
+target_compile_options(render_bench PRIVATE ${BREP_WARNINGS})
+brep_use_occt(render_bench ${BREP_OCCT_LIBS})

@@ -18,6 +18,7 @@
 #include <fmt/format.h>
 
 #include "bench/bench_harness.hpp"
+#include "bench/bench_models.hpp"
 #include "boolean/boolean.hpp"
 #include "brep/primitives.hpp"
 #include "brep/text_format.hpp"
@@ -100,28 +101,16 @@ void run(const Case& c) {
              ours.triangle_count() / (cmp.engine_ns * 1e-9) * 1e-6, top.closed() && top.oriented() ? "yes" : "no");
 }
 
-Model single(Solid s) {
-  Model m;
-  m.solids.push_back(std::move(s));
-  return m;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
   const std::string root = argc > 1 ? argv[1] : ".";
   io::silence_occt();
   std::vector<Case> cases;
-  cases.push_back({"NURBS sphere r=1 @1e-3", single(make_sphere(1.0)), 1e-3});
-  cases.push_back({"NURBS sphere r=1 @1e-4", single(make_sphere(1.0)), 1e-4});
-  cases.push_back({"torus 2/0.5 @1e-3", single(make_torus(2.0, 0.5)), 1e-3});
-  try {
-    const Model blob = load_text(root + "/examples/data/blob.btx", 1e-7);
-    const Model drill = load_text(root + "/examples/data/drill.btx", 1e-7);
-    cases.push_back({"drilled blob (demo) @1e-3", boolean::combine(boolean::Operation::kDifference, blob, drill), 1e-3});
-  } catch (const std::exception& e) {
-    fmt::print("demo data not found under {} ({}); pass the repository root as the first argument\n", root, e.what());
-  }
+  cases.push_back({"NURBS sphere r=1 @1e-3", bench::single(make_sphere(1.0)), 1e-3});
+  cases.push_back({"NURBS sphere r=1 @1e-4", bench::single(make_sphere(1.0)), 1e-4});
+  cases.push_back({"torus 2/0.5 @1e-3", bench::single(make_torus(2.0, 0.5)), 1e-3});
+  if (auto demo = bench::demo_result(root)) cases.push_back({"drilled blob (demo) @1e-3", std::move(*demo), 1e-3});
   for (const char* sample : {"occ/Pump_Nut.brep", "occ/Motor-c.brep", "occ/Top.brep"}) {
     try {
       Model m = io::import_model(std::string("/usr/share/opencascade/data/") + sample);

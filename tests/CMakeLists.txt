@@ -69,3 +69,7 @@ brep_add_test(tess_test SOURCES
   tess/tessellate_test.cpp
   tess/mesh_files_test.cpp
   DEPS brep::tess brep::boolean fmt::fmt)
+
+brep_add_test(render_test SOURCES
+  render/render_test.cpp
+  DEPS brep::render brep::boolean fmt::fmt)

@@ -174,7 +174,7 @@ TEST(Cli, ClassifyPrintsOneWordPerPointInOrder) {
 TEST(Cli, CheckFailsOnAnOpenShell) {
   // A box written by make, with its last patch block cut out of the file: four edges lose
   // their twins.
-  const std::string file = temp("box.btx");
+  const std::string file = temp("open_box.btx");
   ASSERT_EQ(run_cli("make box -o " + file).exit_code, 0);
   std::ifstream in(file);
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -269,6 +269,30 @@ TEST(Cli, MeshWritesAClosedMeshOfABooleanResult) {
   const CliRun missing = run_cli("mesh " + temp("no_such_model.btx") + " -o " + temp("mesh_bad.stl"));
   EXPECT_EQ(missing.exit_code, 1) << missing.output;
   EXPECT_NE(missing.output.find("no_such_model.btx"), std::string::npos) << missing.output;
+}
+
+TEST(Cli, RenderWritesAPictureOfTheRequestedSize) {
+  ASSERT_EQ(run_cli("make torus --major 2 --minor 0.5 -o " + temp("render_torus.btx")).exit_code, 0);
+  const CliRun r = run_cli("render " + temp("render_torus.btx") + " -o " + temp("render_torus.png") +
+                           " --size 64x48 --view top --samples 1");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::ifstream png(temp("render_torus.png"), std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(png)), std::istreambuf_iterator<char>());
+  ASSERT_GT(bytes.size(), 24u);
+  EXPECT_EQ(bytes.substr(1, 3), "PNG");
+  auto be32 = [&](std::size_t at) {
+    return (static_cast<unsigned char>(bytes[at]) << 24) | (static_cast<unsigned char>(bytes[at + 1]) << 16) |
+           (static_cast<unsigned char>(bytes[at + 2]) << 8) | static_cast<unsigned char>(bytes[at + 3]);
+  };
+  EXPECT_EQ(be32(16), 64);
+  EXPECT_EQ(be32(20), 48);
+  EXPECT_EQ(run_cli("render " + temp("render_torus.btx") + " -o " + temp("render_z.png") +
+                    " --size 64x48 --zebra --projection perspective --view 1,2,-1").exit_code, 0);
+  EXPECT_EQ(run_cli("render " + temp("render_torus.btx") + " -o " + temp("render_bad.png") + " --size 64").exit_code, 2);
+  EXPECT_EQ(run_cli("render " + temp("render_torus.btx") + " -o " + temp("render_bad.png") + " --view sideways").exit_code, 2);
+  EXPECT_EQ(run_cli("render " + temp("render_torus.btx") + " -o " + temp("render_bad.png") + " --samples 3").exit_code, 2);
+  EXPECT_EQ(run_cli("render " + temp("render_torus.btx") + " -o " + temp("render_bad.jpg")).exit_code, 2);
+  EXPECT_FALSE(std::ifstream(temp("render_bad.png")).good());
 }
 
 TEST(Cli, CompareRunsTheEngineAndOcctOnTheSameBoolean) {
