@@ -120,9 +120,10 @@ class Marcher {
         // The pcurves must turn slowly too: near a pole a short 3D step sweeps a long way
         // round in parameters, and the fitted pcurves need the points there.
         if (h > kParameterTurnFloor * size_ && pcurve_turn(rate, s_.parameter_rates(g, tn)) > 2.0 * o_.max_turn) continue;
-        // Closed: the step passed the start's normal plane close to it.
-        if (half.states.size() >= 3 && (p0 - p).dot(t) > 0.0 && (p0 - q).dot(t) <= 0.0 &&
-            distance_to_segment(p0, p, q) <= closure_reach(h, g.sine)) {
+        // Closed: the step passed the start's normal plane, and the curve meets that plane
+        // at the start. (The chord alone misses the start by up to its sagitta, far more than
+        // the reach: a loop would run a second lap before a chord happened to pass close.)
+        if (half.states.size() >= 3 && (p0 - p).dot(t) > 0.0 && (p0 - q).dot(t) <= 0.0 && closes_at(p0, t, x, *y, p, q, h, g.sine)) {
           half.closed = true;
           half.end = EndKind::kClosed;
           return half;
@@ -190,6 +191,22 @@ class Marcher {
     const Vec3 q = on_a ? s_.b().evaluate(foot[0], foot[1]) : s_.a().evaluate(foot[0], foot[1]);
     if ((q - pole).norm() > s_.point_tolerance()) return std::nullopt;
     return x;
+  }
+
+  // Whether the curve between the states x (at p) and y (at q) meets the plane through the
+  // start p0 normal to t within the closure reach of p0.
+  bool closes_at(const Vec3& p0, const Vec3& t, const State& x, const State& y, const Vec3& p, const Vec3& q, double h,
+                 double sine) const {
+    double along = 0.0;
+    const double chord_distance = distance_to_segment(p0, p, q, &along);
+    if (chord_distance > 0.5 * h) return false;  // another lap entirely
+    Constraint c;
+    c.normal = t;
+    c.origin = p0;
+    const std::optional<State> z = s_.correct(x + along * (y - x), c);
+    if (!z) return chord_distance <= closure_reach(h, sine);
+    const PairFrame g = s_.frame(*z);
+    return (0.5 * (g.a.point + g.b.point) - p0).norm() <= closure_reach(h, sine);
   }
 
   // How close a step must pass its start to close the loop: where the surfaces meet at a small

@@ -63,6 +63,21 @@ TEST(Boolean, SphereThroughABoxFace) {
   check_all(box, sphere, {8.0 + half, half, 8.0 - half});
 }
 
+// A sphere centred in a cube pokes out through all six faces: six cut circles, two of them
+// latitude circles that close on themselves in one lap (they used to be traced twice round,
+// which made degenerate-looking edges and a wrong volume).
+TEST(Boolean, SphereThroughEverySideOfABox) {
+  const Solid box = make_box(Vec3(2, 2, 2));
+  const Solid sphere = make_sphere(1.2, Placement{Vec3(1, 1, 1)});
+  const double ball = 4.0 / 3.0 * kPi * 1.2 * 1.2 * 1.2;
+  const double h = 0.2;  // each cap's height
+  const double caps = 6.0 * kPi * h * h * (3.0 * 1.2 - h) / 3.0;
+  const double common = ball - caps;
+  // Six fitted cut circles, each within the 1e-9 fit tolerance: 1.6e-9 absolute on the
+  // difference's 1.6 (tightening the fit for Booleans is open work, issue 7).
+  check_all(box, sphere, {8.0 + caps, common, 8.0 - common}, 2e-9);
+}
+
 TEST(Boolean, TwoSpheresMakeALens) {
   const Solid a = make_sphere(1.0);
   Placement at;
