@@ -104,11 +104,19 @@ CsgTree2D CsgTree2D::from_odd_winding(std::vector<TrimLoop> loops, double tol) {
   return tree;
 }
 
-Containment CsgTree2D::classify(const geom::Vec2& uv, double tol) const {
+Containment CsgTree2D::classify(const geom::Vec2& uv, double tol) const { return RegionClassifier(*this).classify(uv, tol); }
+
+RegionClassifier::RegionClassifier(const CsgTree2D& region) {
+  for (const CsgNode& node : region.nodes()) loops_.push_back({node.loop.bounds(), node.loop.bezier_pieces()});
+}
+
+// A point is in the region when an odd number of loops winds around it (islands and lakes
+// alternate with the nesting), on it when it is within tol of a loop.
+Containment RegionClassifier::classify(const geom::Vec2& uv, double tol) const {
   int enclosing = 0;
-  for (const CsgNode& node : nodes_) {
-    if (!node.loop.bounds().contains(uv, tol)) continue;
-    const auto w = node.loop.winding_number(uv, tol);
+  for (const Loop& loop : loops_) {
+    if (!loop.box.contains(uv, tol)) continue;
+    const auto w = TrimLoop::winding_number(loop.pieces, uv, tol);
     if (!w) return Containment::kOn;
     if (*w != 0) ++enclosing;
   }

@@ -49,4 +49,19 @@ class CsgTree2D {
   std::vector<CsgNode> nodes_;
 };
 
+// CsgTree2D::classify for many points against one region: each loop's Bezier pieces are made
+// once (the tree makes them on every query). Keeps no reference to the tree.
+class RegionClassifier {
+ public:
+  explicit RegionClassifier(const CsgTree2D& region);
+  Containment classify(const geom::Vec2& uv, double tol) const;
+
+ private:
+  struct Loop {
+    geom::Box2 box;
+    std::vector<geom::NurbsCurve2> pieces;
+  };
+  std::vector<Loop> loops_;
+};
+
 }  // namespace brep

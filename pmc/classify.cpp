@@ -38,6 +38,7 @@ SolidClassifier::SolidClassifier(const Solid& solid, const ClassifyOptions& opti
   for (int p = 0; p < static_cast<int>(solid.patches().size()); ++p) {
     const TrimmedPatch& patch = solid.patch(p);
     uv_tolerance_.push_back(parametric_tolerance(patch.surface, options.tolerance));
+    regions_.emplace_back(patch.region);
     for (geom::BezierPatch& b : geom::bezier_patches(patch.surface)) {
       boxes.push_back(b.control_box().inflated(options.tolerance));
       bounds_.extend(boxes.back());
@@ -86,7 +87,7 @@ std::vector<SolidClassifier::TrimmedHit> SolidClassifier::trimmed_hits(const Ray
     merge_duplicates(list, options_.tolerance);
     for (const RayHit& h : list) {
       if (h.t < t_min) continue;
-      const Containment c = solid_.patch(p).region.classify(Vec2(h.u, h.v), uv_tolerance_[static_cast<std::size_t>(p)]);
+      const Containment c = regions_[static_cast<std::size_t>(p)].classify(Vec2(h.u, h.v), uv_tolerance_[static_cast<std::size_t>(p)]);
       if (c != Containment::kOut) out.push_back({h, p, c});
     }
   }
@@ -128,7 +129,7 @@ bool SolidClassifier::near_boundary(const Vec3& p) const {
     const TrimmedPatch& patch = solid_.patch(piece.patch);
     const Vec2 uv = foot_in(patch.surface, p, piece.u0, piece.u1, piece.v0, piece.v1);
     if ((patch.surface.evaluate(uv.x(), uv.y()) - p).norm() > options_.tolerance) return;
-    if (patch.region.classify(uv, uv_tolerance_[static_cast<std::size_t>(piece.patch)]) != Containment::kOut) {
+    if (regions_[static_cast<std::size_t>(piece.patch)].classify(uv, uv_tolerance_[static_cast<std::size_t>(piece.patch)]) != Containment::kOut) {
       on = true;
     } else {
       outside.push_back(piece.patch);

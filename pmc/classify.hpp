@@ -49,6 +49,7 @@ class SolidClassifier {
   ClassifyOptions options_;
   std::vector<Piece> pieces_;
   std::vector<double> uv_tolerance_;  // per patch
+  std::vector<RegionClassifier> regions_;  // per patch: the 2D PMC of its trimmed region
   BoxTree tree_;     // the pieces, for rays
   BoxTree shell_;    // flat sub-pieces, for the near-boundary test
   struct ShellPiece {

@@ -7,7 +7,7 @@
 namespace brep::render {
 
 TrimGrid::TrimGrid(const CsgTree2D& region, const geom::Box2& domain, double tol, int cells)
-    : region_(&region), box_(domain), n_(std::max(1, cells)), tol_(tol),
+    : exact_(region), region_(&region), box_(domain), n_(std::max(1, cells)), tol_(tol),
       cells_(static_cast<std::size_t>(n_) * static_cast<std::size_t>(n_), Cell::kOut) {
   const geom::Vec2 size = box_.extent().cwiseMax(geom::Vec2::Constant(1e-300));
   auto cell_of = [&](const geom::Vec2& p) {
@@ -15,7 +15,6 @@ TrimGrid::TrimGrid(const CsgTree2D& region, const geom::Box2& domain, double tol
     return std::array<int, 2>{std::clamp(static_cast<int>(std::floor(f.x())), 0, n_ - 1),
                               std::clamp(static_cast<int>(std::floor(f.y())), 0, n_ - 1)};
   };
-  for (const CsgNode& node : region.nodes()) loops_.push_back({node.loop.bounds(), node.loop.bezier_pieces()});
   // Cells a trim passes through, by dense samples, dilated by one cell so that the curve
   // between samples is covered too.
   std::vector<char> near(cells_.size(), 0);
@@ -87,17 +86,6 @@ bool TrimGrid::contains(const geom::Vec2& uv) const {
   const Cell c = cells_[static_cast<std::size_t>(static_cast<int>(f.y()) * n_ + static_cast<int>(f.x()))];
   if (c == Cell::kNearTrim) return exact_contains(uv);
   return c == Cell::kIn;
-}
-
-bool TrimGrid::exact_contains(const geom::Vec2& uv) const {
-  int enclosing = 0;
-  for (const Loop& loop : loops_) {
-    if (!loop.box.contains(uv, tol_)) continue;
-    const auto w = TrimLoop::winding_number(loop.pieces, uv, tol_);
-    if (!w) return true;  // on the trim: kept
-    if (*w != 0) ++enclosing;
-  }
-  return enclosing % 2 == 1;
 }
 
 }  // namespace brep::render

@@ -24,13 +24,8 @@ class TrimGrid {
 
  private:
   enum class Cell : char { kIn, kOut, kNearTrim };
-  // CsgTree2D::classify with each loop's Bezier pieces made once, not per query.
-  bool exact_contains(const geom::Vec2& uv) const;
-  struct Loop {
-    geom::Box2 box;
-    std::vector<geom::NurbsCurve2> pieces;
-  };
-  std::vector<Loop> loops_;
+  bool exact_contains(const geom::Vec2& uv) const { return exact_.classify(uv, tol_) != Containment::kOut; }
+  RegionClassifier exact_{CsgTree2D{}};
   const CsgTree2D* region_ = nullptr;
   geom::Box2 box_;
   int n_ = 0;
