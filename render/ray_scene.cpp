@@ -149,7 +149,9 @@ bool RayScene::hit_leaf(const Leaf& leaf, const pmc::Ray& ray, double t_min, dou
   }
   const Face& face = faces_[static_cast<std::size_t>(leaf.face)];
   const geom::NurbsSurface& s = face.patch->surface;
-  double u = leaf.u0 + f.x() * (leaf.u1 - leaf.u0), v = leaf.v0 + f.y() * (leaf.v1 - leaf.v0);
+  const double u_leaf = leaf.u0 + f.x() * (leaf.u1 - leaf.u0), v_leaf = leaf.v0 + f.y() * (leaf.v1 - leaf.v0);
+  const double t_leaf = t;
+  double u = u_leaf, v = v_leaf;
   // Newton on S(u, v) = o + t d from the leaf's estimate, kept in the surface's domain.
   geom::SurfaceD1 d = s.evaluate_d1(u, v);
   for (int iteration = 0; iteration < 8; ++iteration) {
@@ -171,9 +173,9 @@ bool RayScene::hit_leaf(const Leaf& leaf, const pmc::Ray& ray, double t_min, dou
   const double su = 0.5 * (leaf.u1 - leaf.u0), sv = 0.5 * (leaf.v1 - leaf.v0);
   if (std::abs(u - 0.5 * (leaf.u0 + leaf.u1)) > 2.0 * su || std::abs(v - 0.5 * (leaf.v0 + leaf.v1)) > 2.0 * sv ||
       !std::isfinite(t)) {
-    triangle_hit(ray, leaf.p00, leaf.p10, leaf.p11, t, b1, b2) || triangle_hit(ray, leaf.p00, leaf.p11, leaf.p01, t, b1, b2);
-    u = leaf.u0 + f.x() * (leaf.u1 - leaf.u0);
-    v = leaf.v0 + f.y() * (leaf.v1 - leaf.v0);
+    t = t_leaf;
+    u = u_leaf;
+    v = v_leaf;
     d = s.evaluate_d1(u, v);
   }
   if (!(t > t_min) || !(t < best)) return false;

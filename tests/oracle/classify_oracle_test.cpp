@@ -97,13 +97,9 @@ class SampleClassification : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(SampleClassification, SameAsOcctAwayFromTheBoundary) {
   const std::string name = GetParam();
-  if (test::known_bad_samples().count(name)) GTEST_SKIP() << "known: " << test::known_bad_samples().at(name);
-  Model m;
-  try {
-    m = io::import_model(test::kSampleData + name);
-  } catch (const Error& e) {
-    GTEST_SKIP() << "not imported (see the import test): " << e.what();
-  }
+  test::SampleModel sample = test::load_sample(name);
+  if (!sample.model) GTEST_SKIP() << sample.skip_reason;
+  Model& m = *sample.model;
   if (m.solids.empty()) GTEST_SKIP() << "no closed solid";
   constexpr std::size_t kSolidsPerFile = 3;
   for (std::size_t i = 0; i < m.solids.size() && i < kSolidsPerFile; ++i) {

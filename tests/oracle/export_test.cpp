@@ -188,13 +188,9 @@ class SampleRoundTrip : public ::testing::TestWithParam<std::string> {};
 // Import -> export -> import on OCCT's samples, through STEP and IGES.
 TEST_P(SampleRoundTrip, ValidSameFacesSameVolumes) {
   const std::string name = GetParam();
-  if (test::known_bad_samples().count(name)) GTEST_SKIP() << "known: " << test::known_bad_samples().at(name);
-  Model model;
-  try {
-    model = io::import_model(test::kSampleData + name);
-  } catch (const Error& e) {
-    GTEST_SKIP() << "not imported (see the import test): " << e.what();
-  }
+  test::SampleModel sample = test::load_sample(name);
+  if (!sample.model) GTEST_SKIP() << sample.skip_reason;
+  Model& model = *sample.model;
   const std::vector<io::OracleSolid> original = io::oracle_solids(test::kSampleData + name);
   // Files whose gaps exceed the precision OCCT's readers assume are healed on reading: their
   // trims may move within the file's tolerance, anywhere on the surface.

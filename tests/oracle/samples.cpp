@@ -4,6 +4,7 @@
 #include <cctype>
 #include <filesystem>
 
+#include "base/error.hpp"
 #include "io_step/import.hpp"
 
 namespace brep::test {
@@ -30,6 +31,16 @@ std::vector<std::string> sample_files() {
   }
   std::sort(out.begin(), out.end());
   return out;
+}
+
+SampleModel load_sample(const std::string& sample) {
+  const auto known = known_bad_samples().find(sample);
+  if (known != known_bad_samples().end()) return {std::nullopt, "known: " + known->second};
+  try {
+    return {io::import_model(kSampleData + sample), ""};
+  } catch (const Error& e) {
+    return {std::nullopt, std::string("not imported (see the import test): ") + e.what()};
+  }
 }
 
 std::string test_name(const std::string& sample) {

@@ -2,8 +2,11 @@
 // OCCT's sample data (Debian's occt-misc), shared by the oracle tests.
 
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
+
+#include "brep/solid.hpp"
 
 namespace brep::test {
 
@@ -14,6 +17,14 @@ const std::map<std::string, std::string>& known_bad_samples();
 
 // "step/screw.step", ...: every STEP, IGES and BREP file under kSampleData, sorted.
 std::vector<std::string> sample_files();
+
+// A sample imported for a test, or why the test skips it (a known disagreement, or a file the
+// importer refuses: the import test judges those).
+struct SampleModel {
+  std::optional<Model> model;
+  std::string skip_reason;
+};
+SampleModel load_sample(const std::string& sample);
 
 // A sample's name as a GoogleTest parameter name.
 std::string test_name(const std::string& sample);

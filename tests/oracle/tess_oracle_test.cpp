@@ -24,13 +24,9 @@ class SampleMesh : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(SampleMesh, SolidsGiveClosedMeshesWithinTheTolerance) {
   const std::string name = GetParam();
-  if (test::known_bad_samples().count(name)) GTEST_SKIP() << "known: " << test::known_bad_samples().at(name);
-  Model model;
-  try {
-    model = io::import_model(test::kSampleData + name);
-  } catch (const Error& e) {
-    GTEST_SKIP() << "not imported: " << e.what();
-  }
+  test::SampleModel sample = test::load_sample(name);
+  if (!sample.model) GTEST_SKIP() << sample.skip_reason;
+  const Model& model = *sample.model;
   tess::TessStats stats;
   const tess::Mesh mesh = tess::tessellate(model, {}, &stats);
   EXPECT_EQ(stats.faces_at_vertex_limit, 0) << name;
