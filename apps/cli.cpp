@@ -30,6 +30,7 @@ constexpr Command kCommands[] = {
     {"classify", "points in, on or out of a solid", classify_command},
     {"intersect", "intersection curves of the faces of two models", intersect_command},
     {"boolean", "union, intersection or difference of two solids", boolean_command},
+    {"trim", "a face trimmed by closed curves drawn in its domain (islands, lakes)", trim_command},
     {"mesh", "a watertight triangle mesh of a model (.stl .obj .ply .glb)", mesh_command},
     {"render", "a ray-traced PNG of a model from its exact surfaces (shaded or zebra)", render_command},
     {"compare", "a Boolean by the engine and by OCCT: volumes, times, validity", compare_command},

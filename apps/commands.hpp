@@ -19,5 +19,6 @@ int boolean_command(Args args, std::ostream& out, std::ostream& err);
 int compare_command(Args args, std::ostream& out, std::ostream& err);
 int mesh_command(Args args, std::ostream& out, std::ostream& err);
 int render_command(Args args, std::ostream& out, std::ostream& err);
+int trim_command(Args args, std::ostream& out, std::ostream& err);
 
 }  // namespace brep::cli

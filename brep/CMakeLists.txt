@@ -7,6 +7,7 @@ brep_add_library(brep_core core
     text_format.cpp
     trim_loop.cpp
     trimmed_patch.cpp
+    user_trimming.cpp
     validity.cpp
   DEPS brep::geom
   PRIVATE_DEPS fmt::fmt)

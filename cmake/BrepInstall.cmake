@@ -7,7 +7,7 @@ get_property(brep_targets GLOBAL PROPERTY BREP_INSTALLED_TARGETS)
 install(TARGETS ${brep_targets} EXPORT brepTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-foreach(module base geom brep ssi pmc boolean tess render connect io_step)
+foreach(module base geom brep ssi pmc boolean tess render hss connect io_step)
   if(EXISTS ${PROJECT_SOURCE_DIR}/${module})
     install(DIRECTORY ${module} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/brep
             FILES_MATCHING PATTERN "*.hpp" PATTERN "detail" EXCLUDE)

@@ -58,3 +58,14 @@ function(brep_use_occt target)
   target_include_directories(${target} SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
   target_link_libraries(${target} PRIVATE ${ARGN})
 endfunction()
+
+# brep_link_io(TARGET): io_step/ (STEP, IGES, BREP files) when the build has OCCT, with
+# BREP_WITH_OCCT defined 1 or 0 so that the code can say what it was built without.
+function(brep_link_io target)
+  if(BREP_WITH_OCCT)
+    target_link_libraries(${target} PRIVATE brep::io)
+    target_compile_definitions(${target} PRIVATE BREP_WITH_OCCT=1)
+  else()
+    target_compile_definitions(${target} PRIVATE BREP_WITH_OCCT=0)
+  endif()
+endfunction()

@@ -1,3 +1,8 @@
 add_executable(geom_tour geom_tour.cpp)
 target_link_libraries(geom_tour PRIVATE brep::geom fmt::fmt)
 target_compile_options(geom_tour PRIVATE ${BREP_WARNINGS})
+
+add_executable(hss_panel hss_panel.cpp)
+target_link_libraries(hss_panel PRIVATE brep::hss brep::render fmt::fmt)
+target_compile_options(hss_panel PRIVATE ${BREP_WARNINGS})
+brep_link_io(hss_panel)

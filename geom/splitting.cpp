@@ -57,6 +57,17 @@ std::pair<NurbsSurface, NurbsSurface> split(const NurbsSurface& s, Direction d, 
   return {detail::as_surface(s, d, std::move(low)), detail::as_surface(s, d, std::move(high))};
 }
 
+NurbsSurface segment(const NurbsSurface& s, Direction d, double a, double b) {
+  const double first = s.knots(d)[static_cast<std::size_t>(s.degree(d))];
+  const double last = s.knots(d)[static_cast<std::size_t>(s.count(d))];
+  if (!(a >= first && b <= last && a < b)) {
+    throw Error(ErrorCode::kInvalidArgument,
+                fmt::format("segment (surface): [{}, {}] is not a part of the domain [{}, {}]", a, b, first, last));
+  }
+  NurbsSurface out = a > first ? split(s, d, a).second : s;
+  return b < last ? split(out, d, b).first : out;
+}
+
 template <int Dim>
 std::vector<NurbsCurve<Dim>> bezier_segments(const NurbsCurve<Dim>& c) {
   std::vector<NurbsCurve<Dim>> out;

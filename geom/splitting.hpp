@@ -21,6 +21,10 @@ NurbsCurve<Dim> segment(const NurbsCurve<Dim>& c, double a, double b);
 // The surface on the two sides of the isoparametric line at t along d.
 std::pair<NurbsSurface, NurbsSurface> split(const NurbsSurface& s, Direction d, double t);
 
+// The surface on [a, b] along d (the whole range across), first <= a < b <= last, else
+// brep::Error. Knot insertion only: the piece keeps the parameters and the shape of the part.
+NurbsSurface segment(const NurbsSurface& s, Direction d, double a, double b);
+
 // The rational Bezier segments of the curve in parameter order, each a NurbsCurve with knots
 // [a]*(p+1) + [b]*(p+1) on its own knot span [a, b].
 template <int Dim>

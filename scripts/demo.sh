@@ -2,7 +2,8 @@
 # The main job: set up, build, and run the engine on the bundled example data, writing the
 # results to out/: a Boolean on the bundled solids (a free-form blob drilled by a cylinder)
 # written as STEP and checked, meshed as a watertight STL and ray-traced from its exact surfaces
-# as a PNG; then the tour of the NURBS kernel and exact primitives.
+# as a PNG; then the tour of the NURBS kernel, a hierarchical spline surface edited on three
+# levels, and exact primitives.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 bash "$root/scripts/setup.sh"
@@ -11,6 +12,8 @@ build=${BREP_BUILD_DIR:-$root/build}
 mkdir -p "$root/out"
 "$build/apps/brep" --version
 "$build/examples/geom_tour" "$root/examples/data/vase_profile.txt" "$root/out"
+echo
+"$build/examples/hss_panel" "$root/out"
 echo
 brep="$build/apps/brep"
 "$brep" boolean difference "$root/examples/data/blob.btx" "$root/examples/data/drill.btx" -o "$root/out/drilled_blob.step"

@@ -37,7 +37,12 @@ brep_add_test(brep_test SOURCES
   brep/primitives_test.cpp
   brep/text_format_test.cpp
   brep/validity_test.cpp
+  brep/user_trimming_test.cpp
   DEPS brep::core fmt::fmt)
+
+brep_add_test(hss_test SOURCES
+  hss/hss_test.cpp
+  DEPS brep::hss brep::core fmt::fmt)
 
 brep_add_test(pmc_test SOURCES
   pmc/ray_patch_test.cpp

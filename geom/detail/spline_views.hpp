@@ -70,6 +70,11 @@ inline SurfaceSpline as_spline(const NurbsSurface& s, Direction d) {
 inline NurbsSurface as_surface(const NurbsSurface& like, Direction d, SurfaceSpline spline) {
   int cu = 0, cv = 0;
   std::vector<Vec4> net = net_from_lines(spline.points, d, cu, cv);
+  // Knot insertion mixes weights as alpha w + (1 - alpha) w, which rounds: a polynomial
+  // surface's pieces would get weights of 1 - 1e-16 and count as rational.
+  if (!like.is_rational()) {
+    for (Vec4& h : net) h = Vec4(h[0] / h[3], h[1] / h[3], h[2] / h[3], 1.0);
+  }
   if (d == Direction::kU) {
     return NurbsSurface::from_homogeneous(spline.degree, like.degree_v(), std::move(spline.knots), like.knots_v(),
                                           cu, cv, std::move(net));

@@ -321,4 +321,50 @@ TEST(Cli, BooleansChainThroughSolidsOfSeveralShells) {
   EXPECT_NEAR(printed_volume(run_cli("info " + temp("two_cut.btx")).output), 2.0 - 2 * 0.25, 1e-9);
 }
 
+TEST(Cli, TrimCutsAFaceByDrawnIslandsAndLakes) {
+  ASSERT_EQ(run_cli("make box --size 2,2,2 -o " + temp("trim_box.btx")).exit_code, 0);
+  std::remove(temp("no.btx").c_str());
+  std::ofstream(temp("loops.txt")) << "# frame, hole, island in the hole\n"
+                                      "island polygon 0.1 0.1 0.9 0.1 0.9 0.9 0.1 0.9\n"
+                                      "lake circle 0.5 0.5 0.25\n"
+                                      "\n"
+                                      "island circle 0.5 0.5 0.1\n";
+  const CliRun trimmed = run_cli("trim " + temp("trim_box.btx") + " " + temp("loops.txt") + " -o " + temp("trimmed.btx") +
+                                 " --json");
+  ASSERT_EQ(trimmed.exit_code, 0) << trimmed.output;
+  // The box's faces are parametrised by length: the model area is the domain area.
+  const double pi = 3.14159265358979323846;
+  const double domain = 0.64 - pi * 0.0625 + pi * 0.01;
+  const std::size_t at = trimmed.output.find("\"domain_area\":");
+  ASSERT_NE(at, std::string::npos) << trimmed.output;
+  EXPECT_NEAR(std::stod(trimmed.output.substr(at + 14)), domain, 1e-12);
+  const std::size_t area = trimmed.output.find("\"area\":");
+  ASSERT_NE(area, std::string::npos) << trimmed.output;
+  EXPECT_NEAR(std::stod(trimmed.output.substr(area + 7)), domain, 1e-9);
+  const CliRun info = run_cli("info " + temp("trimmed.btx"));
+  EXPECT_NE(info.output.find("open shells: 1"), std::string::npos) << info.output;
+  EXPECT_NE(info.output.find("loops: 3"), std::string::npos) << info.output;
+  // Bad drawings name the file and line; nothing is written.
+  std::ofstream(temp("crossing.txt")) << "island polygon 0.1 0.1 0.9 0.1 0.9 0.9 0.1 0.9\n"
+                                         "lake circle 0.4 0.5 0.2\n"
+                                         "lake circle 0.6 0.5 0.2\n";
+  const CliRun crossing = run_cli("trim " + temp("trim_box.btx") + " " + temp("crossing.txt") + " -o " + temp("no.btx"));
+  EXPECT_EQ(crossing.exit_code, 1);
+  EXPECT_NE(crossing.output.find("crossing.txt:2"), std::string::npos) << crossing.output;
+  EXPECT_NE(crossing.output.find("crossing.txt:3"), std::string::npos) << crossing.output;
+  EXPECT_NE(crossing.output.find("cross each other"), std::string::npos) << crossing.output;
+  std::ofstream(temp("typo.txt")) << "island polygon 0.1 0.1 0.9 0.1 0.9\n";
+  const CliRun typo = run_cli("trim " + temp("trim_box.btx") + " " + temp("typo.txt") + " -o " + temp("no.btx"));
+  EXPECT_EQ(typo.exit_code, 1);
+  EXPECT_NE(typo.output.find("typo.txt:1: 5 numbers"), std::string::npos) << typo.output;
+  std::ofstream(temp("outside.txt")) << "island circle 0.1 0.5 0.3\n";
+  const CliRun outside = run_cli("trim " + temp("trim_box.btx") + " " + temp("outside.txt") + " -o " + temp("no.btx"));
+  EXPECT_NE(outside.output.find("outside.txt:1: trim curve 0 leaves the surface's domain"), std::string::npos)
+      << outside.output;
+  EXPECT_FALSE(std::ifstream(temp("no.btx")).good());
+  const CliRun face = run_cli("trim " + temp("trim_box.btx") + " " + temp("loops.txt") + " -o " + temp("no.btx") + " --face 6");
+  EXPECT_NE(face.output.find("no face 6; the model has 6 faces"), std::string::npos) << face.output;
+  EXPECT_EQ(run_cli("trim " + temp("trim_box.btx") + " -o " + temp("no.btx")).exit_code, 2);
+}
+
 }  // namespace
