@@ -40,6 +40,10 @@ brep_add_test(brep_test SOURCES
   brep/user_trimming_test.cpp
   DEPS brep::core fmt::fmt)
 
+brep_add_test(connect_test SOURCES
+  connect/connect_test.cpp
+  DEPS brep::connect brep::core fmt::fmt)
+
 brep_add_test(hss_test SOURCES
   hss/hss_test.cpp
   DEPS brep::hss brep::core fmt::fmt)
@@ -78,3 +82,10 @@ brep_add_test(tess_test SOURCES
 brep_add_test(render_test SOURCES
   render/render_test.cpp
   DEPS brep::render brep::boolean fmt::fmt)
+
+# The examples run as tests too: each must finish and report what it promises.
+if(BREP_BUILD_EXAMPLES)
+  add_test(NAME Examples.HssPanel COMMAND hss_panel ${CMAKE_CURRENT_BINARY_DIR}/examples_out)
+  set_tests_properties(Examples.HssPanel PROPERTIES TIMEOUT 120
+                       PASS_REGULAR_EXPRESSION "trimmed shell: 7 faces, 28 edges \\(4 free, along the domain's sides\\), 0 other defects")
+endif()

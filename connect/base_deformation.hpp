@@ -1,0 +1,37 @@
+#pragma once
+// Deforming a base surface so that it holds its connection curve (the smooth-connection seed,
+// section 4, after Celniker and Welch): the error functional 1/2 int |C(t) - S(c(t))|^2 dt, c
+// the curve's domain image, is least where its gradient with respect to the control points
+// vanishes: linear constraints B Q = b. Among the surfaces meeting them, the one whose
+// displacement has the least thin-plate energy (section 8). Where the surface's net is too
+// coarse for the curve to lie on it within the tolerance, the spans the curve crosses are
+// refined by knot insertion (shape unchanged) and the deformation is done again.
+
+#include "connect/thin_plate.hpp"
+#include "geom/nurbs_curve.hpp"
+#include "geom/nurbs_surface.hpp"
+
+namespace brep::connect {
+
+struct DeformationOptions {
+  EnergyWeights weights;
+  double tolerance = 1e-7;   // the largest distance left between the curve and the surface
+  int max_refinements = 6;   // rounds of knot insertion
+  int samples_per_span = 24;  // points per unit of curve parameter, for measuring the gap
+};
+
+struct DeformedBase {
+  geom::NurbsSurface surface;
+  double gap = 0.0;            // max |C(t) - S(c(t))| at the samples
+  double displacement = 0.0;   // max distance of the deformed surface from the original (dense grid)
+  double energy = 0.0;         // thin-plate energy of the displacement
+  int refinements = 0;
+  int dropped_constraints = 0;
+};
+
+// `curve` and `domain_curve` share their parameter. Throws brep::Error when the constraints
+// cannot be solved; a gap above the tolerance after every refinement is reported, not thrown.
+DeformedBase deform_to_contain(const geom::NurbsSurface& surface, const geom::NurbsCurve3& curve,
+                               const geom::NurbsCurve2& domain_curve, const DeformationOptions& options);
+
+}  // namespace brep::connect

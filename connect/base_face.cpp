@@ -1,0 +1,90 @@
+#include "connect/base_face.hpp"
+
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "base/error.hpp"
+#include "geom/segment_distance.hpp"
+#include "geom/splitting.hpp"
+
+namespace brep::connect {
+
+namespace {
+
+using geom::Vec2;
+
+double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+// Whether segments pq and rs cross or touch (orientations; collinear overlaps count).
+bool segments_meet(const Vec2& p, const Vec2& q, const Vec2& r, const Vec2& s, double tol) {
+  const double d1 = cross(q - p, r - p), d2 = cross(q - p, s - p);
+  const double d3 = cross(s - r, p - r), d4 = cross(s - r, q - r);
+  const double scale = tol * std::max((q - p).norm(), (s - r).norm());
+  if (((d1 > scale && d2 < -scale) || (d1 < -scale && d2 > scale)) &&
+      ((d3 > scale && d4 < -scale) || (d3 < -scale && d4 > scale))) {
+    return true;
+  }
+  auto near_segment = [tol](const Vec2& x, const Vec2& a, const Vec2& b) { return geom::distance_to_segment(x, a, b) <= tol; };
+  return near_segment(r, p, q) || near_segment(s, p, q) || near_segment(p, r, s) || near_segment(q, r, s);
+}
+
+}  // namespace
+
+BaseFace base_face(const TrimmedPatch& patch, int loop, int per_piece, const std::string& what) {
+  if (loop < 0 || loop >= patch.region.size()) {
+    throw Error(ErrorCode::kInvalidArgument,
+                fmt::format("{}: no trim loop {} (the face has {})", what, loop, patch.region.size()));
+  }
+  BaseFace out{.surface = patch.surface, .reversed = patch.reversed, .polygon = {}};
+  for (const TrimSegment& s : patch.region.loop(loop).segments()) {
+    for (const geom::NurbsCurve2& piece : geom::bezier_segments(s.curve)) {
+      for (int k = 0; k < per_piece; ++k) {
+        out.polygon.push_back(piece.evaluate(piece.first_param() + (piece.last_param() - piece.first_param()) * k / per_piece));
+      }
+    }
+  }
+  if (!out.polygon.empty()) out.polygon.push_back(out.polygon.front());
+  return out;
+}
+
+void check_polygon(const BaseFace& face, double tol, const std::string& what) {
+  const std::vector<Vec2>& p = face.polygon;
+  if (p.size() < 4) {
+    throw Error(ErrorCode::kInvalidArgument,
+                fmt::format("{}: the trimming polygon has {} vertices; at least 3 and the first again at the end", what,
+                            p.size()));
+  }
+  if ((p.back() - p.front()).norm() > tol) {
+    throw Error(ErrorCode::kInvalidArgument,
+                fmt::format("{}: the trimming polygon is not closed: its last vertex is {:.3g} from its first", what,
+                            (p.back() - p.front()).norm()));
+  }
+  const std::size_t n = p.size() - 1;
+  const geom::NurbsSurface& s = face.surface;
+  double area = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2& v = p[i];
+    if (!v.allFinite() || v.x() < s.first_u() - tol || v.x() > s.last_u() + tol || v.y() < s.first_v() - tol ||
+        v.y() > s.last_v() + tol) {
+      throw Error(ErrorCode::kInvalidArgument, fmt::format("{}: polygon vertex {} ({}, {}) lies outside the surface's domain",
+                                                           what, i, v.x(), v.y()));
+    }
+    if ((p[(i + 1) % n] - v).norm() <= tol) {
+      throw Error(ErrorCode::kInvalidArgument, fmt::format("{}: polygon vertices {} and {} coincide", what, i, (i + 1) % n));
+    }
+    area += cross(v, p[(i + 1) % n]);
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = i + 2; j < n; ++j) {
+      if (i == 0 && j == n - 1) continue;  // neighbours through the closing side
+      if (segments_meet(p[i], p[i + 1], p[j], p[(j + 1) % n], tol)) {
+        throw Error(ErrorCode::kInvalidArgument,
+                    fmt::format("{}: the trimming polygon crosses itself (sides {} and {})", what, i, j));
+      }
+    }
+  }
+  if (std::abs(area) <= tol * tol) throw Error(ErrorCode::kInvalidArgument, fmt::format("{}: the trimming polygon encloses no area", what));
+}
+
+}  // namespace brep::connect

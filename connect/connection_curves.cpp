@@ -1,0 +1,221 @@
+#include "connect/connection_curves.hpp"
+
+#include <cmath>
+#include <functional>
+
+#include <fmt/format.h>
+
+#include "base/error.hpp"
+#include "geom/coordinate_crossings.hpp"
+#include "geom/interpolation.hpp"
+#include "geom/segment_distance.hpp"
+
+namespace brep::connect {
+
+namespace {
+
+using geom::NurbsCurve2;
+using geom::NurbsCurve3;
+using geom::Vec2;
+using geom::Vec3;
+
+[[noreturn]] void fail(const std::string& message) { throw Error(ErrorCode::kInvalidArgument, message); }
+
+// The first curves through a face's polygon (in the given order), before alignment.
+struct FirstCurves {
+  std::vector<Vec2> vertices;  // V_0 .. V_(l-1)
+  std::vector<Vec3> images;    // S(V_i)
+  NurbsCurve3 curve;
+  NurbsCurve2 domain_curve;
+  Vec3 centroid = Vec3::Zero();
+  Vec3 normal = Vec3::Zero();  // not yet unit or turned
+};
+
+// Columns x y z u v interpolated at `params` (closed), as a 3D curve and its domain curve.
+std::pair<NurbsCurve3, NurbsCurve2> curve_pair(const std::vector<Vec3>& xyz, const std::vector<Vec2>& uv,
+                                               const std::vector<double>& params) {
+  Eigen::MatrixXd values(static_cast<Eigen::Index>(xyz.size()), 5);
+  for (std::size_t i = 0; i < xyz.size(); ++i) {
+    values.row(static_cast<Eigen::Index>(i)) << xyz[i].x(), xyz[i].y(), xyz[i].z(), uv[i].x(), uv[i].y();
+  }
+  const geom::InterpolatedColumns c = geom::interpolate_cubic_columns(values, true, params);
+  return {geom::curve_of_columns<3>(c, 0), geom::curve_of_columns<2>(c, 3)};
+}
+
+FirstCurves first_curves(const BaseFace& face, bool reverse) {
+  FirstCurves f{.vertices = {face.polygon.begin(), face.polygon.end() - 1},
+                .images = {},
+                .curve = NurbsCurve3(1, {0, 0, 1, 1}, {Vec3::Zero(), Vec3::UnitX()}),
+                .domain_curve = NurbsCurve2(1, {0, 0, 1, 1}, {Vec2::Zero(), Vec2::UnitX()})};
+  if (reverse) std::reverse(f.vertices.begin(), f.vertices.end());
+  for (const Vec2& v : f.vertices) {
+    f.images.push_back(face.surface.evaluate(v.x(), v.y()));
+    const Vec3 n = face.surface.normal(v.x(), v.y());
+    f.normal += face.reversed ? Vec3(-n) : n;
+    f.centroid += f.images.back();
+  }
+  f.centroid /= static_cast<double>(f.images.size());
+  f.normal /= static_cast<double>(f.images.size());
+  const std::vector<double> params = geom::centripetal_parameters<3>(f.images, true);
+  std::tie(f.curve, f.domain_curve) = curve_pair(f.images, f.vertices, params);
+  return f;
+}
+
+// How the polygon's images turn about `axis` (positive counter-clockwise seen from its tip).
+double turning(const FirstCurves& f, const Vec3& axis) {
+  double t = 0.0;
+  const std::size_t n = f.images.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    t += (f.images[i] - f.centroid).cross(f.images[(i + 1) % n] - f.images[i]).dot(axis);
+  }
+  return t;
+}
+
+// Parameters where the (polynomial) curve crosses the plane through `at` with normal `n`.
+std::vector<double> plane_crossings(const NurbsCurve3& c, const Vec3& at, const Vec3& n) {
+  std::vector<Vec2> signed_distance;
+  for (int i = 0; i < c.size(); ++i) signed_distance.emplace_back(n.dot(c.control_point(i) - at), 0.0);
+  const NurbsCurve2 f(c.degree(), c.knots(), signed_distance);
+  std::vector<double> t = geom::coordinate_crossings(f, 0, 0.0, 1e-12 * (c.last_param() - c.first_param()));
+  // A closed curve crosses where it closes at most once.
+  if (t.size() >= 2 && t.back() - t.front() >= (c.last_param() - c.first_param()) * (1 - 1e-12)) t.pop_back();
+  return t;
+}
+
+// The two crossings farthest apart.
+std::pair<double, double> outermost(const NurbsCurve3& c, const std::vector<double>& t) {
+  std::pair<double, double> best{t[0], t[1]};
+  double far = -1.0;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    for (std::size_t j = i + 1; j < t.size(); ++j) {
+      const double d = (c.evaluate(t[i]) - c.evaluate(t[j])).norm();
+      if (d > far) {
+        far = d;
+        best = {t[i], t[j]};
+      }
+    }
+  }
+  return best;
+}
+
+// The closed curve at any parameter, wrapped into its period.
+Vec3 wrapped(const NurbsCurve3& c, double t) {
+  const double f = c.first_param(), period = c.last_param() - c.first_param();
+  double s = std::fmod(t - f, period);
+  if (s < 0) s += period;
+  return c.evaluate(f + s);
+}
+
+// Whether [s, e] of c is short and flat enough: chord below eps/2, arc within eps/2 of it.
+bool fine(const NurbsCurve3& c, double s, double e, double eps) {
+  const Vec3 a = wrapped(c, s), b = wrapped(c, e);
+  if ((b - a).norm() >= 0.5 * eps) return false;
+  for (int k = 1; k < 8; ++k) {
+    if (geom::distance_to_segment(wrapped(c, s + (e - s) * k / 8), a, b) >= 0.5 * eps) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+ConnectionCurves connection_curves(const BaseFace& a, const BaseFace& b, const CurveOptions& options) {
+  if (!(options.eps > 0.0) || !std::isfinite(options.eps)) fail(fmt::format("connection: eps {} must be positive", options.eps));
+  const double ptol = 1e-12;
+  check_polygon(a, ptol, "face 0");
+  check_polygon(b, ptol, "face 1");
+  FirstCurves f0 = first_curves(a, false);
+  FirstCurves f1 = first_curves(b, false);
+  const Vec3 axis = f1.centroid - f0.centroid;
+  const double gap = axis.norm();
+  const double size = std::max(gap, (f0.curve.evaluate(f0.curve.first_param()) - f0.centroid).norm());
+  if (gap <= 1e-9 * size) fail("connection: the faces cannot be connected: the two loops' centroids coincide");
+  bool reversed1 = false;
+  if (turning(f0, axis) * turning(f1, axis) < 0.0) {
+    f1 = first_curves(b, true);
+    reversed1 = true;
+  }
+  Vec3 n0 = f0.normal, n1 = f1.normal;
+  if (n0.norm() <= 1e-9 || n1.norm() <= 1e-9) {
+    fail(fmt::format("connection: the faces cannot be connected: the mean normal along face {}'s loop vanishes",
+                     n0.norm() <= 1e-9 ? 0 : 1));
+  }
+  n0.normalize();
+  n1.normalize();
+  if (n0.dot(axis) < 0) n0 = -n0;
+  if (n1.dot(axis) > 0) n1 = -n1;
+
+  const NurbsCurve3 centroid_line(3, {0, 0, 0, 0, 1, 1, 1, 1},
+                                  {f0.centroid, f0.centroid + gap / 3 * n0, f1.centroid + gap / 3 * n1, f1.centroid});
+  // The end planes: osculating where the centroid line bends, else one plane through it.
+  const Vec3 across = (f0.images.front() - f0.centroid) - (f0.images.front() - f0.centroid).dot(axis) / (gap * gap) * axis;
+  auto end_plane = [&](double t) {
+    const Vec3 d1 = centroid_line.derivative(t, 1), d2 = centroid_line.derivative(t, 2);
+    const Vec3 n = d1.cross(d2);
+    return n.norm() > 1e-6 * d1.norm() * d2.norm() && n.norm() > 0 ? Vec3(n.normalized()) : Vec3(d1.cross(across).normalized());
+  };
+  const std::vector<double> c0 = plane_crossings(f0.curve, f0.centroid, end_plane(0.0));
+  const std::vector<double> c1 = plane_crossings(f1.curve, f1.centroid, end_plane(1.0));
+  if (c0.size() < 2 || c1.size() < 2) {
+    fail(fmt::format("connection: the faces cannot be connected: the centroid line's end plane meets face {}'s "
+                     "connection curve fewer than twice",
+                     c0.size() < 2 ? 0 : 1));
+  }
+  auto [a0, b0] = outermost(f0.curve, c0);
+  auto [a1, b1] = outermost(f1.curve, c1);
+  if ((f0.curve.evaluate(a0) - f0.centroid).dot(f1.curve.evaluate(a1) - f1.centroid) <
+      (f0.curve.evaluate(a0) - f0.centroid).dot(f1.curve.evaluate(b1) - f1.centroid)) {
+    std::swap(a1, b1);
+  }
+  const double period0 = f0.curve.last_param() - f0.curve.first_param();
+  const double period1 = f1.curve.last_param() - f1.curve.first_param();
+  if (b0 < a0) b0 += period0;
+  if (b1 < a1) b1 += period1;
+
+  // Concurrent subdivision: a failing piece on either curve splits both.
+  std::vector<double> t0, t1;
+  const std::function<void(double, double, double, double, int)> subdivide = [&](double s0, double e0, double s1,
+                                                                                 double e1, int depth) {
+    if (static_cast<int>(t0.size()) >= options.max_points) {
+      fail(fmt::format("connection: eps {} needs more than {} points per connection curve", options.eps,
+                       options.max_points));
+    }
+    if (depth >= 2 && fine(f0.curve, s0, e0, options.eps) && fine(f1.curve, s1, e1, options.eps)) {
+      t0.push_back(s0);
+      t1.push_back(s1);
+      return;
+    }
+    const double m0 = 0.5 * (s0 + e0), m1 = 0.5 * (s1 + e1);
+    subdivide(s0, m0, s1, m1, depth + 1);
+    subdivide(m0, e0, m1, e1, depth + 1);
+  };
+  subdivide(a0, b0, a1, b1, 0);
+  subdivide(b0, a0 + period0, b1, a1 + period1, 0);
+
+  const int n = static_cast<int>(t0.size());
+  std::vector<double> uniform(static_cast<std::size_t>(n) + 1);
+  for (int i = 0; i <= n; ++i) uniform[static_cast<std::size_t>(i)] = i;
+  auto aligned = [&](const FirstCurves& f, const std::vector<double>& t, bool reversed, const Vec3& normal) {
+    std::vector<Vec3> points;
+    std::vector<Vec2> domain_points;
+    const double first = f.curve.first_param(), period = f.curve.last_param() - first;
+    for (double ti : t) {
+      double s = std::fmod(ti - first, period);
+      if (s < 0) s += period;
+      points.push_back(f.curve.evaluate(first + s));
+      domain_points.push_back(f.domain_curve.evaluate(first + s));
+    }
+    auto [curve, domain] = curve_pair(points, domain_points, uniform);
+    return CurveOnBase{.curve = std::move(curve),
+                       .domain_curve = std::move(domain),
+                       .points = std::move(points),
+                       .domain_points = std::move(domain_points),
+                       .reversed = reversed,
+                       .centroid = f.centroid,
+                       .normal = normal};
+  };
+  return ConnectionCurves{.base = {aligned(f0, t0, false, n0), aligned(f1, t1, reversed1, n1)},
+                          .centroid_line = centroid_line,
+                          .segments = n};
+}
+
+}  // namespace brep::connect

@@ -1,0 +1,40 @@
+#pragma once
+// The smallest energy change under linear constraints, by Lagrange multipliers (the smooth-
+// connection seed, section 8): x minimising 1/2 (x - x0)^T A (x - x0) subject to B x = b, as the
+// sparse KKT system [A B^T; B 0] [x; lambda] = [A x0; b], one column per coordinate.
+//
+// Constraints that the others imply (the same condition reached twice, as fixed rows and C1
+// conditions along them are) would make the system singular: a rank-revealing sparse QR of B^T
+// finds them, they are left out, and the solution is checked against every constraint, the
+// dropped ones included. One that is not met is inconsistent: an error names it.
+
+#include <functional>
+#include <string>
+
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
+
+namespace brep::connect {
+
+struct ConstrainedSolution {
+  Eigen::MatrixXd x;
+  int dropped = 0;          // constraints implied by the others
+  double residual = 0.0;    // max |B x - b| over every constraint and column
+};
+
+struct ConstraintTolerances {
+  // QR pivots below this x the largest: the constraint is implied; 0 when the caller knows
+  // its constraints are independent (the check is a dense QR).
+  double dependence = 1e-10;
+  double residual = 1e-9;     // the largest |B x - b| accepted, relative to max(1, |b|)
+};
+
+// A: n x n, symmetric, positive definite on the null space of B; x0: n x k; B: m x n; b: m x k.
+// `describe(row)` names a constraint for errors. Throws brep::Error (kSingular) when the system cannot be solved or a
+// constraint is inconsistent.
+ConstrainedSolution constrained_minimum(const Eigen::SparseMatrix<double>& a, const Eigen::MatrixXd& x0,
+                                        const Eigen::SparseMatrix<double>& b_matrix, const Eigen::MatrixXd& b,
+                                        const ConstraintTolerances& tolerances,
+                                        const std::function<std::string(int)>& describe);
+
+}  // namespace brep::connect

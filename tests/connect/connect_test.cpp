@@ -1,0 +1,161 @@
+// Smooth connection (connect/): connection curves on both faces, aligned; base surfaces
+// deformed to hold them; the connection surface pseudo-G1 to both and C1 inside; bad input
+// refused with a clear error.
+#include <cmath>
+#include <numbers>
+
+#include <gtest/gtest.h>
+
+#include "base/error.hpp"
+#include "connect/base_deformation.hpp"
+#include "connect/connection_curves.hpp"
+#include "connect/constrained_minimum.hpp"
+#include "connect/thin_plate.hpp"
+
+namespace brep::connect {
+namespace {
+
+using geom::NurbsSurface;
+using geom::Vec2;
+using geom::Vec3;
+constexpr double kPi = std::numbers::pi;
+
+// A bicubic sheet over [-2, 2]^2: z = height + bend (x^2 - y^2) / 4, tilted by `tilt` about x.
+NurbsSurface sheet(double height, double bend, double tilt) {
+  const int n = 7;
+  std::vector<double> knots{-2, -2, -2, -2, -1, 0, 1, 2, 2, 2, 2};
+  std::vector<Vec3> points;
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) {
+      const double x = -2 + 4.0 * i / (n - 1), y = -2 + 4.0 * j / (n - 1);
+      const double z = height + bend * (x * x - y * y) / 4;
+      points.emplace_back(x, y * std::cos(tilt) - z * std::sin(tilt), y * std::sin(tilt) + z * std::cos(tilt));
+    }
+  }
+  return NurbsSurface(3, 3, knots, knots, n, n, points);
+}
+
+// A lake: a circle of `count` vertices about c, clockwise (the kept region, outside, on the left).
+std::vector<Vec2> lake(const Vec2& c, double r, int count) {
+  std::vector<Vec2> p;
+  for (int k = 0; k < count; ++k) p.push_back(c + r * Vec2(std::cos(-2 * kPi * k / count), std::sin(-2 * kPi * k / count)));
+  p.push_back(p.front());
+  return p;
+}
+
+BaseFace lower() { return {.surface = sheet(0.0, 0.3, 0.0), .reversed = false, .polygon = lake(Vec2(0.1, 0), 1.0, 24)}; }
+// Faces down, towards the lower one.
+BaseFace upper() { return {.surface = sheet(3.0, -0.2, 0.2), .reversed = true, .polygon = lake(Vec2(0, 0.2), 0.7, 17)}; }
+
+TEST(ConnectionCurves, AlignedPointsLieOnTheirSurfacesAndAreCloseEnough) {
+  const double eps = 0.2;
+  const ConnectionCurves c = connection_curves(lower(), upper(), {.eps = eps});
+  ASSERT_GE(c.segments, 4);
+  for (int k = 0; k < 2; ++k) {
+    const CurveOnBase& b = c.base[static_cast<std::size_t>(k)];
+    const NurbsSurface s = k == 0 ? lower().surface : upper().surface;
+    ASSERT_EQ(static_cast<int>(b.points.size()), c.segments);
+    for (int i = 0; i < c.segments; ++i) {
+      const std::size_t si = static_cast<std::size_t>(i);
+      // D^k_i lies on the first interpolant, which is near the surface; the domain point maps there.
+      EXPECT_LE((s.evaluate(b.domain_points[si].x(), b.domain_points[si].y()) - b.points[si]).norm(), 0.02);
+      EXPECT_LE((b.points[(si + 1) % b.points.size()] - b.points[si]).norm(), 0.5 * eps);
+      EXPECT_LE((b.curve.evaluate(i) - b.points[si]).norm(), 1e-12);
+    }
+  }
+  // Both curves turn the same way about the centroid line: corresponding points stay on one side.
+  const Vec3 axis = c.base[1].centroid - c.base[0].centroid;
+  for (int i = 0; i < c.segments; ++i) {
+    const Vec3 r0 = c.base[0].points[static_cast<std::size_t>(i)] - c.base[0].centroid;
+    const Vec3 r1 = c.base[1].points[static_cast<std::size_t>(i)] - c.base[1].centroid;
+    EXPECT_GT((r0 - r0.dot(axis) / axis.squaredNorm() * axis).dot(r1 - r1.dot(axis) / axis.squaredNorm() * axis), 0.0) << i;
+  }
+  // Halving eps doubles the points, about.
+  const ConnectionCurves finer = connection_curves(lower(), upper(), {.eps = eps / 2});
+  EXPECT_GE(finer.segments, 2 * c.segments - 4);
+}
+
+TEST(BaseDeformation, TheDeformedSurfaceHoldsTheConnectionCurve) {
+  const ConnectionCurves c = connection_curves(lower(), upper(), {.eps = 0.2});
+  for (int k = 0; k < 2; ++k) {
+    const CurveOnBase& b = c.base[static_cast<std::size_t>(k)];
+    const NurbsSurface s = k == 0 ? lower().surface : upper().surface;
+    const DeformedBase d = deform_to_contain(s, b.curve, b.domain_curve, {});
+    EXPECT_LE(d.gap, 1e-7) << "face " << k << " after " << d.refinements << " refinements";
+    EXPECT_LE(d.displacement, 0.05) << "face " << k;
+    EXPECT_GT(d.displacement, 0.0) << "face " << k;
+  }
+}
+
+TEST(ConnectionCurves, BadPolygonsAreRefused) {
+  auto refused = [](BaseFace a, const std::string& words) {
+    try {
+      connection_curves(a, upper(), {.eps = 0.2});
+      ADD_FAILURE() << "accepted; expected: " << words;
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
+    }
+  };
+  BaseFace open = lower();
+  open.polygon.pop_back();
+  refused(open, "face 0: the trimming polygon is not closed");
+  BaseFace bowtie = lower();
+  bowtie.polygon = {{-0.5, -0.5}, {0.5, 0.5}, {0.5, -0.5}, {-0.5, 0.5}, {-0.5, -0.5}};
+  refused(bowtie, "crosses itself");
+  BaseFace outside = lower();
+  outside.polygon = lake(Vec2(1.5, 0), 1.0, 12);
+  refused(outside, "outside the surface's domain");
+  EXPECT_THROW(connection_curves(lower(), upper(), {.eps = 0.0}), Error);
+  EXPECT_THROW(connection_curves(lower(), lower(), {.eps = 0.2}), Error);  // the centroids coincide
+}
+
+TEST(ThinPlate, TranslationsAndLinearDisplacementsHaveTheirClosedFormEnergy) {
+  const NurbsSurface s = sheet(0.0, 0.3, 0.0);  // domain [-2, 2]^2
+  const EnergyWeights w{.bending = 1.0, .stretching = 0.1, .spring = 0.01};
+  const Eigen::SparseMatrix<double> a = thin_plate_matrix(s, w);
+  const int n = s.count_u() * s.count_v();
+  // V = (1, 2, 3) everywhere: only the spring term, 1/2 gamma |t|^2 x area.
+  Eigen::MatrixXd t(n, 3);
+  t.rowwise() = Eigen::RowVector3d(1, 2, 3);
+  EXPECT_NEAR(thin_plate_energy(a, t), 0.5 * 0.01 * 14.0 * 16.0, 1e-12);
+  // V = u along z (control values at the Greville abscissae reproduce it): stretching 1 and
+  // spring u^2: 1/2 (beta x 16 + gamma x 64 / 3).
+  Eigen::MatrixXd lin = Eigen::MatrixXd::Zero(n, 3);
+  for (int i = 0; i < s.count_u(); ++i) {
+    const double greville = (s.knots_u()[static_cast<std::size_t>(i + 1)] + s.knots_u()[static_cast<std::size_t>(i + 2)] +
+                             s.knots_u()[static_cast<std::size_t>(i + 3)]) / 3;
+    for (int j = 0; j < s.count_v(); ++j) lin(i * s.count_v() + j, 2) = greville;
+  }
+  EXPECT_NEAR(thin_plate_energy(a, lin), 0.5 * (0.1 * 16.0 + 0.01 * 64.0 / 3.0), 1e-12);
+  EXPECT_THROW(thin_plate_matrix(s, {.bending = -1.0}), Error);
+}
+
+TEST(ConstrainedMinimum, ImpliedConstraintsAreDroppedAndInconsistentOnesNamed) {
+  // Three unknowns, energy |x - x0|^2 / 2; x0 + x1 = 2 stated twice and x2 = 5.
+  Eigen::SparseMatrix<double> a(3, 3);
+  a.setIdentity();
+  const Eigen::MatrixXd x0 = Eigen::MatrixXd::Zero(3, 1);
+  Eigen::SparseMatrix<double> b(3, 3);
+  b.insert(0, 0) = 1;
+  b.insert(0, 1) = 1;
+  b.insert(1, 0) = 2;
+  b.insert(1, 1) = 2;
+  b.insert(2, 2) = 1;
+  Eigen::MatrixXd rhs(3, 1);
+  rhs << 2, 4, 5;
+  const ConstrainedSolution s = constrained_minimum(a, x0, b, rhs, {}, [](int r) { return std::to_string(r); });
+  EXPECT_EQ(s.dropped, 1);
+  EXPECT_NEAR(s.x(0, 0), 1.0, 1e-12);
+  EXPECT_NEAR(s.x(1, 0), 1.0, 1e-12);
+  EXPECT_NEAR(s.x(2, 0), 5.0, 1e-12);
+  rhs(1, 0) = 5;  // now 2 x0 + 2 x1 = 5 contradicts x0 + x1 = 2
+  try {
+    constrained_minimum(a, x0, b, rhs, {}, [](int r) { return "constraint " + std::to_string(r); });
+    ADD_FAILURE() << "inconsistent constraints accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("inconsistent: constraint"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace brep::connect
