@@ -31,6 +31,7 @@ constexpr Command kCommands[] = {
     {"intersect", "intersection curves of the faces of two models", intersect_command},
     {"boolean", "union, intersection or difference of two solids", boolean_command},
     {"trim", "a face trimmed by closed curves drawn in its domain (islands, lakes)", trim_command},
+    {"connect", "a smooth connection surface between two trimmed faces (tension control)", connect_command},
     {"mesh", "a watertight triangle mesh of a model (.stl .obj .ply .glb)", mesh_command},
     {"render", "a ray-traced PNG of a model from its exact surfaces (shaded or zebra)", render_command},
     {"compare", "a Boolean by the engine and by OCCT: volumes, times, validity", compare_command},

@@ -20,5 +20,6 @@ int compare_command(Args args, std::ostream& out, std::ostream& err);
 int mesh_command(Args args, std::ostream& out, std::ostream& err);
 int render_command(Args args, std::ostream& out, std::ostream& err);
 int trim_command(Args args, std::ostream& out, std::ostream& err);
+int connect_command(Args args, std::ostream& out, std::ostream& err);
 
 }  // namespace brep::cli

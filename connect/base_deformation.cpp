@@ -4,10 +4,11 @@
 #include <map>
 #include <set>
 
-#include <Eigen/Eigenvalues>
 #include <fmt/format.h>
 
-#include "connect/constrained_minimum.hpp"
+#include <Eigen/SparseCholesky>
+
+#include "base/error.hpp"
 #include "connect/rational_basis.hpp"
 #include "geom/gauss_legendre.hpp"
 #include "geom/knot_insertion.hpp"
@@ -18,6 +19,9 @@ namespace brep::connect {
 namespace {
 
 using geom::NurbsSurface;
+
+// How far the curve conditions outweigh the energy (relative to their traces).
+constexpr double kPenalty = 1e3;
 using geom::Vec2;
 using geom::Vec3;
 
@@ -46,73 +50,39 @@ NurbsSurface with_points(const NurbsSurface& s, const Eigen::MatrixXd& x) {
                       s.is_rational() ? weights : std::vector<double>{});
 }
 
-// Directions the curve sees this much less than the best-seen one would take their control
-// points far away to fit the curve's last rounding errors.
-constexpr double kWeak = 1e-4;
-
+// The Celniker-Welch conditions sum_l (int R_j R_l dt) Q_l = int R_j C dt, the gradient of
+// the curve's squared distance from the surface: G Q = m. Gauss-Legendre on quarters of unit
+// parameter steps (the integrand has kinks where the curve crosses knot lines).
 struct Gram {
-  Eigen::SparseMatrix<double> b;  // orthonormal rows
-  Eigen::MatrixXd rhs;
-  std::vector<int> rows;          // the eigenvector of each row
-  int weak = 0;                   // directions left to the energy
+  Eigen::SparseMatrix<double> g;
+  Eigen::MatrixXd moments;
 };
 
-// The Celniker-Welch constraints: sum_l (int R_j R_l dt) Q_l = int R_j C dt for every control
-// point j whose basis function the curve meets. Gauss-Legendre on quarters of unit parameter
-// steps (the integrand has kinks where the curve crosses knot lines).
-Gram gram_constraints(const NurbsSurface& s, const geom::NurbsCurve3& c, const geom::NurbsCurve2& d) {
+Gram gram_conditions(const NurbsSurface& s, const geom::NurbsCurve3& c, const geom::NurbsCurve2& d) {
   const geom::QuadratureRule rule = geom::gauss_legendre(6);
-  std::map<std::pair<int, int>, double> entries;
-  std::map<int, Vec3> rhs;
+  const int n = s.count_u() * s.count_v();
+  std::vector<Eigen::Triplet<double>> t;
+  Gram out{.g = Eigen::SparseMatrix<double>(n, n), .moments = Eigen::MatrixXd::Zero(n, 3)};
   const double t0 = c.first_param(), t1 = c.last_param();
   const int pieces = std::max(4, static_cast<int>(std::ceil(4 * (t1 - t0))));
   for (int k = 0; k < pieces; ++k) {
     const double a = t0 + (t1 - t0) * k / pieces, len = (t1 - t0) / pieces;
-    for (std::size_t g = 0; g < rule.nodes.size(); ++g) {
-      const double t = a + len * rule.nodes[g], w = len * rule.weights[g];
-      const Vec2 uv = clamped(s, d.evaluate(t));
-      const Vec3 target = c.evaluate(t);
+    for (std::size_t q = 0; q < rule.nodes.size(); ++q) {
+      const double at = a + len * rule.nodes[q], w = len * rule.weights[q];
+      const Vec2 uv = clamped(s, d.evaluate(at));
+      const Vec3 target = c.evaluate(at);
       const RationalBasis r = rational_basis(s, uv.x(), uv.y());
       for (std::size_t x = 0; x < r.index.size(); ++x) {
         if (r.value[x] == 0.0) continue;
-        rhs.try_emplace(r.index[x], Vec3::Zero()).first->second += w * r.value[x] * target;
-        for (std::size_t y = 0; y < r.index.size(); ++y) entries[{r.index[x], r.index[y]}] += w * r.value[x] * r.value[y];
+        out.moments.row(r.index[x]) += w * r.value[x] * target.transpose();
+        for (std::size_t y = 0; y < r.index.size(); ++y) {
+          if (r.value[y] != 0.0) t.emplace_back(r.index[x], r.index[y], w * r.value[x] * r.value[y]);
+        }
       }
     }
   }
-  // B restricted to the control points the curve meets is symmetric: its eigenvectors give
-  // the same conditions as orthonormal rows u_k^T Q = u_k^T b / lambda_k. Directions with
-  // lambda_k below kWeak of the largest are combinations of control points the curve hardly
-  // sees: the energy, not the curve, decides them.
-  std::map<int, int> column_of;
-  for (const auto& [j, v] : rhs) column_of.emplace(j, static_cast<int>(column_of.size()));
-  const Eigen::Index m = static_cast<Eigen::Index>(column_of.size());
-  Eigen::MatrixXd gram = Eigen::MatrixXd::Zero(m, m);
-  Eigen::MatrixXd moments(m, 3);
-  for (const auto& [jl, v] : entries) gram(column_of.at(jl.first), column_of.at(jl.second)) = v;
-  for (const auto& [j, v] : rhs) moments.row(column_of.at(j)) = v.transpose();
-  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(gram);
-  const Eigen::VectorXd& lambda = eigen.eigenvalues();
-  const double largest = lambda.cwiseAbs().maxCoeff();
-  Gram g;
-  std::vector<Eigen::Triplet<double>> t;
-  std::vector<Eigen::RowVector3d> values;
-  for (Eigen::Index k = 0; k < m; ++k) {
-    if (!(lambda[k] > kWeak * largest)) continue;
-    const Eigen::VectorXd u = eigen.eigenvectors().col(k);
-    const int row = static_cast<int>(g.rows.size());
-    g.rows.push_back(static_cast<int>(k));
-    for (const auto& [j, col] : column_of) {
-      if (u[col] != 0.0) t.emplace_back(row, j, u[col]);
-    }
-    values.push_back(u.transpose() * moments / lambda[k]);
-  }
-  g.b.resize(static_cast<Eigen::Index>(g.rows.size()), s.count_u() * s.count_v());
-  g.b.setFromTriplets(t.begin(), t.end());
-  g.rhs.resize(static_cast<Eigen::Index>(g.rows.size()), 3);
-  for (std::size_t r = 0; r < values.size(); ++r) g.rhs.row(static_cast<Eigen::Index>(r)) = values[r];
-  g.weak = static_cast<int>(m) - static_cast<int>(g.rows.size());
-  return g;
+  out.g.setFromTriplets(t.begin(), t.end());
+  return out;
 }
 
 struct Gap {
@@ -159,15 +129,21 @@ DeformedBase deform_to_contain(const NurbsSurface& surface, const geom::NurbsCur
   DeformedBase out{.surface = surface};
   for (int round = 0;; ++round) {
     const Eigen::SparseMatrix<double> a = thin_plate_matrix(refined, options.weights);
-    const Gram g = gram_constraints(refined, curve, domain_curve);
+    const Gram g = gram_conditions(refined, curve, domain_curve);
     const Eigen::MatrixXd x0 = control_points(refined);
-    const ConstrainedSolution solved =
-        constrained_minimum(a, x0, g.b, g.rhs, {.dependence = 0.0, .residual = 1e-9}, [&](int row) {
-          return fmt::format("the curve-on-surface condition along eigenvector {}", g.rows[static_cast<std::size_t>(row)]);
-        });
-    out.surface = with_points(refined, solved.x);
-    out.energy = thin_plate_energy(a, solved.x - x0);
-    out.dropped_constraints = solved.dropped + g.weak;
+    // The conditions as a penalty weighted far above the energy: the constrained minimum in the
+    // limit, and directions the curve hardly sees are left to the energy instead of being
+    // fitted to rounding errors (a hard constraint would send their control points away).
+    const double mu = kPenalty * a.diagonal().sum() / std::max(g.g.diagonal().sum(), 1e-300);
+    const Eigen::SparseMatrix<double> k = a + mu * g.g;
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(k);
+    if (solver.info() != Eigen::Success) {
+      throw Error(ErrorCode::kSingular, "deforming a base surface: the energy and curve conditions are singular");
+    }
+    const Eigen::MatrixXd x = solver.solve(a * x0 + mu * g.moments);
+    if (!x.allFinite()) throw Error(ErrorCode::kSingular, "deforming a base surface: the solve failed");
+    out.surface = with_points(refined, x);
+    out.energy = thin_plate_energy(a, x - x0);
     out.refinements = round;
     const Gap gap = measure_gap(out.surface, curve, domain_curve, options.samples_per_span, options.tolerance);
     out.gap = gap.largest;

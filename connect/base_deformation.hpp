@@ -2,8 +2,10 @@
 // Deforming a base surface so that it holds its connection curve (the smooth-connection seed,
 // section 4, after Celniker and Welch): the error functional 1/2 int |C(t) - S(c(t))|^2 dt, c
 // the curve's domain image, is least where its gradient with respect to the control points
-// vanishes: linear constraints B Q = b. Among the surfaces meeting them, the one whose
-// displacement has the least thin-plate energy (section 8). Where the surface's net is too
+// vanishes: linear conditions B Q = b. Among the surfaces meeting them, the one whose
+// displacement has the least thin-plate energy (section 8), taken as the limit of the energy
+// plus the conditions as a heavy penalty: where the curve hardly sees a combination of control
+// points the energy decides it instead of a fit to rounding errors. Where the surface's net is too
 // coarse for the curve to lie on it within the tolerance, the spans the curve crosses are
 // refined by knot insertion (shape unchanged) and the deformation is done again.
 
@@ -16,7 +18,7 @@ namespace brep::connect {
 struct DeformationOptions {
   EnergyWeights weights;
   double tolerance = 1e-7;   // the largest distance left between the curve and the surface
-  int max_refinements = 6;   // rounds of knot insertion
+  int max_refinements = 8;   // rounds of knot insertion
   int samples_per_span = 24;  // points per unit of curve parameter, for measuring the gap
 };
 
@@ -26,7 +28,6 @@ struct DeformedBase {
   double displacement = 0.0;   // max distance of the deformed surface from the original (dense grid)
   double energy = 0.0;         // thin-plate energy of the displacement
   int refinements = 0;
-  int dropped_constraints = 0;
 };
 
 // `curve` and `domain_curve` share their parameter. Throws brep::Error when the constraints

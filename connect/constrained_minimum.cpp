@@ -46,8 +46,15 @@ std::vector<int> independent_rows(const Sparse& b_matrix, double threshold) {
 ConstrainedSolution constrained_minimum(const Sparse& a, const Eigen::MatrixXd& x0, const Sparse& b_matrix,
                                         const Eigen::MatrixXd& b, const ConstraintTolerances& tolerances,
                                         const std::function<std::string(int)>& describe) {
+  if (x0.rows() != a.cols()) throw Error(ErrorCode::kInvalidArgument, "constrained_minimum: the matrix sizes disagree");
+  return constrained_quadratic_minimum(a, a * x0, b_matrix, b, tolerances, describe);
+}
+
+ConstrainedSolution constrained_quadratic_minimum(const Sparse& a, const Eigen::MatrixXd& f, const Sparse& b_matrix,
+                                                  const Eigen::MatrixXd& b, const ConstraintTolerances& tolerances,
+                                                  const std::function<std::string(int)>& describe) {
   const Eigen::Index n = a.rows();
-  if (a.cols() != n || x0.rows() != n || b_matrix.cols() != n || b.rows() != b_matrix.rows() || b.cols() != x0.cols()) {
+  if (a.cols() != n || f.rows() != n || b_matrix.cols() != n || b.rows() != b_matrix.rows() || b.cols() != f.cols()) {
     throw Error(ErrorCode::kInvalidArgument, "constrained_minimum: the matrix sizes disagree");
   }
   std::vector<int> rows;
@@ -64,8 +71,8 @@ ConstrainedSolution constrained_minimum(const Sparse& a, const Eigen::MatrixXd& 
   }
   const Sparse row_major_b = b_matrix;
   Eigen::SparseMatrix<double, Eigen::RowMajor> br = b_matrix;
-  Eigen::MatrixXd rhs(n + m, x0.cols());
-  rhs.topRows(n) = a * x0;
+  Eigen::MatrixXd rhs(n + m, f.cols());
+  rhs.topRows(n) = f;
   for (Eigen::Index r = 0; r < m; ++r) {
     for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(br, rows[static_cast<std::size_t>(r)]); it; ++it) {
       t.emplace_back(n + r, it.col(), it.value());

@@ -37,4 +37,10 @@ ConstrainedSolution constrained_minimum(const Eigen::SparseMatrix<double>& a, co
                                         const ConstraintTolerances& tolerances,
                                         const std::function<std::string(int)>& describe);
 
+// The same for min 1/2 x^T A x - f^T x (constrained_minimum is f = A x0).
+ConstrainedSolution constrained_quadratic_minimum(const Eigen::SparseMatrix<double>& a, const Eigen::MatrixXd& f,
+                                                  const Eigen::SparseMatrix<double>& b_matrix, const Eigen::MatrixXd& b,
+                                                  const ConstraintTolerances& tolerances,
+                                                  const std::function<std::string(int)>& describe);
+
 }  // namespace brep::connect

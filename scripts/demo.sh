@@ -3,7 +3,7 @@
 # results to out/: a Boolean on the bundled solids (a free-form blob drilled by a cylinder)
 # written as STEP and checked, meshed as a watertight STL and ray-traced from its exact surfaces
 # as a PNG; then the tour of the NURBS kernel, a hierarchical spline surface edited on three
-# levels, and exact primitives.
+# levels, a smooth connection of two trimmed faces, and exact primitives.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 bash "$root/scripts/setup.sh"
@@ -14,6 +14,8 @@ mkdir -p "$root/out"
 "$build/examples/geom_tour" "$root/examples/data/vase_profile.txt" "$root/out"
 echo
 "$build/examples/hss_panel" "$root/out"
+echo
+"$build/examples/connect_surfaces" "$root/out"
 echo
 brep="$build/apps/brep"
 "$brep" boolean difference "$root/examples/data/blob.btx" "$root/examples/data/drill.btx" -o "$root/out/drilled_blob.step"

@@ -56,6 +56,7 @@ brep_add_test(pmc_test SOURCES
 
 brep_add_test(apps_test SOURCES apps/cli_test.cpp)
 target_compile_definitions(apps_test PRIVATE BREP_CLI_PATH="$<TARGET_FILE:brep>"
+                           BREP_EXAMPLES_DATA="${PROJECT_SOURCE_DIR}/examples/data"
                            BREP_WITH_OCCT=$<BOOL:${BREP_WITH_OCCT}>)
 add_dependencies(apps_test brep)
 
@@ -88,4 +89,6 @@ if(BREP_BUILD_EXAMPLES)
   add_test(NAME Examples.HssPanel COMMAND hss_panel ${CMAKE_CURRENT_BINARY_DIR}/examples_out)
   set_tests_properties(Examples.HssPanel PROPERTIES TIMEOUT 120
                        PASS_REGULAR_EXPRESSION "trimmed shell: 7 faces, 28 edges \\(4 free, along the domain's sides\\), 0 other defects")
+  add_test(NAME Examples.ConnectSurfaces COMMAND connect_surfaces ${CMAKE_CURRENT_BINARY_DIR}/examples_out)
+  set_tests_properties(Examples.ConnectSurfaces PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "wrote .*connect_hermite_zebra.png")
 endif()

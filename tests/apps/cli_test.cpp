@@ -367,4 +367,29 @@ TEST(Cli, TrimCutsAFaceByDrawnIslandsAndLakes) {
   EXPECT_EQ(run_cli("trim " + temp("trim_box.btx") + " -o " + temp("no.btx")).exit_code, 2);
 }
 
+TEST(Cli, ConnectJoinsTwoFacesSmoothlyAndRefusesBadTension) {
+  const std::string lower = std::string(BREP_EXAMPLES_DATA) + "/connect_lower.btx";
+  const std::string upper = std::string(BREP_EXAMPLES_DATA) + "/connect_upper.btx";
+  const CliRun c = run_cli("connect " + lower + " " + upper + " -o " + temp("connected.btx") + " --json");
+  ASSERT_EQ(c.exit_code, 0) << c.output;
+  auto number = [&](const std::string& key) {
+    const std::size_t at = c.output.find("\"" + key + "\":");
+    return at == std::string::npos ? std::nan("") : std::strtod(c.output.c_str() + at + key.size() + 3, nullptr);
+  };
+  EXPECT_LE(number("g0_max"), 1e-6) << c.output;
+  EXPECT_LE(number("g1_max_degrees"), 0.5) << c.output;
+  EXPECT_LE(number("interior_c1"), 1e-9) << c.output;
+  // The shell itself is checked by tests/connect and tests/oracle; here, that it was written.
+  std::ifstream written(temp("connected.btx"));
+  std::string first_line;
+  EXPECT_TRUE(std::getline(written, first_line) && first_line.rfind("btx", 0) == 0) << first_line;
+  EXPECT_EQ(run_cli("connect " + lower + " " + upper + " -o " + temp("x.btx") + " --w1 0").exit_code, 2);
+  EXPECT_EQ(run_cli("connect " + lower + " " + upper + " -o " + temp("x.btx") + " --weights 1,2").exit_code, 2);
+  const CliRun same = run_cli("connect " + lower + " " + lower + " -o " + temp("x.btx"));
+  EXPECT_EQ(same.exit_code, 1);
+  EXPECT_NE(same.output.find("cannot be connected"), std::string::npos) << same.output;
+  const CliRun loop = run_cli("connect " + lower + " " + upper + " -o " + temp("x.btx") + " --loop-a 7");
+  EXPECT_NE(loop.output.find("no trim loop 7"), std::string::npos) << loop.output;
+}
+
 }  // namespace

@@ -7,10 +7,14 @@
 #include <gtest/gtest.h>
 
 #include "base/error.hpp"
+#include "brep/user_trimming.hpp"
+#include "brep/validity.hpp"
 #include "connect/base_deformation.hpp"
+#include "connect/connect.hpp"
 #include "connect/connection_curves.hpp"
 #include "connect/constrained_minimum.hpp"
 #include "connect/thin_plate.hpp"
+#include "geom/bounding_box.hpp"
 
 namespace brep::connect {
 namespace {
@@ -155,6 +159,94 @@ TEST(ConstrainedMinimum, ImpliedConstraintsAreDroppedAndInconsistentOnesNamed) {
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("inconsistent: constraint"), std::string::npos) << e.what();
   }
+}
+
+// The size of the fixture: the diagonal of the box of both polygons' images.
+double model_size() {
+  geom::Box3 box;
+  for (const BaseFace& f : {lower(), upper()}) {
+    for (const Vec2& v : f.polygon) box.extend(f.surface.evaluate(v.x(), v.y()));
+  }
+  return box.extent().norm();
+}
+
+TEST(Connection, MeetsBothFacesG1AndIsC1Inside) {
+  const Connection c = connect_faces(lower(), upper());
+  const ConnectionQuality& q = c.quality;
+  EXPECT_LE(q.g0_max, 1e-7 * model_size());
+  EXPECT_LE(q.g0_rms, q.g0_max);
+  EXPECT_LE(q.g1_constraint_degrees, 1e-3);  // the tangent planes of the deformed faces
+  EXPECT_LE(q.g1_max_degrees, 0.5);
+  EXPECT_LE(q.interior_c1, 1e-9);
+  EXPECT_LE(q.interior_g1_degrees, 1e-4);
+  for (const DeformedBase& b : c.bases) {
+    EXPECT_GT(b.displacement, 0.0);
+    EXPECT_LE(b.displacement, 1e-3);  // the curves were near the faces: they hardly move
+  }
+  EXPECT_GT(c.unknowns, c.constraints);
+  EXPECT_TRUE(c.warning.empty()) << c.warning;
+  // The composite surface is the blends: it runs from face 0's curve to face 1's.
+  EXPECT_LE((c.surface.evaluate(0.0, 0.0) - c.curves.base[0].curve.evaluate(0.0)).norm(), 1e-12);
+  EXPECT_LE((c.surface.evaluate(0.0, 1.0) - c.curves.base[1].curve.evaluate(0.0)).norm(), 1e-12);
+  // Smoother than Filip's Hermite blending on the same curves, which is not even C1 inside.
+  ConnectOptions hermite;
+  hermite.method = BlendMethod::kHermite;
+  const Connection h = connect_faces(lower(), upper(), hermite);
+  EXPECT_LT(q.energy, h.quality.energy);
+  EXPECT_GT(h.quality.interior_c1, 1e-8);
+}
+
+TEST(Connection, G1BetweenConstraintPointsShrinksWithEps) {
+  // The seed's own energy (the displacement from the initial blends) leaves the most room
+  // between the G1 points.
+  ConnectOptions o;
+  o.target = EnergyTarget::kDisplacement;
+  o.eps = 0.2;
+  const double coarse = connect_faces(lower(), upper(), o).quality.g1_max_degrees;
+  o.eps = 0.1;
+  const double fine = connect_faces(lower(), upper(), o).quality.g1_max_degrees;
+  EXPECT_LT(fine, 0.75 * coarse) << coarse << " -> " << fine;
+  EXPECT_LE(fine, 0.5);
+}
+
+TEST(Connection, TensionScalesTheCrossTangentsAndTheGuidelineWarns) {
+  ConnectOptions o;
+  o.tension = {0.1, 0.1};
+  const Connection soft = connect_faces(lower(), upper(), o);
+  o.tension = {1.0, 1.0};
+  const Connection stiff = connect_faces(lower(), upper(), o);
+  const double rs = soft.surface.evaluate_d1(0.3, 0.0).dv.norm(), rt = stiff.surface.evaluate_d1(0.3, 0.0).dv.norm();
+  EXPECT_NEAR(rt / rs, 10.0, 1e-6);
+  // Faces a hair apart: w = 1 breaks w1 D0 + w2 D1 <= 3 Hs.
+  BaseFace near = upper();
+  near.surface = sheet(0.25, -0.2, 0.0);
+  const Connection tight = connect_faces(lower(), near, o);
+  EXPECT_NE(tight.warning.find("guideline"), std::string::npos) << tight.warning;
+  for (const Tension bad : {Tension{0.0, 0.5}, Tension{0.5, 1.5}}) {
+    ConnectOptions b;
+    b.tension = bad;
+    EXPECT_THROW(connect_faces(lower(), upper(), b), Error);
+  }
+}
+
+TEST(Connection, TheShellIsLinkedAndOpenOnlyAtTheFacesOuterLoops) {
+  auto face = [](const NurbsSurface& s, const Vec2& c, double r, bool reversed) {
+    const std::vector<Vec2> frame{{-1.9, -1.9}, {1.9, -1.9}, {1.9, 1.9}, {-1.9, 1.9}};
+    TrimmedPatch p = trim_surface(s, {{closed_polygon(frame), TrimRole::kIsland}, {circle_curve(c, r), TrimRole::kLake}}, 1e-9);
+    p.reversed = reversed;
+    return p;
+  };
+  const TrimmedPatch a = face(sheet(0.0, 0.3, 0.0), Vec2(0.1, 0), 1.0, false);
+  const TrimmedPatch b = face(sheet(3.0, -0.2, 0.2), Vec2(0, 0.2), 0.7, true);
+  const Connection c = connect_faces(base_face(a, 1, 8, "a"), base_face(b, 1, 8, "b"));
+  const Solid shell = connection_shell(c, a, 1, b, 1, 1e-6);
+  ASSERT_EQ(shell.patches().size(), 3u);
+  int open = 0;
+  for (const Defect& d : check(shell, Tolerance{1e-6})) {
+    EXPECT_EQ(d.kind, DefectKind::kUnmatchedEdge) << d.message;
+    ++open;
+  }
+  EXPECT_EQ(open, 2);
 }
 
 }  // namespace

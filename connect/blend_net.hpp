@@ -1,0 +1,40 @@
+#pragma once
+// The connection surface as the seed builds it: small blends side by side around the
+// connection curves. Each blend is bicubic, Bezier along the curves (u) and a uniform cubic
+// B-spline across (v, from C0 at v = 0 to C1 at v = 1); neighbours share their boundary column
+// (eq. 12), so the net is a ring of 3 x pieces columns by `rows` rows.
+
+#include <vector>
+
+#include "geom/nurbs_surface.hpp"
+
+namespace brep::connect {
+
+class BlendNet {
+ public:
+  // Throws brep::Error for fewer than 1 piece or spans_v below 1.
+  BlendNet(int pieces, int spans_v);
+
+  int pieces() const { return pieces_; }
+  int spans_v() const { return spans_v_; }
+  int rows() const { return spans_v_ + 3; }
+  int columns() const { return 3 * pieces_; }  // column 3 x pieces is column 0 again
+  geom::Vec3& at(int column, int row);
+  const geom::Vec3& at(int column, int row) const;
+
+  // Blend i on [0, 1]^2 (4 x rows control points).
+  geom::NurbsSurface piece(int i) const;
+  // Every blend in one surface: u over [0, pieces] with triple knots between blends, v over
+  // [0, 1]; blend i on [i, i + 1] x [0, 1].
+  geom::NurbsSurface surface() const;
+  // The v knot vector every blend has.
+  std::vector<double> knots_v() const;
+
+ private:
+  int index(int column, int row) const;
+  int pieces_ = 0;
+  int spans_v_ = 0;
+  std::vector<geom::Vec3> points_;
+};
+
+}  // namespace brep::connect

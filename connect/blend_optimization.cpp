@@ -1,0 +1,152 @@
+#include "connect/blend_optimization.hpp"
+
+#include <fmt/format.h>
+
+#include "connect/constrained_minimum.hpp"
+
+namespace brep::connect {
+
+namespace {
+
+using geom::Vec3;
+
+// Unknown k = column * inner + (row - 1), inner = rows - 2.
+struct Unknowns {
+  int columns = 0, rows = 0;
+  int inner() const { return rows - 2; }
+  int count() const { return columns * inner(); }
+  int of(int column, int row) const { return (((column % columns) + columns) % columns) * inner() + row - 1; }
+  bool free(int row) const { return row >= 1 && row <= rows - 2; }
+};
+
+}  // namespace
+
+double shape_energy(const BlendNet& net, const EnergyWeights& weights) {
+  const Eigen::SparseMatrix<double> a =
+      thin_plate_matrix(net.piece(0), {.bending = weights.bending, .stretching = weights.stretching, .spring = 0.0});
+  double e = 0.0;
+  for (int i = 0; i < net.pieces(); ++i) {
+    const geom::NurbsSurface p = net.piece(i);
+    Eigen::MatrixXd q(4 * net.rows(), 3);
+    for (int c = 0; c < 4; ++c) {
+      for (int l = 0; l < net.rows(); ++l) q.row(c * net.rows() + l) = p.control_point(c, l).transpose();
+    }
+    e += thin_plate_energy(a, q);
+  }
+  return e;
+}
+
+OptimizedBlends optimize_blends(const BlendNet& initial, const ConnectionCurves& curves,
+                                const std::array<geom::NurbsSurface, 2>& bases, const Tension& tension,
+                                const EnergyWeights& weights, EnergyTarget target) {
+  const int rows = initial.rows();
+  const Unknowns x{initial.columns(), rows};
+  BlendNet start = initial;
+  set_boundary_tangents(start, curves, bases, tension);
+  Eigen::MatrixXd x0(x.count(), 3);
+  for (int c = 0; c < x.columns; ++c) {
+    for (int l = 1; l <= x.inner(); ++l) x0.row(x.of(c, l)) = start.at(c, l).transpose();
+  }
+  // Every blend has the same basis on [0, 1]^2: local energy matrices, scattered. Entries
+  // between an unknown and a fixed control point go to the linear term (the fixed rows do not
+  // move, so for the displacement energy they have none).
+  const geom::NurbsSurface basis = initial.piece(0);
+  const Eigen::SparseMatrix<double> full = thin_plate_matrix(basis, weights);
+  const Eigen::SparseMatrix<double> shape =
+      thin_plate_matrix(basis, {.bending = weights.bending, .stretching = weights.stretching, .spring = 0.0});
+  const Eigen::SparseMatrix<double> spring = full - shape;
+  auto scatter = [&](const Eigen::SparseMatrix<double>& local, Eigen::MatrixXd* linear) {
+    std::vector<Eigen::Triplet<double>> t;
+    for (int i = 0; i < initial.pieces(); ++i) {
+      for (int k = 0; k < local.outerSize(); ++k) {
+        for (Eigen::SparseMatrix<double>::InnerIterator it(local, k); it; ++it) {
+          const int ra = static_cast<int>(it.row()) % rows, ca = 3 * i + static_cast<int>(it.row()) / rows;
+          const int rb = static_cast<int>(it.col()) % rows, cb = 3 * i + static_cast<int>(it.col()) / rows;
+          if (!x.free(ra)) continue;
+          if (x.free(rb)) {
+            t.emplace_back(x.of(ca, ra), x.of(cb, rb), it.value());
+          } else if (linear) {
+            linear->row(x.of(ca, ra)) -= it.value() * initial.at(cb, rb).transpose();
+          }
+        }
+      }
+    }
+    Eigen::SparseMatrix<double> out(x.count(), x.count());
+    out.setFromTriplets(t.begin(), t.end());
+    return out;
+  };
+  const Eigen::SparseMatrix<double> displacement = scatter(full, nullptr);
+  Eigen::SparseMatrix<double> a;
+  Eigen::MatrixXd f;
+  if (target == EnergyTarget::kDisplacement) {
+    a = displacement;
+    f = a * x0;
+  } else {
+    f = Eigen::MatrixXd::Zero(x.count(), 3);
+    const Eigen::SparseMatrix<double> s_part = scatter(shape, &f);
+    const Eigen::SparseMatrix<double> g_part = scatter(spring, nullptr);
+    a = s_part + g_part;
+    f += g_part * x0;
+  }
+
+  // Constraints, with a name for each.
+  std::vector<Eigen::Triplet<double>> b;
+  std::vector<Vec3> rhs;
+  std::vector<std::string> names;
+  auto add = [&](std::vector<std::pair<int, double>> terms, const Vec3& value, std::string name) {
+    for (auto [k, coefficient] : terms) b.emplace_back(static_cast<int>(rhs.size()), k, coefficient);
+    rhs.push_back(value);
+    names.push_back(std::move(name));
+  };
+  const double across = 3.0 * initial.spans_v();  // d/dv at v = 0 is 3 spans_v (Q1 - Q0)
+  for (int j = 0; j < initial.pieces(); ++j) {
+    const int c = 3 * j;
+    for (int l = 1; l <= x.inner(); ++l) {
+      add({{x.of(c - 1, l), 1.0}, {x.of(c + 1, l), 1.0}, {x.of(c, l), -2.0}}, Vec3::Zero(),
+          fmt::format("interior C1 between blends {} and {} at row {}", (j + initial.pieces() - 1) % initial.pieces(), j, l));
+    }
+  }
+  // G1 where the seed puts it: at the images of the boundary control points of every segment's
+  // blend, u = 0, 1/3, 2/3 of segment i (its end is the next one's start). Segment i is blends
+  // 2i and 2i + 1, so 1/3 falls at 2/3 of blend 2i and 2/3 at 1/3 of blend 2i + 1.
+  for (int i = 0; i < curves.segments; ++i) {
+    for (int k = 0; k < 3; ++k) {
+      const int piece = 2 * i + (k == 2 ? 1 : 0);
+      const double u = k == 0 ? 0.0 : (k == 1 ? 2.0 / 3.0 : 1.0 / 3.0);
+      const std::array<double, 4> bernstein{(1 - u) * (1 - u) * (1 - u), 3 * u * (1 - u) * (1 - u), 3 * u * u * (1 - u), u * u * u};
+      const double at = i + k / 3.0;
+      for (int side = 0; side < 2; ++side) {
+        const int row = side == 0 ? 1 : rows - 2, edge = side == 0 ? 0 : rows - 1;
+        const Vec3 v = outward_derivative(bases[static_cast<std::size_t>(side)], curves.base[static_cast<std::size_t>(side)], at);
+        std::vector<std::pair<int, double>> terms;
+        Vec3 boundary = Vec3::Zero();
+        for (int col = 0; col < 4; ++col) {
+          if (bernstein[static_cast<std::size_t>(col)] == 0.0) continue;
+          terms.emplace_back(x.of(3 * piece + col, row), bernstein[static_cast<std::size_t>(col)]);
+          boundary += bernstein[static_cast<std::size_t>(col)] * initial.at(3 * piece + col, edge);
+        }
+        const double w = side == 0 ? tension.w1 : tension.w2;
+        add(std::move(terms), boundary + w / across * v,
+            fmt::format("G1 to face {} at segment {} + {}/3", side, i, k));
+      }
+    }
+  }
+  Eigen::SparseMatrix<double> bm(static_cast<Eigen::Index>(rhs.size()), x.count());
+  bm.setFromTriplets(b.begin(), b.end());
+  Eigen::MatrixXd bv(static_cast<Eigen::Index>(rhs.size()), 3);
+  for (std::size_t r = 0; r < rhs.size(); ++r) bv.row(static_cast<Eigen::Index>(r)) = rhs[r].transpose();
+  // Per segment and outer inner row: 6 unknowns against 3 G1 and 2 C1 rows (the blends were
+  // halved for this); independent for any curves, so the dense rank test is skipped and the
+  // residual check below stands guard.
+  const ConstrainedSolution s =
+      constrained_quadratic_minimum(a, f, bm, bv, {.dependence = 0.0, .residual = 1e-9},
+                                    [&](int r) { return names[static_cast<std::size_t>(r)]; });
+  OptimizedBlends out{.net = initial, .energy = thin_plate_energy(displacement, s.x - x0), .unknowns = x.count(),
+                      .constraints = static_cast<int>(rhs.size()), .residual = s.residual};
+  for (int c = 0; c < x.columns; ++c) {
+    for (int l = 1; l <= x.inner(); ++l) out.net.at(c, l) = s.x.row(x.of(c, l)).transpose();
+  }
+  return out;
+}
+
+}  // namespace brep::connect

@@ -1,0 +1,47 @@
+#pragma once
+// Continuity constraints and shape optimisation of the blends (the smooth-connection seed,
+// sections 6 and 8). The outer rows of the net are the connection curves themselves (eq. 16-17
+// hold by construction, neighbours share their boundary column: eq. 12); the unknowns are the
+// inner rows. Constraints: interior C1 across every blend boundary, row by row (eq. 13), and
+// exterior G1 at every blend boundary on both curves (eq. 18-19: the cross derivative equals
+// w1 V0, respectively -w2 V1, the base surface's derivative away from its trimmed region),
+// at the images of each segment's boundary control points, u = 0, 1/3, 2/3 of every segment
+// (the halving of every blend gives the unknowns to meet them and C1 at once). The net that
+// meets them with the least thin-plate energy of its displacement from the initial blends.
+
+#include <array>
+
+#include "connect/blend_net.hpp"
+#include "connect/connection_curves.hpp"
+#include "connect/initial_blends.hpp"
+#include "connect/thin_plate.hpp"
+
+namespace brep::connect {
+
+// What the optimisation minimises. kDisplacement is the seed's (eq. 20-24): the thin-plate
+// energy of the change from the initial blends. kShape minimises the bending and stretching of
+// the connection surface itself, with the spring term still tying it to the initial blends: a
+// smoother surface where the initial blends are far from smooth (their alpha(v) makes an S in
+// the profile when V lies in the base plane).
+enum class EnergyTarget { kDisplacement, kShape };
+
+struct OptimizedBlends {
+  BlendNet net;
+  double energy = 0.0;     // of the displacement from the initial blends
+  int unknowns = 0;        // control points moved (per coordinate)
+  int constraints = 0;
+  double residual = 0.0;   // max constraint residual
+};
+
+// `initial` from initial_blends on the same curves and bases. Throws brep::Error when the
+// constraints cannot be met.
+OptimizedBlends optimize_blends(const BlendNet& initial, const ConnectionCurves& curves,
+                                const std::array<geom::NurbsSurface, 2>& bases, const Tension& tension,
+                                const EnergyWeights& weights, EnergyTarget target = EnergyTarget::kDisplacement);
+
+// 1/2 sum over the blends of the energy of their own shape (each on [0, 1]^2), the measure the
+// smoother of two connection surfaces has less of; the spring term is left out (it depends on
+// where the origin is).
+double shape_energy(const BlendNet& net, const EnergyWeights& weights);
+
+}  // namespace brep::connect

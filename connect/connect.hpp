@@ -1,0 +1,59 @@
+#pragma once
+// The smooth connection of two trimmed NURBS surfaces (Zhang and Cheng), end to end: aligned
+// connection curves, base surfaces deformed to hold them, initial blends with tension control,
+// continuity constraints and thin-plate optimisation, the result as one composite bicubic NURBS
+// surface plus the two deformed base surfaces, with its quality measured.
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "brep/solid.hpp"
+#include "connect/base_deformation.hpp"
+#include "connect/blend_net.hpp"
+#include "connect/blend_optimization.hpp"
+#include "connect/connection_curves.hpp"
+#include "connect/initial_blends.hpp"
+#include "connect/quality.hpp"
+
+namespace brep::connect {
+
+enum class BlendMethod {
+  kOptimized,  // the seed's method
+  kHermite,    // Filip's Hermite blending (eq. 8), the baseline
+};
+
+struct ConnectOptions {
+  Tension tension;          // each in (0, 1]
+  double eps = 0.0;         // the alignment distance; 0: 1/48 of the shorter connection curve
+  EnergyWeights weights;
+  int spans_v = 4;          // spans of every blend across, >= 1
+  double gap_tolerance = 1e-7;  // relative to the model's size: how closely the bases hold the curves
+  BlendMethod method = BlendMethod::kOptimized;
+  EnergyTarget target = EnergyTarget::kShape;
+};
+
+struct Connection {
+  ConnectionCurves curves;
+  std::array<DeformedBase, 2> bases;
+  BlendNet net;
+  geom::NurbsSurface surface;  // net.surface(): u around the curves over [0, pieces], v from face 0 to face 1
+  ConnectionQuality quality;
+  double displacement_energy = 0.0;  // of the optimisation (0 for Hermite)
+  int unknowns = 0, constraints = 0;
+  // The shape-control guideline of section 7 (w1 D0 + w2 D1 <= 3 Hs) when broken, else empty.
+  std::string warning;
+};
+
+// Throws brep::Error (naming face 0 or 1 where it is one face's fault) for bad polygons, tension
+// outside (0, 1], faces that cannot be connected, or constraints that cannot be met.
+Connection connect_faces(const BaseFace& a, const BaseFace& b, const ConnectOptions& options = {});
+
+// The result as an open shell: the two deformed base faces trimmed at the connection curves
+// (the rest of each face's trims kept) and the connection surface, linked at the curves.
+// `a_patch` and `b_patch` are the faces the BaseFaces came from, `a_loop`, `b_loop` the loops
+// replaced by the connection curves.
+Solid connection_shell(const Connection& c, const TrimmedPatch& a_patch, int a_loop, const TrimmedPatch& b_patch,
+                       int b_loop, double tolerance);
+
+}  // namespace brep::connect

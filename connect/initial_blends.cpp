@@ -1,0 +1,148 @@
+#include "connect/initial_blends.hpp"
+
+#include <cmath>
+
+#include <Eigen/LU>
+
+#include "geom/knot_insertion.hpp"
+#include "geom/splitting.hpp"
+
+namespace brep::connect {
+
+namespace {
+
+using geom::NurbsSurface;
+using geom::Vec2;
+using geom::Vec3;
+
+using Patch = std::array<std::array<Vec3, 4>, 4>;  // [column along u][row across]
+
+std::array<Vec3, 4> bezier_of(const geom::NurbsCurve3& c, int i) {
+  const geom::NurbsCurve3 b = geom::bezier_segments(geom::segment(c, i, i + 1)).front();
+  return {b.control_point(0), b.control_point(1), b.control_point(2), b.control_point(3)};
+}
+
+// The 4 x 4 Bezier patch of segment i, split at u = 1/2 and refined across, into pieces 2i and
+// 2i + 1 of the net.
+void store(BlendNet& net, int i, const Patch& q) {
+  std::vector<Vec3> points;
+  for (int c = 0; c < 4; ++c) {
+    for (int l = 0; l < 4; ++l) points.push_back(q[static_cast<std::size_t>(c)][static_cast<std::size_t>(l)]);
+  }
+  const NurbsSurface patch(3, 3, {0, 0, 0, 0, 1, 1, 1, 1}, {0, 0, 0, 0, 1, 1, 1, 1}, 4, 4, points);
+  std::vector<double> across;
+  for (int s = 1; s < net.spans_v(); ++s) across.push_back(static_cast<double>(s) / net.spans_v());
+  const auto halves = geom::split(patch, geom::Direction::kU, 0.5);
+  for (int h = 0; h < 2; ++h) {
+    NurbsSurface piece = h == 0 ? halves.first : halves.second;
+    if (!across.empty()) piece = geom::refine_knots(piece, geom::Direction::kV, across);
+    for (int c = 0; c < 4; ++c) {
+      for (int l = 0; l < net.rows(); ++l) net.at(3 * (2 * i + h) + c, l) = piece.control_point(c, l);
+    }
+  }
+}
+
+}  // namespace
+
+Vec3 outward_derivative(const NurbsSurface& s, const CurveOnBase& c, double t) {
+  // In the domain scaled to the unit square, as the seed has it: the tension then means the
+  // same whatever the parameter ranges.
+  const double width = s.last_u() - s.first_u(), height = s.last_v() - s.first_v();
+  const Vec2 uv = c.domain_curve.evaluate(t);
+  const Vec2 d = c.domain_curve.derivative(t, 1);
+  const Vec2 tau = Vec2(d.x() / width, d.y() / height).normalized();
+  // The trimmed region is left of the curve's direction, or right of it when reversed.
+  const Vec2 out = c.reversed ? Vec2(-tau.y(), tau.x()) : Vec2(tau.y(), -tau.x());
+  const geom::SurfaceD1 e = s.evaluate_d1(uv.x(), uv.y());
+  return e.du * (width * out.x()) + e.dv * (height * out.y());
+}
+
+BlendNet initial_blends(const ConnectionCurves& curves, const std::array<NurbsSurface, 2>& bases,
+                        const Tension& tension, int spans_v) {
+  BlendNet net(2 * curves.segments, spans_v);
+  const CurveOnBase& c0 = curves.base[0];
+  const CurveOnBase& c1 = curves.base[1];
+  for (int i = 0; i < curves.segments; ++i) {
+    const double mid = i + 0.5;
+    const Vec3 v0 = outward_derivative(bases[0], c0, mid);
+    const Vec3 v1 = outward_derivative(bases[1], c1, mid);
+    const Vec3 e0 = c0.curve.evaluate(mid), e3 = c1.curve.evaluate(mid);
+    const Vec3 e1 = e0 + tension.w1 / 3 * v0, e2 = e3 + tension.w2 / 3 * v1;
+    const Vec3 offset1 = e1 - (2 * e0 + e3) / 3, offset2 = e2 - (e0 + 2 * e3) / 3;
+    const double sin0 = std::abs(v0.normalized().dot(c0.normal)), sin1 = std::abs(v1.normalized().dot(c1.normal));
+    const std::array<double, 4> alpha{0.0, tension.w1 * sin0, 1.0 - tension.w2 * sin1, 1.0};
+    const std::array<Vec3, 4> offset{Vec3::Zero(), offset1, offset2, Vec3::Zero()};
+    const std::array<Vec3, 4> p0 = bezier_of(c0.curve, i), p1 = bezier_of(c1.curve, i);
+    Patch q;
+    for (std::size_t j = 0; j < 4; ++j) {
+      for (std::size_t l = 0; l < 4; ++l) q[j][l] = (1 - alpha[l]) * p0[j] + alpha[l] * p1[j] + offset[l];
+    }
+    store(net, i, q);
+  }
+  return net;
+}
+
+std::array<Vec3, 4> cubic_through_thirds(const std::array<Vec3, 4>& values) {
+  static const Eigen::Matrix4d to_bezier = [] {
+    Eigen::Matrix4d m;
+    for (int r = 0; r < 4; ++r) {
+      const double t = r / 3.0;
+      m.row(r) << (1 - t) * (1 - t) * (1 - t), 3 * t * (1 - t) * (1 - t), 3 * t * t * (1 - t), t * t * t;
+    }
+    return Eigen::Matrix4d(m.inverse());
+  }();
+  std::array<Vec3, 4> out;
+  for (int r = 0; r < 4; ++r) {
+    out[static_cast<std::size_t>(r)] = Vec3::Zero();
+    for (int c = 0; c < 4; ++c) out[static_cast<std::size_t>(r)] += to_bezier(r, c) * values[static_cast<std::size_t>(c)];
+  }
+  return out;
+}
+
+void set_boundary_tangents(BlendNet& net, const ConnectionCurves& curves, const std::array<NurbsSurface, 2>& bases,
+                           const Tension& tension) {
+  const double across = 3.0 * net.spans_v();
+  for (int piece = 0; piece < net.pieces(); ++piece) {
+    for (int side = 0; side < 2; ++side) {
+      const double sign = side == 0 ? tension.w1 : -tension.w2;
+      std::array<Vec3, 4> values;
+      for (int r = 0; r < 4; ++r) {
+        values[static_cast<std::size_t>(r)] =
+            sign * outward_derivative(bases[static_cast<std::size_t>(side)], curves.base[static_cast<std::size_t>(side)],
+                                      0.5 * (piece + r / 3.0));
+      }
+      const std::array<Vec3, 4> d = cubic_through_thirds(values);
+      const int edge = side == 0 ? 0 : net.rows() - 1, inner = side == 0 ? 1 : net.rows() - 2;
+      for (int c = 0; c < 4; ++c) {
+        // Shared columns get the same value from both blends up to rounding: the cross tangent
+        // is one function along the curve.
+        net.at(3 * piece + c, inner) = net.at(3 * piece + c, edge) + (side == 0 ? 1.0 : -1.0) * d[static_cast<std::size_t>(c)] / across;
+      }
+    }
+  }
+}
+
+BlendNet hermite_blends(const ConnectionCurves& curves, const std::array<NurbsSurface, 2>& bases,
+                        const Tension& tension, int spans_v) {
+  BlendNet net(2 * curves.segments, spans_v);
+  const CurveOnBase& c0 = curves.base[0];
+  const CurveOnBase& c1 = curves.base[1];
+  for (int i = 0; i < curves.segments; ++i) {
+    std::array<Vec3, 4> t0, t1;
+    for (int r = 0; r < 4; ++r) {
+      t0[static_cast<std::size_t>(r)] = tension.w1 * outward_derivative(bases[0], c0, i + r / 3.0);
+      t1[static_cast<std::size_t>(r)] = -tension.w2 * outward_derivative(bases[1], c1, i + r / 3.0);
+    }
+    const std::array<Vec3, 4> b0 = cubic_through_thirds(t0), b1 = cubic_through_thirds(t1);
+    const std::array<Vec3, 4> p0 = bezier_of(c0.curve, i), p1 = bezier_of(c1.curve, i);
+    Patch q;
+    for (std::size_t j = 0; j < 4; ++j) {
+      // Hermite in v to Bezier: the inner rows step a third of the end tangents in.
+      q[j] = {p0[j], p0[j] + b0[j] / 3, p1[j] - b1[j] / 3, p1[j]};
+    }
+    store(net, i, q);
+  }
+  return net;
+}
+
+}  // namespace brep::connect

@@ -1,0 +1,80 @@
+#include "connect/quality.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "connect/blend_optimization.hpp"
+
+namespace brep::connect {
+
+namespace {
+
+using geom::Vec2;
+using geom::Vec3;
+
+double angle_degrees(const Vec3& a, const Vec3& b) {
+  const double c = std::min(1.0, std::abs(a.normalized().dot(b.normalized())));
+  return std::acos(c) * 180.0 / std::numbers::pi;
+}
+
+Vec3 normal_of(const geom::NurbsSurface& s, double u, double v) {
+  const geom::SurfaceD1 d = s.evaluate_d1(u, v);
+  return d.du.cross(d.dv);
+}
+
+}  // namespace
+
+ConnectionQuality measure_connection(const BlendNet& net, const ConnectionCurves& curves,
+                                     const std::array<geom::NurbsSurface, 2>& bases, const EnergyWeights& weights,
+                                     int samples) {
+  ConnectionQuality q;
+  double sum2 = 0.0;
+  int count = 0;
+  for (int i = 0; i < net.pieces(); ++i) {
+    const geom::NurbsSurface piece = net.piece(i);
+    for (int k = 0; k < samples; ++k) {
+      const double u = static_cast<double>(k) / samples;
+      const double t = 0.5 * (i + u);  // blend i covers [i / 2, (i + 1) / 2] of the curves
+      for (int side = 0; side < 2; ++side) {
+        const CurveOnBase& c = curves.base[static_cast<std::size_t>(side)];
+        const Vec2 uv = c.domain_curve.evaluate(t);
+        const geom::NurbsSurface& s = bases[static_cast<std::size_t>(side)];
+        const double v = side;
+        const double gap = (piece.evaluate(u, v) - s.evaluate(uv.x(), uv.y())).norm();
+        q.g0_max = std::max(q.g0_max, gap);
+        sum2 += gap * gap;
+        ++count;
+        const double angle = angle_degrees(normal_of(piece, u, v), s.normal(uv.x(), uv.y()));
+        q.g1_max_degrees = std::max(q.g1_max_degrees, angle);
+      }
+    }
+    // Across the boundary with the next blend.
+    const geom::NurbsSurface next = net.piece((i + 1) % net.pieces());
+    for (int l = 0; l < net.rows(); ++l) {
+      const Vec3 jump = (net.at(3 * i + 3, l) - net.at(3 * i + 2, l)) - (net.at(3 * i + 4, l) - net.at(3 * i + 3, l));
+      q.interior_c1 = std::max(q.interior_c1, jump.norm());
+    }
+    for (int k = 1; k < samples; ++k) {
+      const double v = static_cast<double>(k) / samples;
+      q.interior_g1_degrees = std::max(q.interior_g1_degrees, angle_degrees(normal_of(piece, 1.0, v), normal_of(next, 0.0, v)));
+    }
+  }
+  // The G1 constraint points: u = 0, 1/3, 2/3 of every segment (blend_optimization.hpp).
+  for (int i = 0; i < curves.segments; ++i) {
+    for (int k = 0; k < 3; ++k) {
+      const geom::NurbsSurface piece = net.piece(2 * i + (k == 2 ? 1 : 0));
+      const double u = k == 0 ? 0.0 : (k == 1 ? 2.0 / 3.0 : 1.0 / 3.0);
+      for (int side = 0; side < 2; ++side) {
+        const Vec2 uv = curves.base[static_cast<std::size_t>(side)].domain_curve.evaluate(i + k / 3.0);
+        const double angle = angle_degrees(normal_of(piece, u, side), bases[static_cast<std::size_t>(side)].normal(uv.x(), uv.y()));
+        q.g1_constraint_degrees = std::max(q.g1_constraint_degrees, angle);
+      }
+    }
+  }
+  q.g0_rms = std::sqrt(sum2 / std::max(count, 1));
+  q.energy = shape_energy(net, weights);
+  return q;
+}
+
+}  // namespace brep::connect

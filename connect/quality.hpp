@@ -1,0 +1,30 @@
+#pragma once
+// How well a connection surface connects (one function for the tests, the CLI and the
+// benchmarks): the gap and the normals' angle across both connection curves, at the G1
+// constraint points and densely between them; the continuity between neighbouring blends; the
+// shape's thin-plate energy.
+
+#include <array>
+
+#include "connect/blend_net.hpp"
+#include "connect/connection_curves.hpp"
+#include "connect/thin_plate.hpp"
+
+namespace brep::connect {
+
+struct ConnectionQuality {
+  double g0_max = 0.0;                  // model units: blend boundary to base surface
+  double g0_rms = 0.0;
+  double g1_constraint_degrees = 0.0;   // normals' angle at the blend boundaries on the curves
+  double g1_max_degrees = 0.0;          // the same at `samples` points per blend
+  double interior_c1 = 0.0;             // max |(Q3 - Q2) - (Q1' - Q0')| over blend boundaries
+  double interior_g1_degrees = 0.0;     // normals' angle across blend boundaries
+  double energy = 0.0;                  // shape_energy
+};
+
+// `bases`: the (deformed) base surfaces the curves lie on.
+ConnectionQuality measure_connection(const BlendNet& net, const ConnectionCurves& curves,
+                                     const std::array<geom::NurbsSurface, 2>& bases, const EnergyWeights& weights,
+                                     int samples = 16);
+
+}  // namespace brep::connect
