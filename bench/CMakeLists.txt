@@ -34,3 +34,8 @@ add_executable(render_bench render_bench.cpp)
 target_link_libraries(render_bench PRIVATE brep::io brep::boolean brep::render fmt::fmt)
 target_compile_options(render_bench PRIVATE ${BREP_WARNINGS})
 brep_use_occt(render_bench ${BREP_OCCT_LIBS})
+
+add_executable(connect_bench connect_bench.cpp)
+target_link_libraries(connect_bench PRIVATE brep::io brep::connect fmt::fmt)
+target_compile_options(connect_bench PRIVATE ${BREP_WARNINGS})
+brep_use_occt(connect_bench ${BREP_OCCT_LIBS} TKOffset TKFillet)

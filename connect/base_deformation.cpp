@@ -65,13 +65,15 @@ Gram gram_conditions(const NurbsSurface& s, const geom::NurbsCurve3& c, const ge
   Gram out{.g = Eigen::SparseMatrix<double>(n, n), .moments = Eigen::MatrixXd::Zero(n, 3)};
   const double t0 = c.first_param(), t1 = c.last_param();
   const int pieces = std::max(4, static_cast<int>(std::ceil(4 * (t1 - t0))));
+  RationalBasis r;
+  t.reserve(static_cast<std::size_t>(pieces) * rule.nodes.size() * 16 * 16);
   for (int k = 0; k < pieces; ++k) {
     const double a = t0 + (t1 - t0) * k / pieces, len = (t1 - t0) / pieces;
     for (std::size_t q = 0; q < rule.nodes.size(); ++q) {
       const double at = a + len * rule.nodes[q], w = len * rule.weights[q];
       const Vec2 uv = clamped(s, d.evaluate(at));
       const Vec3 target = c.evaluate(at);
-      const RationalBasis r = rational_basis(s, uv.x(), uv.y());
+      rational_basis(s, uv.x(), uv.y(), r);
       for (std::size_t x = 0; x < r.index.size(); ++x) {
         if (r.value[x] == 0.0) continue;
         out.moments.row(r.index[x]) += w * r.value[x] * target.transpose();

@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "connect/blend_optimization.hpp"
+#include "geom/closest_point.hpp"
 
 namespace brep::connect {
 
@@ -75,6 +76,49 @@ ConnectionQuality measure_connection(const BlendNet& net, const ConnectionCurves
   q.g0_rms = std::sqrt(sum2 / std::max(count, 1));
   q.energy = shape_energy(net, weights);
   return q;
+}
+
+Contact measure_contact(const std::vector<geom::NurbsSurface>& pieces, const ConnectionCurves& curves,
+                        const std::array<geom::NurbsSurface, 2>& bases, int samples) {
+  Contact c;
+  double sum2 = 0.0;
+  int count = 0;
+  std::vector<double> angles;
+  for (int i = 0; i < curves.segments; ++i) {
+    const bool per_segment = static_cast<int>(pieces.size()) == curves.segments;
+    for (int k = 0; k < samples; ++k) {
+      const double t = i + static_cast<double>(k) / samples;
+      for (int side = 0; side < 2; ++side) {
+        const CurveOnBase& curve = curves.base[static_cast<std::size_t>(side)];
+        // The point of the base surface the curve runs over, so that the gap counts how closely
+        // the base holds the curve too.
+        const Vec2 uv = curve.domain_curve.evaluate(t);
+        const Vec3 p = bases[static_cast<std::size_t>(side)].evaluate(uv.x(), uv.y());
+        // The nearest of the candidate surfaces.
+        geom::SurfaceProjection q;
+        const geom::NurbsSurface* s = nullptr;
+        for (std::size_t j = 0; j < pieces.size(); ++j) {
+          if (per_segment && j != static_cast<std::size_t>(i)) continue;
+          const geom::SurfaceProjection here = geom::closest_point(pieces[j], p);
+          if (s == nullptr || here.distance < q.distance) {
+            q = here;
+            s = &pieces[j];
+          }
+        }
+        c.g0_max = std::max(c.g0_max, q.distance);
+        sum2 += q.distance * q.distance;
+        ++count;
+        angles.push_back(angle_degrees(s->normal(q.u, q.v), bases[static_cast<std::size_t>(side)].normal(uv.x(), uv.y())));
+        c.g1_max_degrees = std::max(c.g1_max_degrees, angles.back());
+      }
+    }
+  }
+  c.g0_rms = std::sqrt(sum2 / std::max(count, 1));
+  if (!angles.empty()) {
+    std::nth_element(angles.begin(), angles.begin() + static_cast<std::ptrdiff_t>(angles.size() / 2), angles.end());
+    c.g1_median_degrees = angles[angles.size() / 2];
+  }
+  return c;
 }
 
 }  // namespace brep::connect

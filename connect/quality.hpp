@@ -5,6 +5,7 @@
 // shape's thin-plate energy.
 
 #include <array>
+#include <vector>
 
 #include "connect/blend_net.hpp"
 #include "connect/connection_curves.hpp"
@@ -26,5 +27,19 @@ struct ConnectionQuality {
 ConnectionQuality measure_connection(const BlendNet& net, const ConnectionCurves& curves,
                                      const std::array<geom::NurbsSurface, 2>& bases, const EnergyWeights& weights,
                                      int samples = 16);
+
+// The same contact figures for any connection surface, however it was made (OCCT's lofts and
+// fillings in bench/, the engine's for comparison): `samples` points of every segment of both
+// connection curves, taken on the base surfaces (where the curves' domain images map) and
+// projected onto the connection surface (pieces[i] for segment i when there is one piece per
+// segment, else the nearest piece): the gap, and the angle between the two surfaces' normals
+// there.
+struct Contact {
+  double g0_max = 0.0, g0_rms = 0.0;
+  double g1_max_degrees = 0.0;
+  double g1_median_degrees = 0.0;
+};
+Contact measure_contact(const std::vector<geom::NurbsSurface>& pieces, const ConnectionCurves& curves,
+                        const std::array<geom::NurbsSurface, 2>& bases, int samples = 4);
 
 }  // namespace brep::connect

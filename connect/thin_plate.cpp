@@ -1,5 +1,7 @@
 #include "connect/thin_plate.hpp"
 
+#include <algorithm>
+#include <array>
 #include <vector>
 
 #include <fmt/format.h>
@@ -11,6 +13,68 @@
 
 namespace brep::connect {
 
+namespace {
+
+// m[a][b](i, k) = int N_i^(a) N_k^(b) over the domain of one direction, a, b <= 2 (banded).
+using Moments = std::array<std::array<Eigen::MatrixXd, 3>, 3>;
+
+Moments moments_1d(const std::vector<double>& knots, int degree, int count) {
+  Moments m;
+  for (auto& row : m) {
+    for (Eigen::MatrixXd& x : row) x = Eigen::MatrixXd::Zero(count, count);
+  }
+  const geom::QuadratureRule rule = geom::gauss_legendre(degree + 2);
+  std::vector<double> n(static_cast<std::size_t>(3 * (degree + 1)));
+  for (int span = degree; span < count; ++span) {
+    const double a = knots[static_cast<std::size_t>(span)], b = knots[static_cast<std::size_t>(span) + 1];
+    if (!(b > a)) continue;
+    for (std::size_t g = 0; g < rule.nodes.size(); ++g) {
+      const double u = a + (b - a) * rule.nodes[g], w = (b - a) * rule.weights[g];
+      geom::basis_derivatives(knots, span, degree, u, 2, n.data());
+      for (int x = 0; x <= degree; ++x) {
+        for (int y = 0; y <= degree; ++y) {
+          for (int da = 0; da < 3; ++da) {
+            for (int db = 0; db < 3; ++db) {
+              m[static_cast<std::size_t>(da)][static_cast<std::size_t>(db)](span - degree + x, span - degree + y) +=
+                  w * n[static_cast<std::size_t>(da * (degree + 1) + x)] * n[static_cast<std::size_t>(db * (degree + 1) + y)];
+            }
+          }
+        }
+      }
+    }
+  }
+  return m;
+}
+
+// A polynomial surface's basis is a tensor product: every entry is a sum of products of 1D
+// moments, no 2D quadrature needed.
+Eigen::SparseMatrix<double> tensor_matrix(const geom::NurbsSurface& s, const EnergyWeights& w) {
+  const int cu = s.count_u(), cv = s.count_v(), p = s.degree_u(), q = s.degree_v();
+  const Moments mu = moments_1d(s.knots_u(), p, cu);
+  const Moments mv = moments_1d(s.knots_v(), q, cv);
+  std::vector<Eigen::Triplet<double>> t;
+  for (int i = 0; i < cu; ++i) {
+    for (int k = std::max(0, i - p); k <= std::min(cu - 1, i + p); ++k) {
+      auto u = [&](int a, int b) { return mu[static_cast<std::size_t>(a)][static_cast<std::size_t>(b)](i, k); };
+      for (int j = 0; j < cv; ++j) {
+        for (int l = std::max(0, j - q); l <= std::min(cv - 1, j + q); ++l) {
+          auto v = [&](int a, int b) { return mv[static_cast<std::size_t>(a)][static_cast<std::size_t>(b)](j, l); };
+          const double bend = u(2, 2) * v(0, 0) + u(0, 0) * v(2, 2) + u(1, 1) * v(1, 1) +
+                              0.5 * (u(2, 0) * v(0, 2) + u(0, 2) * v(2, 0));
+          const double stretch = u(1, 1) * v(0, 0) + u(0, 0) * v(1, 1) + 0.5 * (u(1, 0) * v(0, 1) + u(0, 1) * v(1, 0));
+          const double value = w.bending * bend + w.stretching * stretch + w.spring * u(0, 0) * v(0, 0);
+          if (value != 0.0) t.emplace_back(i * cv + j, k * cv + l, value);
+        }
+      }
+    }
+  }
+  Eigen::SparseMatrix<double> out(cu * cv, cu * cv);
+  out.setFromTriplets(t.begin(), t.end());
+  return out;
+}
+
+}  // namespace
+
 Eigen::SparseMatrix<double> thin_plate_matrix(const geom::NurbsSurface& s, const EnergyWeights& w) {
   if (!(w.bending >= 0.0 && w.stretching >= 0.0 && w.spring >= 0.0) ||
       w.bending + w.stretching + w.spring <= 0.0) {
@@ -18,6 +82,7 @@ Eigen::SparseMatrix<double> thin_plate_matrix(const geom::NurbsSurface& s, const
                 fmt::format("thin-plate weights {}, {}, {}: each must be non-negative and one positive", w.bending,
                             w.stretching, w.spring));
   }
+  if (!s.is_rational()) return tensor_matrix(s, w);
   const int p = s.degree_u(), q = s.degree_v();
   const geom::QuadratureRule rule = geom::gauss_legendre(std::max(p, q) + 2);
   const std::vector<double> bu = geom::interior_breaks(s.knots_u(), p);
@@ -30,6 +95,7 @@ Eigen::SparseMatrix<double> thin_plate_matrix(const geom::NurbsSurface& s, const
 
   const int n = s.count_u() * s.count_v();
   Eigen::MatrixXd local;
+  RationalBasis r;
   std::vector<Eigen::Triplet<double>> triplets;
   for (std::size_t a = 0; a + 1 < us.size(); ++a) {
     for (std::size_t b = 0; b + 1 < vs.size(); ++b) {
@@ -40,7 +106,7 @@ Eigen::SparseMatrix<double> thin_plate_matrix(const geom::NurbsSurface& s, const
         for (std::size_t gj = 0; gj < rule.nodes.size(); ++gj) {
           const double u = us[a] + du * rule.nodes[gi], v = vs[b] + dv * rule.nodes[gj];
           const double weight = rule.weights[gi] * rule.weights[gj] * du * dv;
-          const RationalBasis r = rational_basis(s, u, v);
+          rational_basis(s, u, v, r);
           const Eigen::Index m = static_cast<Eigen::Index>(r.index.size());
           if (index.empty()) {
             index = r.index;

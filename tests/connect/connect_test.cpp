@@ -132,6 +132,16 @@ TEST(ThinPlate, TranslationsAndLinearDisplacementsHaveTheirClosedFormEnergy) {
   }
   EXPECT_NEAR(thin_plate_energy(a, lin), 0.5 * (0.1 * 16.0 + 0.01 * 64.0 / 3.0), 1e-12);
   EXPECT_THROW(thin_plate_matrix(s, {.bending = -1.0}), Error);
+  // The polynomial surface's tensor-product assembly against the quadrature a rational surface
+  // gets: the same sheet with every weight 2 is the same surface.
+  std::vector<Vec3> points;
+  for (int i = 0; i < s.count_u(); ++i) {
+    for (int j = 0; j < s.count_v(); ++j) points.push_back(s.control_point(i, j));
+  }
+  const NurbsSurface rational(3, 3, s.knots_u(), s.knots_v(), s.count_u(), s.count_v(), points,
+                              std::vector<double>(points.size(), 2.0));
+  ASSERT_TRUE(rational.is_rational());
+  EXPECT_LE((Eigen::MatrixXd(thin_plate_matrix(rational, w)) - Eigen::MatrixXd(a)).cwiseAbs().maxCoeff(), 1e-12);
 }
 
 TEST(ConstrainedMinimum, ImpliedConstraintsAreDroppedAndInconsistentOnesNamed) {

@@ -1,0 +1,154 @@
+// Smooth connection: the engine's method and Hermite blending against OCCT's loft between the
+// same two connection curves (BRepOffsetAPI_ThruSections) and OCCT's filling of every four-sided
+// patch between them with G1 constraints to the base faces (BRepOffsetAPI_MakeFilling), on the
+// example faces (examples/data/connect_*.btx). G0 and G1 by the engine's measure (measure_contact)
+// on every result; times single-threaded, medians. Run: connect_bench [DATA_DIR]
+
+#include <chrono>
+#include <string>
+#include <vector>
+
+#include <BRepBuilderAPI_MakeEdge.hxx>
+#include <BRepBuilderAPI_MakeFace.hxx>
+#include <BRepBuilderAPI_MakeWire.hxx>
+#include <BRepOffsetAPI_MakeFilling.hxx>
+#include <BRepOffsetAPI_ThruSections.hxx>
+#include <BRepLib.hxx>
+#include <BRep_Tool.hxx>
+#include <TopExp.hxx>
+#include <GeomConvert.hxx>
+#include <Geom_BSplineSurface.hxx>
+#include <Standard_Failure.hxx>
+#include <TopExp_Explorer.hxx>
+#include <TopoDS.hxx>
+#include <TopoDS_Face.hxx>
+#include <fmt/format.h>
+
+#include "bench/bench_harness.hpp"
+#include "brep/text_format.hpp"
+#include "connect/connect.hpp"
+#include "connect/thin_plate.hpp"
+#include "geom/splitting.hpp"
+#include "io_step/occt_geometry.hpp"
+
+using namespace brep;
+
+namespace {
+
+double seconds_of(const std::function<void()>& work, int repeats) { return bench::median_ns(work, repeats) * 1e-9; }
+
+geom::NurbsSurface as_nurbs(const TopoDS_Face& f) {
+  Handle(Geom_BSplineSurface) b = GeomConvert::SurfaceToBSplineSurface(BRep_Tool::Surface(f));
+  return io::from_occt(*b);
+}
+
+std::vector<geom::NurbsSurface> loft(const connect::Connection& c) {
+  BRepOffsetAPI_ThruSections ts(Standard_False, Standard_False, 1e-7);
+  for (const auto& base : c.curves.base) {
+    ts.AddWire(BRepBuilderAPI_MakeWire(BRepBuilderAPI_MakeEdge(io::to_occt(base.curve)).Edge()).Wire());
+  }
+  ts.Build();
+  std::vector<geom::NurbsSurface> out;
+  for (TopExp_Explorer e(ts.Shape(), TopAbs_FACE); e.More(); e.Next()) out.push_back(as_nurbs(TopoDS::Face(e.Current())));
+  return out;
+}
+
+// One filling per aligned segment: the two curve segments G1 to their (deformed) base faces, the
+// two straight sides between their ends C0.
+std::vector<geom::NurbsSurface> fillings(const connect::Connection& c, int* failed) {
+  // Each curve segment as an edge on its base face (MakeFilling asks the face for the edge's
+  // pcurve, so both are built on one surface handle).
+  std::array<Handle(Geom_BSplineSurface), 2> surfaces;
+  std::array<TopoDS_Face, 2> faces;
+  for (int k = 0; k < 2; ++k) {
+    surfaces[static_cast<std::size_t>(k)] = io::to_occt(c.bases[static_cast<std::size_t>(k)].surface);
+    faces[static_cast<std::size_t>(k)] = BRepBuilderAPI_MakeFace(surfaces[static_cast<std::size_t>(k)], 1e-7).Face();
+  }
+  std::vector<geom::NurbsSurface> out;
+  *failed = 0;
+  for (int i = 0; i < c.curves.segments; ++i) {
+    try {
+      BRepOffsetAPI_MakeFilling fill;
+      std::array<TopoDS_Edge, 2> along;
+      std::array<std::array<gp_Pnt, 2>, 2> ends;
+      for (std::size_t k = 0; k < 2; ++k) {
+        const geom::NurbsCurve2 piece = geom::segment(c.curves.base[k].domain_curve, i, i + 1);
+        TopoDS_Edge e = BRepBuilderAPI_MakeEdge(io::to_occt(piece), surfaces[k]).Edge();
+        BRepLib::BuildCurves3d(e);
+        along[k] = e;
+        ends[k] = {BRep_Tool::Pnt(TopExp::FirstVertex(e)), BRep_Tool::Pnt(TopExp::LastVertex(e))};
+      }
+      fill.Add(along[0], faces[0], GeomAbs_G1);
+      fill.Add(BRepBuilderAPI_MakeEdge(ends[0][1], ends[1][1]).Edge(), GeomAbs_C0);
+      fill.Add(along[1], faces[1], GeomAbs_G1);
+      fill.Add(BRepBuilderAPI_MakeEdge(ends[1][0], ends[0][0]).Edge(), GeomAbs_C0);
+      fill.Build();
+      if (!fill.IsDone()) throw Standard_Failure("not done");
+      out.push_back(as_nurbs(TopoDS::Face(fill.Shape())));
+    } catch (const Standard_Failure& e) {
+      if (*failed == 0) fmt::print("MakeFilling failed on segment {}: {} {}\n", i, e.DynamicType()->Name(), e.GetMessageString());
+      ++*failed;
+      out.push_back(c.surface);  // counted as failed; measured on the engine's surface
+    }
+  }
+  return out;
+}
+
+// The bending and stretching of the surfaces themselves (the shape energy, as the engine's
+// metric has it; it depends on the parametrisation, which differs between constructions).
+double shape_energy_of(const std::vector<geom::NurbsSurface>& surfaces) {
+  double e = 0.0;
+  for (const geom::NurbsSurface& s : surfaces) {
+    const Eigen::SparseMatrix<double> a = connect::thin_plate_matrix(s, {.bending = 1.0, .stretching = 0.1, .spring = 0.0});
+    Eigen::MatrixXd q(s.count_u() * s.count_v(), 3);
+    for (int i = 0; i < s.count_u(); ++i) {
+      for (int j = 0; j < s.count_v(); ++j) q.row(i * s.count_v() + j) = s.control_point(i, j).transpose();
+    }
+    e += connect::thin_plate_energy(a, q);
+  }
+  return e;
+}
+
+void row(const std::string& name, double seconds, const connect::Contact& q, double energy) {
+  fmt::print("{:<34} {:>10.3f} {:>12.3g} {:>12.3g} {:>12.3g} {:>12.3g} {:>14}\n", name, seconds, q.g0_max, q.g0_rms,
+             q.g1_max_degrees, q.g1_median_degrees, energy > 0 ? fmt::format("{:.6g}", energy) : std::string("-"));
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::string data = argc > 1 ? argv[1] : "examples/data";
+  const Model lower = load_text(data + "/connect_lower.btx", 1e-7);
+  const Model upper = load_text(data + "/connect_upper.btx", 1e-7);
+  const TrimmedPatch& a = lower.open_shells.at(0).patches().at(0);
+  const TrimmedPatch& b = upper.open_shells.at(0).patches().at(0);
+  const connect::BaseFace ba = connect::base_face(a, 1, 8, "lower");
+  const connect::BaseFace bb = connect::base_face(b, 1, 8, "upper");
+
+  connect::ConnectOptions hermite_options;
+  hermite_options.method = connect::BlendMethod::kHermite;
+  const connect::Connection method = connect::connect_faces(ba, bb);
+  const connect::Connection hermite = connect::connect_faces(ba, bb, hermite_options);
+  const double t_method = seconds_of([&] { connect::connect_faces(ba, bb); }, 3);
+  const double t_hermite = seconds_of([&] { connect::connect_faces(ba, bb, hermite_options); }, 3);
+  const std::array<geom::NurbsSurface, 2> bases{method.bases[0].surface, method.bases[1].surface};
+
+  std::vector<geom::NurbsSurface> lofted;
+  const double t_loft = seconds_of([&] { lofted = loft(method); }, 3);
+  int failed = 0;
+  std::vector<geom::NurbsSurface> filled;
+  const double t_fill = seconds_of([&] { filled = fillings(method, &failed); }, 1);
+
+  fmt::print("{} aligned segments; engine times include building and aligning the curves and deforming the faces\n",
+             method.curves.segments);
+  fmt::print("{:<34} {:>10} {:>12} {:>12} {:>12} {:>12} {:>14}\n", "construction", "seconds", "G0 max", "G0 rms",
+             "G1 max deg", "G1 median", "energy");
+  row("engine: the method (w = 0.5)", t_method, connect::measure_contact({method.surface}, method.curves, bases),
+      method.quality.energy);
+  row("engine: Hermite blending", t_hermite, connect::measure_contact({hermite.surface}, hermite.curves, bases),
+      hermite.quality.energy);
+  row("OCCT ThruSections (loft)", t_loft, connect::measure_contact(lofted, method.curves, bases), shape_energy_of(lofted));
+  row(fmt::format("OCCT MakeFilling G1 ({} failed)", failed), t_fill, connect::measure_contact(filled, method.curves, bases),
+      shape_energy_of(filled));
+  return 0;
+}
