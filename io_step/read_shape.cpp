@@ -11,6 +11,8 @@
 #include <IGESControl_Reader.hxx>
 #include <IGESData_GlobalSection.hxx>
 #include <IGESData_IGESModel.hxx>
+#include <Interface_Check.hxx>
+#include <Interface_CheckIterator.hxx>
 #include <Interface_Static.hxx>
 #include <TCollection_HAsciiString.hxx>
 #include <TColStd_SequenceOfAsciiString.hxx>
@@ -20,6 +22,8 @@
 #include <STEPControl_Controller.hxx>
 #include <STEPControl_Reader.hxx>
 #include <Standard_Failure.hxx>
+#include <XSControl_Reader.hxx>
+#include <XSControl_WorkSession.hxx>
 #include <fmt/format.h>
 
 #include "base/error.hpp"
@@ -68,6 +72,24 @@ LengthUnit file_unit(IGESControl_Reader& reader) {
   return unit_by_file_name(name->ToCString()).value_or(*unit_by_label("mm"));
 }
 
+// Entities the reader could not load (dangling or mistyped references, bad parameters) would
+// reach the translator as null handles, and OCCT's translator dereferences them (found by
+// fuzz/step_import_fuzz: a segfault, which no exception handler catches): refuse the file first,
+// naming the entity.
+void refuse_load_failures(XSControl_Reader& reader, const std::string& path, const char* format) {
+  const Interface_CheckIterator checks = reader.WS()->ModelCheckList();
+  for (checks.Start(); checks.More(); checks.Next()) {
+    const Handle(Interface_Check)& check = checks.Value();
+    if (check.IsNull() || !check->HasFailed()) continue;
+    const Handle(TCollection_HAsciiString) message = check->Fail(1);
+    const std::string why = message.IsNull() ? std::string("no reason given") : std::string(message->ToCString());
+    // OCCT's placeholder when it kept no check data for the model: not a failure of the file.
+    if (why == "DATA NOT AVAILABLE FOR CHECK") continue;
+    if (checks.Number() == 0) fail(path, fmt::format("the {} file cannot be read: {}", format, why));
+    fail(path, fmt::format("{} entity #{} cannot be read: {}", format, checks.Number(), why));
+  }
+}
+
 template <class Reader>
 TopoDS_Shape read_with(Reader& reader, const std::string& path, const char* format, std::string* length_unit) {
   const IFSelect_ReturnStatus status = reader.ReadFile(path.c_str());
@@ -75,6 +97,7 @@ TopoDS_Shape read_with(Reader& reader, const std::string& path, const char* form
     fail(path, fmt::format("not a readable {} file (the {} reader gave up: status {})", format, format,
                            static_cast<int>(status)));
   }
+  refuse_load_failures(reader, path, format);
   // Coordinates stay in the file's unit: OCCT scales from it to its session unit, made the same.
   // The IGES reader takes the session unit when it reads the file: read again if it changes.
   const LengthUnit unit = file_unit(reader);

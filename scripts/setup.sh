@@ -8,6 +8,7 @@ packages=(
   libeigen3-dev libfmt-dev libtbb-dev libgtest-dev libbenchmark-dev libpng-dev
   libocct-foundation-dev libocct-modeling-data-dev libocct-modeling-algorithms-dev
   libocct-data-exchange-dev occt-misc
+  clang libclang-rt-14-dev
 )
 
 missing=()

@@ -147,7 +147,9 @@ std::vector<Spline<P>> bezier_segments(Spline<P> s) {
       out.push_back(std::move(seg));
     }
     if (b < m) {
-      for (int k = p - mult; k <= p; ++k) next[static_cast<std::size_t>(k)] = pw[static_cast<std::size_t>(b - p + k)];
+      // A knot of multiplicity p + 1 inside the domain (the curve is cut there) leaves nothing
+      // of the last segment to carry over (found by fuzz/nurbs_fuzz).
+      for (int k = std::max(0, p - mult); k <= p; ++k) next[static_cast<std::size_t>(k)] = pw[static_cast<std::size_t>(b - p + k)];
       q = next;
       a = b;
       ++b;

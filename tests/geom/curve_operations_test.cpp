@@ -159,3 +159,21 @@ INSTANTIATE_TEST_SUITE_P(Degrees1To5, CurveOperations, ::testing::Range(1, 6));
 
 }  // namespace
 }  // namespace brep::geom
+
+namespace brep::geom {
+namespace {
+
+// Found by fuzz/nurbs_fuzz: an interior knot of multiplicity p + 1 (a curve cut in two) made
+// Bezier extraction index before its arrays.
+TEST(BezierExtraction, ACurveCutByAFullMultiplicityKnot) {
+  const NurbsCurve2 c(2, {0, 0, 0, 0.5, 0.5, 0.5, 1, 1, 1},
+                      {Vec2(0, 0), Vec2(1, 1), Vec2(2, 0), Vec2(5, 5), Vec2(6, 6), Vec2(7, 5)});
+  const std::vector<NurbsCurve2> pieces = bezier_segments(c);
+  ASSERT_EQ(pieces.size(), 2u);
+  EXPECT_EQ(pieces[0].control_point(2), Vec2(2, 0));
+  EXPECT_EQ(pieces[1].control_point(0), Vec2(5, 5));
+  EXPECT_EQ(pieces[1].control_point(2), Vec2(7, 5));
+}
+
+}  // namespace
+}  // namespace brep::geom

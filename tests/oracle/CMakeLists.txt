@@ -4,4 +4,5 @@ brep_add_test(oracle_test SOURCES samples.cpp geom_oracle_test.cpp import_test.c
               hss_export_test.cpp connect_export_test.cpp
               DEPS brep::io brep::pmc brep::ssi brep::boolean brep::tess brep::hss brep::connect fmt::fmt)
 brep_use_occt(oracle_test ${BREP_OCCT_LIBS} TKSTL)
-target_compile_definitions(oracle_test PRIVATE BREP_EXAMPLES_DATA="${PROJECT_SOURCE_DIR}/examples/data")
+target_compile_definitions(oracle_test PRIVATE BREP_EXAMPLES_DATA="${PROJECT_SOURCE_DIR}/examples/data"
+                           BREP_ORACLE_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")

@@ -64,6 +64,12 @@ void expect_import_error(const std::string& path, const std::string& fragment) {
   }
 }
 
+// Found by fuzz/step_import_fuzz: a STEP file with a syntax error in an edge loop reached OCCT's
+// translator as null edges, and it dereferenced them (a segfault). Refused at loading now.
+TEST(ImportErrors, AStepFileThatDoesNotParseIsRefusedBeforeTranslation) {
+  expect_import_error(std::string(BREP_ORACLE_DATA) + "/syntax_error.step", "cannot be read: Undefined Parsing");
+}
+
 TEST(ImportErrors, MissingEmptyTruncatedAndGarbageFiles) {
   const std::string dir = ::testing::TempDir();
   expect_import_error(dir + "/missing.step", "no such file");
