@@ -61,8 +61,7 @@ Connection connect_faces(const BaseFace& a, const BaseFace& b, const ConnectOpti
   if (options.spans_v < 1 || options.spans_v > 64) {
     throw Error(ErrorCode::kInvalidArgument, fmt::format("connection: {} spans across is outside [1, 64]", options.spans_v));
   }
-  check_polygon(a, 1e-12, "face 0");
-  check_polygon(b, 1e-12, "face 1");
+  // A bad polygon gives a bad eps here; connection_curves checks the polygons before eps.
   const double eps = options.eps > 0.0 ? options.eps : std::min(polygon_length(a), polygon_length(b)) / 48;
   ConnectionCurves curves = connection_curves(a, b, {.eps = eps});
   double size = 0.0;

@@ -119,10 +119,10 @@ bool fine(const NurbsCurve3& c, double s, double e, double eps) {
 }  // namespace
 
 ConnectionCurves connection_curves(const BaseFace& a, const BaseFace& b, const CurveOptions& options) {
-  if (!(options.eps > 0.0) || !std::isfinite(options.eps)) fail(fmt::format("connection: eps {} must be positive", options.eps));
   const double ptol = 1e-12;
   check_polygon(a, ptol, "face 0");
   check_polygon(b, ptol, "face 1");
+  if (!(options.eps > 0.0) || !std::isfinite(options.eps)) fail(fmt::format("connection: eps {} must be positive", options.eps));
   FirstCurves f0 = first_curves(a, false);
   FirstCurves f1 = first_curves(b, false);
   const Vec3 axis = f1.centroid - f0.centroid;

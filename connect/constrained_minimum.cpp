@@ -69,7 +69,6 @@ ConstrainedSolution constrained_quadratic_minimum(const Sparse& a, const Eigen::
   for (int k = 0; k < a.outerSize(); ++k) {
     for (Sparse::InnerIterator it(a, k); it; ++it) t.emplace_back(it.row(), it.col(), it.value());
   }
-  const Sparse row_major_b = b_matrix;
   Eigen::SparseMatrix<double, Eigen::RowMajor> br = b_matrix;
   Eigen::MatrixXd rhs(n + m, f.cols());
   rhs.topRows(n) = f;
@@ -93,7 +92,7 @@ ConstrainedSolution constrained_quadratic_minimum(const Sparse& a, const Eigen::
   out.x = solution.topRows(n);
   out.dropped = static_cast<int>(b_matrix.rows() - m);
   if (b_matrix.rows() > 0) {
-    const Eigen::MatrixXd r = row_major_b * out.x - b;
+    const Eigen::MatrixXd r = b_matrix * out.x - b;
     const double scale = std::max(1.0, b.cwiseAbs().maxCoeff());
     Eigen::Index worst_row = 0, worst_col = 0;
     out.residual = r.cwiseAbs().maxCoeff(&worst_row, &worst_col);

@@ -4,9 +4,10 @@
 // sparse KKT system [A B^T; B 0] [x; lambda] = [A x0; b], one column per coordinate.
 //
 // Constraints that the others imply (the same condition reached twice, as fixed rows and C1
-// conditions along them are) would make the system singular: a rank-revealing sparse QR of B^T
-// finds them, they are left out, and the solution is checked against every constraint, the
-// dropped ones included. One that is not met is inconsistent: an error names it.
+// conditions along them are) would make the system singular: a column-pivoting QR of B^T (dense,
+// over the unknowns the constraints touch) finds them, they are left out, and the solution is
+// checked against every constraint, the dropped ones included. One that is not met is
+// inconsistent: an error names it.
 
 #include <functional>
 #include <string>

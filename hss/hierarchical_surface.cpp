@@ -221,8 +221,8 @@ void HierarchicalSurface::check_movable(int patch, int i, int j) const {
   }
 }
 
+// Callers have checked that (i, j) is movable.
 void HierarchicalSurface::set_homogeneous(int patch, int i, int j, const Vec4& target) {
-  check_movable(patch, i, j);
   if (!target.allFinite()) fail(fmt::format("edit: control point ({}, {}) of patch {}: a coordinate is not finite", i, j, patch));
   if (!(target[3] > 0.0)) {
     fail(fmt::format("edit: weight {} for control point ({}, {}) of patch {} is not positive", target[3], i, j, patch));
