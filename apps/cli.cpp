@@ -35,6 +35,7 @@ constexpr Command kCommands[] = {
     {"mesh", "a watertight triangle mesh of a model (.stl .obj .ply .glb)", mesh_command},
     {"render", "a ray-traced PNG of a model from its exact surfaces (shaded or zebra)", render_command},
     {"compare", "a Boolean by the engine and by OCCT: volumes, times, validity", compare_command},
+    {"stress", "random Boolean cases that target failure, checked against closed forms and OCCT", stress_command},
     {"version", "print the version", [](Args, std::ostream& out, std::ostream&) {
        out << "brep " << kVersion << "\n";
        return kExitOk;

@@ -21,5 +21,6 @@ int mesh_command(Args args, std::ostream& out, std::ostream& err);
 int render_command(Args args, std::ostream& out, std::ostream& err);
 int trim_command(Args args, std::ostream& out, std::ostream& err);
 int connect_command(Args args, std::ostream& out, std::ostream& err);
+int stress_command(Args args, std::ostream& out, std::ostream& err);
 
 }  // namespace brep::cli

@@ -13,6 +13,7 @@
 #include "base/error.hpp"
 #include "boolean/arrangement.hpp"
 #include "boolean/cut_curves.hpp"
+#include "boolean/result_solids.hpp"
 #include "geom/bounds.hpp"
 #include "geom/closest_point.hpp"
 #include "pmc/classify.hpp"
@@ -275,6 +276,7 @@ Model combine(Operation op, const Solid& first, const Solid& second, const Boole
   const Solid& a = swap ? second : first;
   const Solid& b = swap ? first : second;
   const double tol = options.tolerance;
+  const Deadline deadline = Deadline::after(options.time_limit);
   std::vector<geom::Box3> boxes_a, boxes_b;
   for (const TrimmedPatch& p : a.patches()) boxes_a.push_back(geom::tight_box(p.surface));
   for (const TrimmedPatch& p : b.patches()) boxes_b.push_back(geom::tight_box(p.surface));
@@ -291,7 +293,7 @@ Model combine(Operation op, const Solid& first, const Solid& second, const Boole
     tbb::parallel_for(std::size_t{0}, pairs.size(), [&](std::size_t k) {
       const auto [i, j] = pairs[k];
       try {
-        found[k] = cut_curves(a.patch(i), b.patch(j), tol);
+        found[k] = cut_curves(a.patch(i), b.patch(j), tol, deadline);
       } catch (const Error& e) {
         throw Error(e.code(), fmt::format("boolean: patch {} of A with patch {} of B: {}", i, j, e.what()));
       }
@@ -320,16 +322,18 @@ Model combine(Operation op, const Solid& first, const Solid& second, const Boole
   const pmc::SolidClassifier in_a(a, {tol}), in_b(b, {tol});
   std::vector<TrimmedPatch> patches;
   for (std::size_t i = 0; i < a.patches().size(); ++i) {
+    deadline.check("boolean: classifying the pieces");
     keep_pieces(op, true, a.patches()[i], static_cast<int>(i), sa.cuts[i], sa.along[i], sa.splits[i], b, in_b, tol,
                 patches);
   }
   for (std::size_t j = 0; j < b.patches().size(); ++j) {
+    deadline.check("boolean: classifying the pieces");
     keep_pieces(op, false, b.patches()[j], static_cast<int>(j), sb.cuts[j], sb.along[j], sb.splits[j], a, in_a, tol,
                 patches);
   }
   Model result;
   result.tolerance = tol;
-  if (!patches.empty()) result.solids.push_back(link_by_geometry(std::move(patches), kVertexReach * tol));
+  result.solids = assemble_solids(std::move(patches), kVertexReach * tol, tol);
   return result;
 }
 
@@ -338,7 +342,7 @@ Solid unite(const Model& m, const BooleanOptions& options) {
   Solid acc = m.solids.front();
   for (std::size_t k = 1; k < m.solids.size(); ++k) {
     Model u = combine(Operation::kUnion, acc, m.solids[k], options);
-    acc = std::move(u.solids.front());  // a union of non-empty solids is not empty
+    acc = merge_shells(u.solids, kVertexReach * options.tolerance);  // not empty: neither operand is
   }
   return acc;
 }

@@ -21,6 +21,8 @@ std::string_view to_string(Operation op);
 struct BooleanOptions {
   double tolerance = 1e-7;  // linear: linking edges, classification's "on" band
   int threads = 0;          // surface pairs in parallel; 0: all cores
+  // Seconds the operation may take before it gives up with a brep::Error; 0: no limit.
+  double time_limit = 0.0;
 };
 
 struct BooleanStats {
@@ -31,7 +33,7 @@ struct BooleanStats {
 
 // A op B for closed solids. The result may be empty (no solid) or hold several shells in one
 // solid. Throws brep::Error naming the open edges of an operand that is not closed, and the
-// patches where a step fails (an SSI bound, a region that cannot be classified).
+// patches where a step fails (an SSI bound, a region that cannot be classified, the time limit).
 Model combine(Operation op, const Solid& a, const Solid& b, const BooleanOptions& options = {},
               BooleanStats* stats = nullptr);
 

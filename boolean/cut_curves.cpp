@@ -62,9 +62,11 @@ CutCurve aligned(const CutCurve& c, const TrimmedPatch& patch, const geom::Nurbs
 
 }  // namespace
 
-PatchCuts cut_curves(const TrimmedPatch& a, const TrimmedPatch& b, double tol) {
+PatchCuts cut_curves(const TrimmedPatch& a, const TrimmedPatch& b, double tol, const Deadline& deadline) {
   PatchCuts out;
-  const ssi::SsiResult r = ssi::intersect(a.surface, b.surface);
+  ssi::SsiOptions options;
+  options.deadline = deadline;
+  const ssi::SsiResult r = ssi::intersect(a.surface, b.surface, options);
   out.branches = static_cast<int>(r.branches.size());
   for (const ssi::SsiBranch& br : r.branches) {
     const double t0 = br.curve.first_param(), t1 = br.curve.last_param();

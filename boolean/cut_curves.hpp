@@ -4,6 +4,7 @@
 
 #include <vector>
 
+#include "base/deadline.hpp"
 #include "brep/trimmed_patch.hpp"
 #include "geom/nurbs_curve.hpp"
 
@@ -26,6 +27,6 @@ struct PatchCuts {
 };
 
 // `tol`: linear tolerance (model units).
-PatchCuts cut_curves(const TrimmedPatch& a, const TrimmedPatch& b, double tol);
+PatchCuts cut_curves(const TrimmedPatch& a, const TrimmedPatch& b, double tol, const Deadline& deadline = {});
 
 }  // namespace brep::boolean

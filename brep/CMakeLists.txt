@@ -2,6 +2,7 @@ brep_add_library(brep_core core
   SOURCES
     csg_tree.cpp
     mass_properties.cpp
+    shell_components.cpp
     primitives.cpp
     solid.cpp
     text_format.cpp

@@ -30,6 +30,7 @@
 #include <gp_Pnt.hxx>
 
 #include "base/error.hpp"
+#include "brep/shell_components.hpp"
 #include "geom/bounds.hpp"
 #include "geom/reparametrization.hpp"
 #include "io_step/occt_geometry.hpp"
@@ -170,19 +171,24 @@ class SolidBuilder {
   SolidBuilder(const Solid& solid, double tol, int solid_number)
       : solid_(solid), index_(solid), tol_(tol), number_(solid_number) {}
 
-  TopoDS_Shell build() {
+  // One shell per set of patches linked by edges (a solid with voids has several).
+  std::vector<TopoDS_Shell> build() {
     const std::vector<int> classes = vertex_classes(solid_, index_);
     vertices_ = make_vertices(solid_, index_, classes, tol_);
     const auto vertex_at = [&](const SegmentUse& u, bool end) {
       return vertices_.at(classes[static_cast<std::size_t>(2 * index_.of(u) + (end ? 1 : 0))]);
     };
     for (const Edge& e : solid_.edges()) edges_.push_back(make_edge(e, vertex_at));
-    TopoDS_Shell shell;
-    builder_.MakeShell(shell);
-    for (int p = 0; p < static_cast<int>(solid_.patches().size()); ++p) {
-      for (const TopoDS_Face& f : make_faces(p, vertex_at)) builder_.Add(shell, f);
+    std::vector<TopoDS_Shell> shells;
+    for (const std::vector<int>& component : shell_components(solid_)) {
+      TopoDS_Shell shell;
+      builder_.MakeShell(shell);
+      for (const int p : component) {
+        for (const TopoDS_Face& f : make_faces(p, vertex_at)) builder_.Add(shell, f);
+      }
+      shells.push_back(shell);
     }
-    return shell;
+    return shells;
   }
 
  private:
@@ -357,14 +363,22 @@ void finish_edges(const TopoDS_Shape& shape, double tight, double loose) {
 
 TopoDS_Shape solid_to_shape(const Solid& solid, double tol, int solid_number, bool closed) {
   const double tight = std::min(tol, Tolerance{}.linear);
-  TopoDS_Shell shell = SolidBuilder(solid, tight, solid_number).build();
-  finish_edges(shell, tight, tol);
-  shell.Closed(closed);
-  if (!closed) return shell;
-  TopoDS_Solid out;
+  std::vector<TopoDS_Shell> shells = SolidBuilder(solid, tight, solid_number).build();
   BRep_Builder builder;
+  for (TopoDS_Shell& shell : shells) {
+    finish_edges(shell, tight, tol);
+    shell.Closed(closed);
+  }
+  if (!closed && shells.size() == 1) return shells.front();
+  if (!closed) {
+    TopoDS_Compound out;
+    builder.MakeCompound(out);
+    for (const TopoDS_Shell& shell : shells) builder.Add(out, shell);
+    return out;
+  }
+  TopoDS_Solid out;
   builder.MakeSolid(out);
-  builder.Add(out, shell);
+  for (const TopoDS_Shell& shell : shells) builder.Add(out, shell);
   return out;
 }
 

@@ -7,13 +7,17 @@ target_include_directories(brep_test_support PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(brep_test_support PUBLIC brep::geom GTest::gtest)
 target_compile_options(brep_test_support PRIVATE ${BREP_WARNINGS})
 
-# brep_add_test(NAME SOURCES... [DEPS ...]): one executable per area, registered with CTest.
+# brep_add_test(NAME SOURCES... [DEPS ...] [TIMEOUT SEC]): one executable per area, registered
+# with CTest (each test may take TIMEOUT seconds, 300 unless given).
 function(brep_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;DEPS" ${ARGN})
+  if(NOT ARG_TIMEOUT)
+    set(ARG_TIMEOUT 300)
+  endif()
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE brep_test_support GTest::gtest_main ${ARG_DEPS})
   target_compile_options(${name} PRIVATE ${BREP_WARNINGS})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${ARG_TIMEOUT})
 endfunction()
 
 brep_add_test(geom_test SOURCES
@@ -92,3 +96,7 @@ if(BREP_BUILD_EXAMPLES)
   add_test(NAME Examples.ConnectSurfaces COMMAND connect_surfaces ${CMAKE_CURRENT_BINARY_DIR}/examples_out)
   set_tests_properties(Examples.ConnectSurfaces PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "wrote .*connect_hermite_zebra.png")
 endif()
+
+# The fixed-seed stress run takes about two minutes alone.
+brep_add_test(stress_test SOURCES stress/stress_test.cpp DEPS brep::stress fmt::fmt TIMEOUT 1200)
+target_compile_definitions(stress_test PRIVATE BREP_STRESS_DATA="${CMAKE_CURRENT_SOURCE_DIR}/stress/data")

@@ -263,5 +263,21 @@ TEST(Boolean, OpenInputIsAnErrorNamingItsOpenEdges) {
   }
 }
 
+// A time limit ends the operation with an error that says so; without one the same
+// operation completes.
+TEST(Boolean, ATimeLimitEndsTheOperationWithAnError) {
+  const Solid a = make_blob(1.0, 0.2, 3), b = make_blob(1.0, 0.2, 4, Placement{Vec3(0.5, 0.2, 0.1)});
+  BooleanOptions options;
+  options.time_limit = 1e-9;
+  try {
+    (void)combine(Operation::kUnion, a, b, options);
+    ADD_FAILURE() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("the time budget of 1e-09 s ran out"), std::string::npos) << e.what();
+  }
+  options.time_limit = 0.0;
+  EXPECT_GT(volume(combine(Operation::kUnion, a, b, options)), 4.0);
+}
+
 }  // namespace
 }  // namespace brep::boolean

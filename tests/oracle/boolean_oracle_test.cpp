@@ -58,6 +58,29 @@ TEST(BooleanOracle, ResultsAreValidForOcctAndAgreeWithItsVolumes) {
   }
 }
 
+// Found by `brep stress` (point-contact and nested families): a result of several shells was
+// exported as one OCCT shell, which BRepCheck calls not connected. Solids touching at a point
+// are two solids; a box with a ball taken out is one solid of two shells.
+TEST(BooleanOracle, TouchingSolidsAndHollowResultsAreValidShellsForOcct) {
+  const Solid a = make_sphere(1.0), b = make_sphere(0.5, Placement{Vec3(0, 0, 1.5)});
+  const Model touching = boolean::combine(boolean::Operation::kUnion, a, b);
+  ASSERT_EQ(touching.solids.size(), 2u);
+  const Model hollow =
+      boolean::combine(boolean::Operation::kDifference, make_box(Vec3(3, 3, 3)), make_sphere(1.0, Placement{Vec3(1.5, 1.5, 1.5)}));
+  ASSERT_EQ(hollow.solids.size(), 1u);
+  for (const Model* m : {&touching, &hollow}) {
+    const io::OracleCheck check = io::oracle_check(*m);
+    EXPECT_TRUE(check.valid);
+    for (const std::string& problem : check.problems) ADD_FAILURE() << problem;
+    EXPECT_EQ(check.free_edges, 0);
+    ASSERT_EQ(check.solids.size(), m->solids.size());
+    for (std::size_t k = 0; k < m->solids.size(); ++k) {
+      EXPECT_NEAR(check.solids[k].volume, mass_properties(m->solids[k]).volume, 1e-6);
+    }
+  }
+  EXPECT_NEAR(volume(hollow), 27.0 - 4.0 / 3.0 * std::acos(-1.0), 1e-9 * 27.0);
+}
+
 // Sample parts from occt-misc drilled by cylinders, against OCCT on the same solids.
 TEST(BooleanOracle, DrilledSamplePartsAgreeWithOcct) {
   struct Drill {

@@ -1,0 +1,225 @@
+#include "stress/case_runner.hpp"
+
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+
+#include <fmt/format.h>
+
+#include "base/error.hpp"
+#include "brep/mass_properties.hpp"
+#include "brep/text_format.hpp"
+#include "brep/validity.hpp"
+#if BREP_WITH_OCCT
+#include "io_step/export.hpp"
+#include "io_step/oracle.hpp"
+#endif
+
+namespace brep::stress {
+
+namespace {
+
+using boolean::Operation;
+constexpr std::array<Operation, 3> kOperations{Operation::kUnion, Operation::kIntersection, Operation::kDifference};
+
+double volume(const Model& m) {
+  double v = 0.0;
+  for (const Solid& s : m.solids) v += mass_properties(s).volume;
+  return v;
+}
+
+Model single(const Solid& s) {
+  Model m;
+  m.solids.push_back(s);
+  return m;
+}
+
+std::vector<std::string> write_operands(const std::string& dir, const std::vector<std::pair<std::string, Solid>>& solids) {
+  std::filesystem::create_directories(dir);
+  std::vector<std::string> written;
+  for (const auto& [name, solid] : solids) {
+    const std::string base = (std::filesystem::path(dir) / name).string();
+    save_text(base + ".btx", single(solid));
+    written.push_back(base + ".btx");
+#if BREP_WITH_OCCT
+    io::export_model(base + ".step", single(solid));
+    written.push_back(base + ".step");
+#endif
+  }
+  return written;
+}
+
+struct Engine {
+  Model result;
+  OpReport report;
+};
+
+// The engine's Boolean with its own checks and OCCT's view of the result.
+Engine run_engine(Operation op, const Solid& a, const Solid& b, double tol, const RunOptions& options) {
+  Engine e;
+  e.report.op = op;
+  boolean::BooleanOptions bo;
+  bo.tolerance = tol;
+  bo.threads = options.threads;
+  bo.time_limit = options.time_limit;
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    e.result = boolean::combine(op, a, b, bo);
+    e.report.completed = true;
+  } catch (const Error& err) {
+    e.report.error = err.what();
+  } catch (const std::exception& err) {
+    e.report.error = fmt::format("internal: {}", err.what());
+  }
+  e.report.milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  if (!e.report.completed) return e;
+  e.report.volume = volume(e.result);
+  e.report.solids = static_cast<int>(e.result.solids.size());
+  for (const Solid& s : e.result.solids) {
+    const std::vector<Defect> defects = check(s, Tolerance{tol});
+    e.report.defects += static_cast<int>(defects.size());
+    if (!defects.empty() && e.report.error.empty()) e.report.error = defects.front().message;
+  }
+#if BREP_WITH_OCCT
+  if (options.compare_with_occt && !e.result.solids.empty()) {
+    try {
+      const io::OracleCheck view = io::oracle_check(e.result);
+      e.report.occt_valid = view.valid && view.free_edges == 0;
+      if (!*e.report.occt_valid) {
+        e.report.occt_error = fmt::format("OCCT: {} free edges{}{}", view.free_edges, view.problems.empty() ? "" : "; ",
+                                          view.problems.empty() ? "" : view.problems.front());
+      }
+    } catch (const Error& err) {
+      e.report.occt_valid = false;
+      e.report.occt_error = fmt::format("OCCT cannot take the result: {}", err.what());
+    }
+  }
+#endif
+  return e;
+}
+
+void run_occt(OpReport& o, const Solid& a, const Solid& b, double tol, const RunOptions& options) {
+#if BREP_WITH_OCCT
+  if (!options.compare_with_occt) return;
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    const io::OracleOperation op = static_cast<io::OracleOperation>(static_cast<int>(o.op));
+    o.occt_volume = volume(io::oracle_boolean(op, a, b, tol));
+  } catch (const std::exception& err) {
+    // Kept apart from the engine's own error: OCCT failing is recorded, not held against it.
+    if (o.occt_error.empty()) o.occt_error = fmt::format("OCCT's Boolean failed: {}", err.what());
+  }
+  o.occt_milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+#else
+  (void)o, (void)a, (void)b, (void)tol, (void)options;
+#endif
+}
+
+// Checks one step's three results; true when the step passed.
+bool judge_step(CaseReport& r, std::span<const OpReport> ops, double va, double vb, double scale, double agreement) {
+  const Verdict before = r.verdict;
+  const std::size_t problems = r.problems.size();
+  const double slack = agreement * scale;
+  for (const OpReport& o : ops) {
+    const std::string where = fmt::format("step {} {}", o.step + 1, boolean::to_string(o.op));
+    if (!o.completed) {
+      degrade(r, Verdict::kError, fmt::format("{}: the engine failed: {}", where, o.error));
+      continue;
+    }
+    if (o.defects > 0) degrade(r, Verdict::kWrong, fmt::format("{}: {} validity defects: {}", where, o.defects, o.error));
+    if (o.occt_valid && !*o.occt_valid) degrade(r, Verdict::kWrong, fmt::format("{}: {}", where, o.occt_error));
+    if (o.expected) {
+      if (std::abs(o.volume - *o.expected) > slack) {
+        degrade(r, Verdict::kWrong, fmt::format("{}: volume {:.12g}, closed form {:.12g}", where, o.volume, *o.expected));
+      } else if (o.occt_volume && std::abs(*o.occt_volume - *o.expected) > slack) {
+        ++r.occt_off_closed_form;
+      }
+    } else if (o.occt_volume && std::abs(o.volume - *o.occt_volume) > slack) {
+      degrade(r, Verdict::kWrong, fmt::format("{}: volume {:.12g}, OCCT's {:.12g}", where, o.volume, *o.occt_volume));
+    }
+  }
+  if (ops[0].completed && ops[1].completed && ops[2].completed) {
+    const double u = ops[0].volume, i = ops[1].volume, d = ops[2].volume;
+    if (std::abs(u + i - va - vb) > slack || std::abs(d + i - va) > slack) {
+      degrade(r, Verdict::kWrong,
+              fmt::format("step {}: inclusion-exclusion fails: union {:.12g} + intersection {:.12g} against "
+                          "{:.12g} + {:.12g}, difference {:.12g}",
+                          ops[0].step + 1, u, i, va, vb, d));
+    }
+  }
+  return r.verdict == before && r.problems.size() == problems;
+}
+
+}  // namespace
+
+CaseReport run_case(const StressCase& c, const RunOptions& options) {
+  CaseReport r;
+  const Tolerance tol{c.tolerance};
+  Solid running;
+  try {
+    running = make_solid(c.first, tol);
+  } catch (const Error& e) {
+    degrade(r, Verdict::kError, fmt::format("the first operand cannot be built: {}", e.what()));
+    return r;
+  }
+  std::optional<double> running_volume = closed_volume(c.first);
+  for (std::size_t k = 0; k < c.steps.size(); ++k) {
+    const Step& step = c.steps[k];
+    Solid tool;
+    try {
+      tool = make_solid(step.tool, tol);
+    } catch (const Error& e) {
+      degrade(r, Verdict::kError, fmt::format("step {}: the tool cannot be built: {}", k + 1, e.what()));
+      return r;
+    }
+    const double va = step.running_volume.value_or(running_volume ? *running_volume : mass_properties(running).volume);
+    const double vb = closed_volume(step.tool).value_or(mass_properties(tool).volume);
+    std::array<Engine, 3> results;
+    for (std::size_t j = 0; j < kOperations.size(); ++j) {
+      results[j] = run_engine(kOperations[j], running, tool, c.tolerance, options);
+      OpReport& o = results[j].report;
+      o.step = static_cast<int>(k);
+      if (step.intersection) {
+        const double i = *step.intersection;
+        o.expected = j == 0 ? va + vb - i : j == 1 ? i : va - i;
+      }
+      run_occt(o, running, tool, c.tolerance, options);
+      r.ops.push_back(o);
+    }
+    const bool passed = judge_step(r, std::span<const OpReport>(r.ops).last(3), va, vb, std::max(va, vb), options.agreement);
+    if (!passed && !options.failure_dir.empty() && r.files.empty()) {
+      try {
+        r.files = write_operands(options.failure_dir, {{"a", running}, {"b", tool}});
+      } catch (const std::exception& e) {
+        r.problems.push_back(fmt::format("the operands could not be written: {}", e.what()));
+      }
+    }
+    const Engine& carried = results[static_cast<std::size_t>(step.carry)];
+    if (k + 1 == c.steps.size() || !carried.report.completed) break;
+    if (carried.result.solids.empty()) {
+      running = tool;  // an empty result: the chain goes on from the tool
+      running_volume = vb;
+    } else {
+      try {
+        running = carried.result.solids.size() == 1 ? carried.result.solids[0] : boolean::unite(carried.result);
+      } catch (const Error& e) {
+        degrade(r, Verdict::kError, fmt::format("step {}: the result's solids cannot be united: {}", k + 1, e.what()));
+        break;
+      }
+      running_volume = carried.report.volume;
+    }
+  }
+  return r;
+}
+
+std::vector<std::string> write_case_inputs(const StressCase& c, const std::string& dir) {
+  const Tolerance tol{c.tolerance};
+  std::vector<std::pair<std::string, Solid>> solids{{"a", make_solid(c.first, tol)}};
+  for (std::size_t k = 0; k < c.steps.size(); ++k) {
+    solids.emplace_back(c.steps.size() == 1 ? std::string("b") : fmt::format("b{:02}", k + 1), make_solid(c.steps[k].tool, tol));
+  }
+  return write_operands(dir, solids);
+}
+
+}  // namespace brep::stress

@@ -1,0 +1,206 @@
+// The stress suite's parts (generator, closed forms, report wire format, process isolation)
+// and a fixed-seed run held to the verdicts recorded in tests/stress/data: a case that gets
+// worse fails, as does any crash or hang.
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <numbers>
+#include <sstream>
+#include <thread>
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include "base/error.hpp"
+#include "stress/closed_forms.hpp"
+#include "stress/isolated_run.hpp"
+#include "stress/stress_run.hpp"
+
+namespace brep::stress {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+TEST(StressGenerator, TheSameSeedAndIndexGiveTheSameCaseAndFamiliesComeInTurn) {
+  for (int i = 0; i < 2 * kFamilyCount; ++i) {
+    const StressCase a = generate_case(7, i), b = generate_case(7, i);
+    EXPECT_EQ(a.family, static_cast<Family>(i % kFamilyCount));
+    EXPECT_EQ(a.what, b.what);
+    EXPECT_EQ(make_arguments(a.first), make_arguments(b.first));
+    ASSERT_EQ(a.steps.size(), b.steps.size());
+    ASSERT_FALSE(a.steps.empty());
+    for (std::size_t k = 0; k < a.steps.size(); ++k) EXPECT_EQ(make_arguments(a.steps[k].tool), make_arguments(b.steps[k].tool));
+  }
+  EXPECT_NE(make_arguments(generate_case(7, 0).first), make_arguments(generate_case(8, 0).first));
+  const std::vector<Family> only{Family::kNested};
+  EXPECT_EQ(generate_case(3, 5, only).family, Family::kNested);
+  EXPECT_EQ(family_from_string("pole-seam"), Family::kPoleSeam);
+  EXPECT_FALSE(family_from_string("pole seam"));
+}
+
+TEST(StressGenerator, EveryVariantBuildsValidOperands) {
+  // Many indices per family reach every variant; a generator bug (a torus whose tube is wider
+  // than its radius, a zero size) would make a primitive refuse its parameters.
+  for (int i = 0; i < 30 * kFamilyCount; ++i) {
+    const StressCase c = generate_case(11, i);
+    SCOPED_TRACE(fmt::format("case {}: {}", i, c.what));
+    EXPECT_NO_THROW(make_solid(c.first));
+    for (const Step& s : c.steps) EXPECT_NO_THROW(make_solid(s.tool));
+    if (c.steps[0].intersection) {
+      EXPECT_GE(*c.steps[0].intersection, 0.0);
+    }
+  }
+}
+
+TEST(StressClosedForms, AgreeWithLimitsAndWithNumericIntegration) {
+  const double ball = 4.0 / 3.0 * kPi;
+  EXPECT_NEAR(ball_lens_volume(1, 1, 0), ball, 1e-15);
+  EXPECT_NEAR(ball_lens_volume(1, 0.5, 0.3), ball / 8, 1e-15);  // inside
+  EXPECT_EQ(ball_lens_volume(1, 0.5, 1.5), 0.0);
+  EXPECT_NEAR(ball_lens_volume(1, 0.7, 1.2), ball_lens_volume(0.7, 1, 1.2), 1e-15);
+  EXPECT_NEAR(ball_cap_volume(1, 1), ball / 2, 1e-15);
+  EXPECT_NEAR(ball_in_cylinder_volume(1, 1), ball, 1e-15);
+  // The lens of two disks and of two balls by slices along the line of centres.
+  const double r1 = 1.0, r2 = 0.7, d = 1.2;
+  double area = 0.0, volume = 0.0;
+  const int n = 200000;
+  const double x0 = d - r2, x1 = r1, dx = (x1 - x0) / n;
+  for (int k = 0; k < n; ++k) {
+    const double x = x0 + (k + 0.5) * dx;
+    const double h = std::min(std::sqrt(std::max(0.0, r1 * r1 - x * x)), std::sqrt(std::max(0.0, r2 * r2 - (x - d) * (x - d))));
+    area += 2 * h * dx;
+    volume += kPi * h * h * dx;
+  }
+  EXPECT_NEAR(disk_lens_area(r1, r2, d), area, 1e-6);
+  EXPECT_NEAR(ball_lens_volume(r1, r2, d), volume, 1e-6);
+  const AxisBox a{geom::Vec3(0, 0, 0), geom::Vec3(2, 1, 1)}, b{geom::Vec3(1, 0.5, -1), geom::Vec3(3, 2, 0.5)};
+  const auto in = [](const AxisBox& box, const geom::Vec3& p) {
+    return (p.array() > box.lo.array()).all() && (p.array() < box.hi.array()).all();
+  };
+  const double common = grid_volume({a, b}, [&](const geom::Vec3& p) { return in(a, p) && in(b, p); });
+  EXPECT_NEAR(common, 1.0 * 0.5 * 0.5, 1e-15);
+  EXPECT_NEAR(grid_volume({a, b}, [&](const geom::Vec3& p) { return in(a, p) || in(b, p); }), 2.0 + 4.5 - common, 1e-14);
+}
+
+TEST(StressReport, CrossesTheWireUnchanged) {
+  CaseReport r;
+  degrade(r, Verdict::kError, "step 1 union: the engine failed:\nover two lines");
+  degrade(r, Verdict::kWrong, "step 1 intersection: volume 1, closed form 2");
+  r.occt_off_closed_form = 2;
+  r.files = {"dir/a.btx", "dir/b step.step"};
+  OpReport o;
+  o.step = 3;
+  o.op = boolean::Operation::kDifference;
+  o.completed = true;
+  o.volume = 1.0 / 3.0;
+  o.expected = 0.25;
+  o.occt_valid = false;
+  o.occt_error = "OCCT: 2 free edges";
+  r.ops.push_back(o);
+  r.ops.push_back(OpReport{});
+  const CaseReport back = decode(encode(r));
+  EXPECT_EQ(back.verdict, Verdict::kWrong);
+  ASSERT_EQ(back.problems.size(), 2u);
+  EXPECT_EQ(back.problems[0], "step 1 union: the engine failed: over two lines");
+  EXPECT_EQ(back.files, r.files);
+  EXPECT_EQ(back.occt_off_closed_form, 2);
+  ASSERT_EQ(back.ops.size(), 2u);
+  EXPECT_EQ(back.ops[0].step, 3);
+  EXPECT_EQ(back.ops[0].op, boolean::Operation::kDifference);
+  EXPECT_EQ(back.ops[0].volume, 1.0 / 3.0);
+  EXPECT_EQ(back.ops[0].expected, 0.25);
+  EXPECT_EQ(back.ops[0].occt_valid, false);
+  EXPECT_FALSE(back.ops[0].occt_volume);
+  EXPECT_EQ(back.ops[0].occt_error, "OCCT: 2 free edges");
+  EXPECT_FALSE(back.ops[1].completed);
+  EXPECT_FALSE(back.ops[1].occt_valid);
+  EXPECT_THROW(decode("verdict 4\nop 1 2"), Error);
+  EXPECT_THROW(decode(""), Error);
+}
+
+TEST(StressIsolation, ACrashOrAHangEndsTheChildNotTheCaller) {
+  const IsolatedResult fine = run_isolated([] { return std::string("done"); }, 30);
+  EXPECT_EQ(fine.end, IsolatedResult::End::kFinished);
+  EXPECT_EQ(fine.output, "done");
+  const IsolatedResult crash = run_isolated(
+      []() -> std::string {
+        std::fputs("about to abort\n", stderr);
+        std::abort();
+      },
+      30);
+  EXPECT_EQ(crash.end, IsolatedResult::End::kCrashed);
+  EXPECT_NE(crash.detail.find(fmt::format("signal {}", SIGABRT)), std::string::npos) << crash.detail;
+  EXPECT_NE(crash.detail.find("about to abort"), std::string::npos) << crash.detail;
+  const IsolatedResult thrown = run_isolated([]() -> std::string { throw std::runtime_error("no"); }, 30);
+  EXPECT_EQ(thrown.end, IsolatedResult::End::kCrashed);
+  EXPECT_NE(thrown.detail.find("uncaught exception: no"), std::string::npos) << thrown.detail;
+  const IsolatedResult hang = run_isolated(
+      []() -> std::string {
+        for (;;) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      },
+      0.5);
+  EXPECT_EQ(hang.end, IsolatedResult::End::kTimedOut);
+}
+
+// The run CI makes: seed 1, three cases per family, against the verdicts recorded when the
+// suite was last brought up to date (tests/stress/data/seed1_verdicts.txt). The current
+// verdicts are written to the working directory as seed1_verdicts.txt for updating it.
+TEST(StressRun, AFixedSeedRunIsNoWorseThanRecorded) {
+  std::ifstream recorded_file(std::string(BREP_STRESS_DATA) + "/seed1_verdicts.txt");
+  ASSERT_TRUE(recorded_file) << "missing " << BREP_STRESS_DATA << "/seed1_verdicts.txt";
+  std::map<int, std::string> recorded;
+  for (std::string line; std::getline(recorded_file, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream in(line);
+    int index = 0;
+    std::string family, verdict;
+    in >> index >> family >> verdict;
+    if (verdict == "timed") verdict = "timed out";
+    recorded[index] = verdict;
+  }
+  StressOptions options;
+  options.seed = 1;
+  options.count = 3 * kFamilyCount;
+  options.run.time_limit = 10.0;
+  options.failure_dir.clear();
+  const StressSummary s = run_stress(options);
+  ASSERT_EQ(s.verdicts.size(), static_cast<std::size_t>(options.count));
+  std::ofstream now("seed1_verdicts.txt");
+  now << "# case family verdict: what (brep stress --seed 1 --count " << options.count << ")\n";
+  const auto rank = [](const std::string& v) {
+    for (const Verdict x : {Verdict::kCrashed, Verdict::kTimedOut, Verdict::kWrong, Verdict::kError, Verdict::kPassed}) {
+      if (to_string(x) == v) return static_cast<int>(x);
+    }
+    return -1;
+  };
+  int better = 0;
+  for (int i = 0; i < options.count; ++i) {
+    const StressCase c = generate_case(options.seed, i);
+    const std::string v(to_string(s.verdicts[static_cast<std::size_t>(i)]));
+    now << fmt::format("{} {} {}: {}\n", i, to_string(c.family), v, c.what);
+    ASSERT_TRUE(recorded.count(i)) << "case " << i << " is not recorded";
+    const int was = rank(recorded[i]), is = rank(v);
+    if (is < was) {
+      std::string why;
+      for (const CaseOutcome& o : s.reported) {
+        if (o.c.index != i) continue;
+        for (const std::string& p : o.report.problems) why += "\n  " + p;
+      }
+      ADD_FAILURE() << fmt::format("case {} ({}: {}) was {}, now {}; reproduce: {}{}", i, to_string(c.family), c.what,
+                                   recorded[i], v, reproduce_command(options, i), why);
+    }
+    if (is > was) ++better;
+  }
+  EXPECT_EQ(s.total.crashed, 0);
+  EXPECT_EQ(s.total.timed_out, 0);
+  if (better > 0) std::cout << better << " cases are better than recorded: update tests/stress/data/seed1_verdicts.txt\n";
+}
+
+}  // namespace
+}  // namespace brep::stress
