@@ -25,7 +25,8 @@ Generates N Boolean cases from seed S, the families taken in turn, runs union, i
 and difference on each (a chain of ten for 'repeated'), every case in its own process so that
 a crash or a hang is caught, and checks each result: the engine's validity check; OCCT's
 BRepCheck_Analyzer on the exported result, with no free edges; the volume against the closed
-form where the family has one, else against OCCT's Boolean on the same inputs (OCCT can be
+form where the family has one, else against OCCT's Boolean on the same inputs, within OCCT's
+own tolerance band (the operands' area times the tolerance) where that is wider (OCCT can be
 wrong too: where it is off a closed form the engine meets, that is counted); and
 inclusion-exclusion, vol(A u B) + vol(A n B) = vol(A) + vol(B), vol(A - B) = vol(A) - vol(A n B).
 Verdicts: passed, wrong (a check failed), error (the engine refused with a message), crashed,

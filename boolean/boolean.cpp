@@ -22,8 +22,6 @@ namespace brep::boolean {
 
 namespace {
 
-// Ends of cut curves and trims within this many linear tolerances (in the domain) are one vertex.
-constexpr double kVertexReach = 10.0;
 // Open edges named in the error about a solid that is not closed.
 constexpr int kNamedOpenEdges = 5;
 
@@ -154,6 +152,7 @@ std::optional<geom::Vec2> face_point(const TrimmedPatch& patch, const Cycle& cyc
   for (int k = 0; k < cycle.loop.size(); ++k) {
     if (!cycle.is_cut[static_cast<std::size_t>(k)]) order.push_back(k);
   }
+  const bool ccw = cycle.loop.counter_clockwise();
   for (int k : order) {
     const geom::NurbsCurve2& c = cycle.loop.segments()[static_cast<std::size_t>(k)].curve;
     const double tm = 0.5 * (c.first_param() + c.last_param());
@@ -163,6 +162,11 @@ std::optional<geom::Vec2> face_point(const TrimmedPatch& patch, const Cycle& cyc
     for (double delta = 1e-2 * domain.diagonal(); delta > 2.0 * ptol; delta *= 0.5) {
       const geom::Vec2 q = p + delta * left;
       if (patch.region.classify(q, ptol) != Containment::kIn) continue;
+      // On the cycle's left, not across a thin part of its face (a lens near a pole is far
+      // thinner in one parameter than the other): inside a counter-clockwise cycle, outside a
+      // clockwise one.
+      const std::optional<int> winding = cycle.loop.winding_number(q, ptol);
+      if (!winding || (*winding != 0) != ccw) continue;
       const bool clear = std::all_of(curves.begin(), curves.end(), [&](const geom::NurbsCurve2& other) {
         return geom::closest_point(other, q).distance >= 0.5 * delta;
       });
@@ -172,24 +176,11 @@ std::optional<geom::Vec2> face_point(const TrimmedPatch& patch, const Cycle& cyc
   return std::nullopt;
 }
 
-// The kept pieces of one patch: its domain split by the cut curves, each face classified.
-void keep_pieces(Operation op, bool first, const TrimmedPatch& patch, int index,
-                 const std::vector<geom::NurbsCurve2>& cuts, const std::vector<geom::NurbsCurve2>& along,
-                 const std::vector<geom::Vec2>& extra_splits, const Solid& other_solid,
-                 const pmc::SolidClassifier& other, double tol, std::vector<TrimmedPatch>& out) {
-  const double ptol = parametric_tolerance(patch.surface, kVertexReach * tol);
-  // Curves along the trims split them where they end (there an edge of the other patch starts).
-  std::vector<geom::Vec2> splits = extra_splits;
-  for (const geom::NurbsCurve2& c : along) {
-    splits.push_back(c.evaluate(c.first_param()));
-    splits.push_back(c.evaluate(c.last_param()));
-  }
-  const std::vector<Cycle> cycles = arrange(patch, cuts, splits, ptol);
-  std::vector<geom::NurbsCurve2> curves = cuts;
-  for (const CsgNode& node : patch.region.nodes()) {
-    for (const TrimSegment& s : node.loop.segments()) curves.push_back(s.curve);
-  }
-  std::vector<TrimLoop> keep_straight, keep_flipped;
+// The fate of every face of the split domain, each classified by one point inside it.
+std::vector<Fate> classify_faces(Operation op, bool first, const TrimmedPatch& patch, int index,
+                                 const std::vector<Cycle>& cycles, const std::vector<geom::NurbsCurve2>& curves,
+                                 const Solid& other_solid, const pmc::SolidClassifier& other, double tol, double ptol) {
+  std::vector<Fate> fates;
   for (const Cycle& cycle : cycles) {
     const std::optional<geom::Vec2> q = face_point(patch, cycle, curves, ptol);
     if (!q) {
@@ -205,17 +196,92 @@ void keep_pieces(Operation op, bool first, const TrimmedPatch& patch, int index,
                               "{:.9g}): not handled yet",
                               index, first ? "A" : "B", point.x(), point.y(), point.z()));
     }
-    switch (fate(op, first, *where)) {
+    fates.push_back(fate(op, first, *where));
+  }
+  return fates;
+}
+
+// The cuts whose two faces have different fates. A cut with one fate on both sides (the rim
+// of a box standing on part of a face: A - B keeps A's face inside and outside it) is no edge
+// of the result: kept, the face would be two pieces whose loops coincide along it. A cut's
+// faces are the cycles that run along its middle.
+std::vector<bool> separating(const std::vector<geom::NurbsCurve2>& cuts, const std::vector<Cycle>& cycles,
+                             const std::vector<Fate>& fates, double ptol) {
+  std::vector<bool> out(cuts.size(), true);
+  for (std::size_t k = 0; k < cuts.size(); ++k) {
+    const geom::NurbsCurve2& c = cuts[k];
+    const geom::Vec2 mid = c.evaluate(0.5 * (c.first_param() + c.last_param()));
+    std::vector<std::size_t> sides;
+    for (std::size_t i = 0; i < cycles.size(); ++i) {
+      const auto& segments = cycles[i].loop.segments();
+      for (std::size_t j = 0; j < segments.size(); ++j) {
+        if (cycles[i].is_cut[j] && geom::closest_point(segments[j].curve, mid).distance <= ptol) {
+          sides.push_back(i);
+          break;
+        }
+      }
+    }
+    out[k] = !(sides.size() == 2 && fates[sides[0]] == fates[sides[1]]);
+  }
+  return out;
+}
+
+// The kept pieces of one patch: its domain split by the cut curves, each face classified,
+// faces of one fate on both sides of a cut merged.
+void keep_pieces(Operation op, bool first, const TrimmedPatch& patch, int index,
+                 const std::vector<geom::NurbsCurve2>& cuts, const std::vector<geom::NurbsCurve2>& along,
+                 const std::vector<geom::Vec2>& extra_splits, const Solid& other_solid,
+                 const pmc::SolidClassifier& other, double tol, std::vector<TrimmedPatch>& out) {
+  const double ptol = parametric_tolerance(patch.surface, kVertexReach * tol);
+  // Curves along the trims split them where they end (there an edge of the other patch starts).
+  std::vector<geom::Vec2> splits = extra_splits;
+  for (const geom::NurbsCurve2& c : along) {
+    splits.push_back(c.evaluate(c.first_param()));
+    splits.push_back(c.evaluate(c.last_param()));
+  }
+  std::vector<geom::NurbsCurve2> trims;
+  for (const CsgNode& node : patch.region.nodes()) {
+    for (const TrimSegment& s : node.loop.segments()) trims.push_back(s.curve);
+  }
+  const auto with_trims = [&](const std::vector<geom::NurbsCurve2>& c) {
+    std::vector<geom::NurbsCurve2> all = c;
+    all.insert(all.end(), trims.begin(), trims.end());
+    return all;
+  };
+  std::vector<Cycle> cycles = arrange(patch, cuts, splits, ptol);
+  std::vector<Fate> fates = classify_faces(op, first, patch, index, cycles, with_trims(cuts), other_solid, other, tol, ptol);
+  const std::vector<bool> needed = separating(cuts, cycles, fates, ptol);
+  if (std::find(needed.begin(), needed.end(), false) != needed.end()) {
+    std::vector<geom::NurbsCurve2> kept;
+    for (std::size_t k = 0; k < cuts.size(); ++k) {
+      if (needed[k]) {
+        kept.push_back(cuts[k]);
+      } else {  // its ends stay vertices: the neighbouring patches split their edges there too
+        splits.push_back(cuts[k].evaluate(cuts[k].first_param()));
+        splits.push_back(cuts[k].evaluate(cuts[k].last_param()));
+      }
+    }
+    cycles = arrange(patch, kept, splits, ptol);
+    fates = classify_faces(op, first, patch, index, cycles, with_trims(kept), other_solid, other, tol, ptol);
+  }
+  std::vector<TrimLoop> keep_straight, keep_flipped;
+  for (std::size_t i = 0; i < cycles.size(); ++i) {
+    switch (fates[i]) {
       case Fate::kDrop: break;
-      case Fate::kKeep: keep_straight.push_back(cycle.loop); break;
-      case Fate::kFlip: keep_flipped.push_back(cycle.loop); break;
+      case Fate::kKeep: keep_straight.push_back(cycles[i].loop); break;
+      case Fate::kFlip: keep_flipped.push_back(cycles[i].loop); break;
     }
   }
   for (auto* loops : {&keep_straight, &keep_flipped}) {
     if (loops->empty()) continue;
     const bool flipped = loops == &keep_flipped;
-    out.push_back({patch.surface, CsgTree2D::from_handedness(std::move(*loops), ptol),
-                   flipped ? !patch.reversed : patch.reversed});
+    try {
+      out.push_back({patch.surface, CsgTree2D::from_handedness(std::move(*loops), ptol),
+                     flipped ? !patch.reversed : patch.reversed});
+    } catch (const Error& e) {
+      throw Error(e.code(), fmt::format("boolean: the kept faces of patch {} of {}: {}", index, first ? "A" : "B",
+                                        e.what()));
+    }
   }
 }
 

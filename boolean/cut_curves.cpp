@@ -13,6 +13,9 @@ namespace brep::boolean {
 
 namespace {
 
+// Points sampled along a cut piece to tell whether another piece already covers it.
+constexpr int kRepeatSamples = 8;
+
 // Parameters where the pcurve crosses the patch's trim loops.
 void trim_crossings(const geom::NurbsCurve2& pcurve, const TrimmedPatch& patch, double tol, std::vector<double>& out) {
   geom::CurveIntersectionOptions o;
@@ -60,6 +63,29 @@ CutCurve aligned(const CutCurve& c, const TrimmedPatch& patch, const geom::Nurbs
   return out;
 }
 
+// Cut pieces that run along another piece of the same pair are one edge found twice (SSI can
+// trace a branch along a domain boundary twice, from two seeds, or twice through a pole): the
+// longer pieces are kept, and a piece whose samples all lie within the vertex reach of kept
+// ones is dropped.
+void drop_repeated_cuts(std::vector<CutCurve>& cuts, double reach) {
+  if (cuts.size() < 2) return;
+  const auto length = [](const CutCurve& c) { return c.curve.last_param() - c.curve.first_param(); };
+  std::stable_sort(cuts.begin(), cuts.end(), [&](const CutCurve& a, const CutCurve& b) { return length(a) > length(b); });
+  std::vector<CutCurve> kept;
+  for (CutCurve& c : cuts) {
+    bool covered = !kept.empty();
+    for (int k = 0; k <= kRepeatSamples && covered; ++k) {
+      const double t = c.curve.first_param() + length(c) * k / kRepeatSamples;
+      const geom::Vec3 p = c.curve.evaluate(t);
+      covered = std::any_of(kept.begin(), kept.end(), [&](const CutCurve& o) {
+        return geom::closest_point(o.curve, p).distance <= reach;
+      });
+    }
+    if (!covered) kept.push_back(std::move(c));
+  }
+  cuts = std::move(kept);
+}
+
 }  // namespace
 
 PatchCuts cut_curves(const TrimmedPatch& a, const TrimmedPatch& b, double tol, const Deadline& deadline) {
@@ -74,12 +100,16 @@ PatchCuts cut_curves(const TrimmedPatch& a, const TrimmedPatch& b, double tol, c
     trim_crossings(br.pcurve_a, a, tol, cuts);
     trim_crossings(br.pcurve_b, b, tol, cuts);
     std::sort(cuts.begin(), cuts.end());
-    const double min_gap = 1e-9 * (t1 - t0);
-    std::vector<double> at;
+    // t is 3D chord length: crossings closer than the tolerance to each other or to an end
+    // are one point (a tangent line ending on a cap circle crosses it a hair from its end),
+    // and a branch shorter than that is a touching point, not an edge.
+    const double reach = tol;
+    if (t1 - t0 <= reach) continue;
+    std::vector<double> at{t0};
     for (double t : cuts) {
-      if (t < t0 || t > t1) continue;
-      if (at.empty() || t - at.back() > min_gap) at.push_back(t);
+      if (t - at.back() > reach && t1 - t > reach) at.push_back(t);
     }
+    at.push_back(t1);
     const bool loop = br.closed && at.size() == 2;  // crosses no trim: in or out as a whole
     if (loop) at.push_back(t1);
     for (std::size_t k = 0; k + 1 < at.size() - (loop ? 1 : 0); ++k) {
@@ -100,6 +130,7 @@ PatchCuts cut_curves(const TrimmedPatch& a, const TrimmedPatch& b, double tol, c
       out.cuts.push_back(std::move(c));
     }
   }
+  drop_repeated_cuts(out.cuts, kVertexReach * tol);
   return out;
 }
 

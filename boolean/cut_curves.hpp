@@ -26,6 +26,9 @@ struct PatchCuts {
   int branches = 0;  // SSI branches before cutting
 };
 
+// Ends of cut curves and trims within this many linear tolerances are one vertex.
+inline constexpr double kVertexReach = 10.0;
+
 // `tol`: linear tolerance (model units).
 PatchCuts cut_curves(const TrimmedPatch& a, const TrimmedPatch& b, double tol, const Deadline& deadline = {});
 

@@ -164,6 +164,7 @@ class Search {
       j.col(1) = -db[1];
       if (!(std::abs(j.determinant()) > 0.0)) return false;
       const Vec2 step = j.partialPivLu().solve(f);
+      if (!step.allFinite()) return false;  // singular up to rounding: split instead
       ta = std::clamp(ta - step[0], a_.first_param(), a_.last_param());
       tb = std::clamp(tb - step[1], b_.first_param(), b_.last_param());
     }
@@ -215,6 +216,7 @@ class Search {
       h << da[1].dot(da[1]) + r.dot(da[2]), -da[1].dot(db[1]), -da[1].dot(db[1]), db[1].dot(db[1]) - r.dot(db[2]);
       if (!(std::abs(h.determinant()) > 0.0)) break;
       const Vec2 step = h.partialPivLu().solve(g);
+      if (!step.allFinite()) break;  // a Hessian singular up to rounding: keep the last point
       ta = std::clamp(ta - step[0], p.t0, p.t1);
       tb = std::clamp(tb - step[1], q.t0, q.t1);
       if (step.norm() <= 1e-15 * (1.0 + std::abs(ta) + std::abs(tb))) break;

@@ -12,7 +12,7 @@ shift || true
 build=${BREP_FUZZ_BUILD_DIR:-$root/build-fuzz}
 jobs=${BREP_JOBS:-$(nproc)}
 targets=("$@")
-[ ${#targets[@]} -eq 0 ] && targets=(btx_reader_fuzz nurbs_fuzz trim_loops_fuzz step_import_fuzz)
+[ ${#targets[@]} -eq 0 ] && targets=(btx_reader_fuzz nurbs_fuzz trim_loops_fuzz cli_readers_fuzz boolean_fuzz step_import_fuzz)
 
 CC=clang CXX=clang++ cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DBREP_FUZZ=ON \
   -DBREP_BUILD_TESTS=OFF -DBREP_BUILD_EXAMPLES=OFF -DBREP_BUILD_BENCH=OFF >/dev/null
@@ -22,8 +22,14 @@ cmake --build "$build" -j "$jobs" --target "${targets[@]}"
 # behind the format byte step_import_fuzz reads first.
 seeds="$build/seeds"
 rm -rf "$seeds"
-mkdir -p "$seeds/btx_reader_fuzz" "$seeds/step_import_fuzz" "$seeds/nurbs_fuzz" "$seeds/trim_loops_fuzz" "$build/findings"
+mkdir -p "$build/findings"
+for t in "${targets[@]}"; do mkdir -p "$seeds/$t"; done
+mkdir -p "$seeds/btx_reader_fuzz" "$seeds/step_import_fuzz" "$seeds/cli_readers_fuzz"
 cp "$root"/examples/data/*.btx "$seeds/btx_reader_fuzz/"
+# The CLI readers: a points file (first byte even) and a loops file (odd).
+printf '\000# points\n0 0 0\n1.5 -2 3e-3\n\n0.25 0.5 0.75\n' > "$seeds/cli_readers_fuzz/points"
+printf '\001island polygon 0.1 0.1 0.9 0.1 0.9 0.9 0.1 0.9\nlake circle 0.5 0.5 0.2\nisland spline 0.45 0.45 0.55 0.45 0.5 0.55\n' \
+  > "$seeds/cli_readers_fuzz/loops"
 samples=/usr/share/opencascade/data
 for f in "$samples"/step/*.st*p "$samples"/iges/*.ig*s; do
   [ -f "$f" ] || continue

@@ -21,6 +21,8 @@ constexpr double kAlongEdge = 1e-6;
 // Steps shorter than this (x L) ignore the pcurves' turn: a branch through a pole turns its
 // pcurve abruptly however short the step.
 constexpr double kParameterTurnFloor = 1e-6;
+// A corrected point this far (a fraction of the parameter's range) from its prediction jumped.
+constexpr double kMaxParameterJump = 0.25;
 
 // How much a pcurve's velocity changes between two rate vectors, relative to its size: its
 // turn in radians for small changes, and the change of its speed too.
@@ -111,7 +113,7 @@ class Marcher {
         c.normal = t;
         c.origin = p + h * t;
         const std::optional<State> y = s_.correct(predicted, c);
-        if (!y || !s_.inside(*y)) continue;
+        if (!y || !s_.inside(*y) || jumps(predicted, *y)) continue;
         const PairFrame g = s_.frame(*y);
         const Vec3 q = 0.5 * (g.a.point + g.b.point);
         const double chord = (q - p).norm();
@@ -159,6 +161,17 @@ class Marcher {
     double bound = 0.0;
     double fraction = 1.0;  // of the step where the first parameter reaches its bound
   };
+
+  // Whether the corrector moved a parameter a quarter of its range away from the prediction:
+  // next to a pole, where one parameter is free, Newton can land on another meridian, and
+  // the branch would run on along a curve it does not continue in the domain. The step is
+  // halved instead, until it reaches the pole as a boundary.
+  bool jumps(const State& predicted, const State& y) const {
+    for (int i = 0; i < 4; ++i) {
+      if (std::abs(y[i] - predicted[i]) > kMaxParameterJump * (s_.high()[i] - s_.low()[i])) return true;
+    }
+    return false;
+  }
 
   Exit exit_point(const State& x, const State& rate, double h) const {
     Exit e;

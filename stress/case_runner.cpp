@@ -117,10 +117,14 @@ void run_occt(OpReport& o, const Solid& a, const Solid& b, double tol, const Run
 }
 
 // Checks one step's three results; true when the step passed.
-bool judge_step(CaseReport& r, std::span<const OpReport> ops, double va, double vb, double scale, double agreement) {
+// `occt_band`: how far OCCT's volume may be off by its own tolerance (the operands' area
+// times it), which at small sizes is far above the agreement asked for.
+bool judge_step(CaseReport& r, std::span<const OpReport> ops, double va, double vb, double scale, double agreement,
+                double occt_band) {
   const Verdict before = r.verdict;
   const std::size_t problems = r.problems.size();
   const double slack = agreement * scale;
+  const double occt_slack = std::max(slack, occt_band);
   for (const OpReport& o : ops) {
     const std::string where = fmt::format("step {} {}", o.step + 1, boolean::to_string(o.op));
     if (!o.completed) {
@@ -135,7 +139,7 @@ bool judge_step(CaseReport& r, std::span<const OpReport> ops, double va, double 
       } else if (o.occt_volume && std::abs(*o.occt_volume - *o.expected) > slack) {
         ++r.occt_off_closed_form;
       }
-    } else if (o.occt_volume && std::abs(o.volume - *o.occt_volume) > slack) {
+    } else if (o.occt_volume && std::abs(o.volume - *o.occt_volume) > occt_slack) {
       degrade(r, Verdict::kWrong, fmt::format("{}: volume {:.12g}, OCCT's {:.12g}", where, o.volume, *o.occt_volume));
     }
   }
@@ -187,7 +191,9 @@ CaseReport run_case(const StressCase& c, const RunOptions& options) {
       run_occt(o, running, tool, c.tolerance, options);
       r.ops.push_back(o);
     }
-    const bool passed = judge_step(r, std::span<const OpReport>(r.ops).last(3), va, vb, std::max(va, vb), options.agreement);
+    const double band = c.tolerance * (mass_properties(running).area + mass_properties(tool).area);
+    const bool passed =
+        judge_step(r, std::span<const OpReport>(r.ops).last(3), va, vb, std::max(va, vb), options.agreement, band);
     if (!passed && !options.failure_dir.empty() && r.files.empty()) {
       try {
         r.files = write_operands(options.failure_dir, {{"a", running}, {"b", tool}});

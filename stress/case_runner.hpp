@@ -2,7 +2,9 @@
 // Runs one stress case in this process: every step's three Booleans by the engine, each
 // checked by the engine's own validity check, by OCCT's (the result exported, no free edges
 // allowed), against the closed form or else OCCT's Boolean on the same inputs, and the three
-// together by inclusion-exclusion.
+// together by inclusion-exclusion. Volumes agree within `agreement` times the larger
+// operand's volume; against OCCT, also within OCCT's own tolerance band (the operands' area
+// times the tolerance), which decides at millimetre sizes.
 
 #include <string>
 #include <vector>

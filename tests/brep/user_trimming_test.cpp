@@ -58,6 +58,21 @@ TEST(UserTrimming, IslandsAndLakesInAnyOrientationNestToTheClosedFormArea) {
   for (const Defect& d : check(shell)) EXPECT_EQ(d.kind, DefectKind::kUnmatchedEdge) << d.message;
 }
 
+// Found by cli_readers_fuzz: the self-crossing test's Newton step went NaN on a singular
+// Hessian where two edges of this quadrilateral nearly touch, and a NaN knot lookup is
+// undefined behaviour. The polygon is simple: its area is the shoelace formula's.
+TEST(UserTrimming, AQuadrilateralWithNearlyTouchingEdgesTrimsToItsShoelaceArea) {
+  const std::vector<Vec2> p{{0.1, 0.0}, {0.9, 0.64}, {0.55, 0.45}, {0.0, 0.55}};
+  double shoelace = 0.0;
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    const Vec2& a = p[k];
+    const Vec2& b = p[(k + 1) % p.size()];
+    shoelace += 0.5 * (a.x() * b.y() - b.x() * a.y());
+  }
+  const TrimmedPatch t = trim_surface(plane(), {{closed_polygon(p), TrimRole::kIsland}}, kTol);
+  EXPECT_NEAR(patch_area(t), std::abs(shoelace), 1e-12);
+}
+
 TEST(UserTrimming, BadDrawingsAreRefusedWithTheCurveNamed) {
   auto refused = [](const std::vector<UserTrimCurve>& curves, const std::string& words) {
     try {

@@ -148,6 +148,44 @@ TEST(StressIsolation, ACrashOrAHangEndsTheChildNotTheCaller) {
   EXPECT_EQ(hang.end, IsolatedResult::End::kTimedOut);
 }
 
+// Failures the stress run found, fixed, and kept as named regressions: each case is run
+// as `brep stress --seed S --case K` runs it (closed forms, both validity checks,
+// inclusion-exclusion, OCCT) and must pass. The variant is asserted too, so that a change of
+// the generator, which would make (seed, index) another case, is noticed.
+void expect_passes(std::uint64_t seed, int index, const std::string& variant) {
+  const StressCase c = generate_case(seed, index);
+  ASSERT_EQ(c.what, variant) << "the generator changed: find the variant again with brep stress";
+  RunOptions options;
+  options.time_limit = 60.0;
+  const CaseReport r = run_case(c, options);
+  EXPECT_EQ(r.verdict, Verdict::kPassed) << reproduce_command(StressOptions{}, index);
+  for (const std::string& p : r.problems) ADD_FAILURE() << p;
+}
+
+// A cut a hair longer than the tangent line it ends (it crossed the cap circle 7e-9 from its
+// end) left loops that coincided.
+TEST(StressRegressions, ACylinderInsideABoxTouchingAFaceAlongALine) {
+  expect_passes(1, 13, "a cylinder inside a box touching a face along a line");
+}
+
+// A - B kept A's face on both sides of B's footprint: two loops along one curve.
+TEST(StressRegressions, ABoxStandingOnPartOfABoxFace) { expect_passes(1, 14, "a box standing on part of a box face"); }
+
+// SSI traced the cylinder's foot circle twice (two seeds on the domain boundary): the repeated
+// cut left the box face's hole without a twin.
+TEST(StressRegressions, ACylinderStandingOnABoxFace) { expect_passes(1, 58, "a cylinder standing on a box face"); }
+
+// The cap's circle crosses the sphere's seam near a pole, where the domain's half-lens is far
+// thinner in v than in u: the point that classified it was picked across it, outside.
+TEST(StressRegressions, ASphereSunkIntoABoxFaceNearItsSeamAndPole) {
+  expect_passes(1, 17, "a sphere sunk into a box face overlapping by 0.0001");
+}
+
+// At a size of 1.5e-3, crossings merged within ten tolerances left gaps above the tolerance.
+TEST(StressRegressions, ACylinderThroughABlobAtAMillimetreScale) {
+  expect_passes(1, 9, "cylinder and blob in general position, scaled by 0.00151");
+}
+
 // The run CI makes: seed 1, three cases per family, against the verdicts recorded when the
 // suite was last brought up to date (tests/stress/data/seed1_verdicts.txt). The current
 // verdicts are written to the working directory as seed1_verdicts.txt for updating it.
@@ -160,14 +198,15 @@ TEST(StressRun, AFixedSeedRunIsNoWorseThanRecorded) {
     std::istringstream in(line);
     int index = 0;
     std::string family, verdict;
-    in >> index >> family >> verdict;
+    in >> index >> family >> verdict;  // "12 nested passed: what" or "12 nested timed out: what"
+    if (!verdict.empty() && verdict.back() == ':') verdict.pop_back();
     if (verdict == "timed") verdict = "timed out";
     recorded[index] = verdict;
   }
   StressOptions options;
   options.seed = 1;
   options.count = 3 * kFamilyCount;
-  options.run.time_limit = 10.0;
+  options.run.time_limit = 15.0;  // a Boolean that runs longer ends in an error
   options.failure_dir.clear();
   const StressSummary s = run_stress(options);
   ASSERT_EQ(s.verdicts.size(), static_cast<std::size_t>(options.count));
@@ -186,6 +225,7 @@ TEST(StressRun, AFixedSeedRunIsNoWorseThanRecorded) {
     now << fmt::format("{} {} {}: {}\n", i, to_string(c.family), v, c.what);
     ASSERT_TRUE(recorded.count(i)) << "case " << i << " is not recorded";
     const int was = rank(recorded[i]), is = rank(v);
+    ASSERT_GE(was, 0) << "case " << i << ": unknown recorded verdict '" << recorded[i] << "'";
     if (is < was) {
       std::string why;
       for (const CaseOutcome& o : s.reported) {
