@@ -13,7 +13,9 @@
 #include "base/error.hpp"
 #include "boolean/arrangement.hpp"
 #include "boolean/cut_curves.hpp"
+#include "boolean/repeated_curves.hpp"
 #include "boolean/result_solids.hpp"
+#include "brep/trim_projection.hpp"
 #include "geom/bounds.hpp"
 #include "geom/closest_point.hpp"
 #include "pmc/classify.hpp"
@@ -32,32 +34,21 @@ struct Side {
   std::vector<std::vector<geom::Vec2>> splits;         // per patch, more points that split its trims
 };
 
-// The point of the trim curve whose image on the surface is nearest x: samples, then golden
-// section around the best one.
-std::pair<geom::Vec2, double> nearest_on_trim(const geom::NurbsSurface& s, const geom::NurbsCurve2& c, const geom::Vec3& x) {
-  auto dist = [&](double t) {
-    const geom::Vec2 uv = c.evaluate(t);
-    return (s.evaluate(uv[0], uv[1]) - x).norm();
-  };
-  const double a = c.first_param(), b = c.last_param();
-  constexpr int kSamples = 64;
-  int best = 0;
-  double best_d = dist(a);
-  for (int k = 1; k <= kSamples; ++k) {
-    const double d = dist(a + (b - a) * k / kSamples);
-    if (d < best_d) {
-      best_d = d;
-      best = k;
-    }
+
+// A patch is cut twice along one curve by two patches of the other solid that meet along it
+// (a cone's base circle on a cylinder's wall, from the cone's cap and from its side): once.
+void drop_repeated(const Solid& solid, Side& side, double tol) {
+  for (std::size_t p = 0; p < solid.patches().size(); ++p) {
+    std::vector<geom::NurbsCurve2>& cuts = side.cuts[p];
+    if (cuts.size() < 2) continue;
+    std::vector<const geom::NurbsCurve2*> curves;
+    for (const geom::NurbsCurve2& c : cuts) curves.push_back(&c);
+    const std::vector<std::size_t> keep = distinct_curves(curves, parametric_tolerance(solid.patch(static_cast<int>(p)).surface, tol));
+    if (keep.size() == cuts.size()) continue;
+    std::vector<geom::NurbsCurve2> kept;
+    for (const std::size_t i : keep) kept.push_back(std::move(cuts[i]));
+    cuts = std::move(kept);
   }
-  double lo = a + (b - a) * std::max(0, best - 1) / kSamples, hi = a + (b - a) * std::min(kSamples, best + 1) / kSamples;
-  const double g = 0.5 * (std::sqrt(5.0) - 1.0);
-  for (int k = 0; k < 80 && hi - lo > 1e-15 * (b - a); ++k) {
-    const double m1 = hi - g * (hi - lo), m2 = lo + g * (hi - lo);
-    (dist(m1) < dist(m2) ? hi : lo) = dist(m1) < dist(m2) ? m2 : m1;
-  }
-  const double t = 0.5 * (lo + hi);
-  return {c.evaluate(t), dist(t)};
 }
 
 // Where a cut ends on a trim it splits the edge there, on every patch that uses the edge (the
@@ -83,8 +74,8 @@ void propagate_splits(const Solid& solid, Side& side, double tol) {
           for (const SegmentUse& use : solid.edge(seg.edge).uses) {
             if (use.patch == static_cast<int>(p) && use.loop == l && use.segment == k) continue;
             const TrimmedPatch& other = solid.patch(use.patch);
-            const auto [uv, d] = nearest_on_trim(other.surface, solid.segment(use).curve, x);
-            if (d <= kVertexReach * tol) side.splits[static_cast<std::size_t>(use.patch)].push_back(uv);
+            const TrimPoint near = nearest_on_trim(other.surface, solid.segment(use).curve, x);
+            if (near.distance <= kVertexReach * tol) side.splits[static_cast<std::size_t>(use.patch)].push_back(near.uv);
           }
         }
       }
@@ -184,9 +175,12 @@ std::vector<Fate> classify_faces(Operation op, bool first, const TrimmedPatch& p
   for (const Cycle& cycle : cycles) {
     const std::optional<geom::Vec2> q = face_point(patch, cycle, curves, ptol);
     if (!q) {
+      const geom::Box2 box = cycle.loop.bounds();
       throw Error(ErrorCode::kNotConverged,
-                  fmt::format("boolean: patch {} of {}: no point found inside a face of its split domain", index,
-                              first ? "A" : "B"));
+                  fmt::format("boolean: patch {} of {}: no point found inside a face of its split domain (a face "
+                              "of {} segments in [{:.9g}, {:.9g}] x [{:.9g}, {:.9g}])",
+                              index, first ? "A" : "B", cycle.loop.segments().size(), box.min.x(), box.max.x(),
+                              box.min.y(), box.max.y()));
     }
     const geom::Vec3 point = patch.surface.evaluate((*q)[0], (*q)[1]);
     const std::optional<Where> where = locate(point, patch.outward_normal((*q)[0], (*q)[1]), other_solid, other, tol);
@@ -383,6 +377,8 @@ Model combine(Operation op, const Solid& first, const Solid& second, const Boole
     }
   }
   if (stats) *stats = s;
+  drop_repeated(a, sa, tol);
+  drop_repeated(b, sb, tol);
   propagate_splits(a, sa, tol);
   propagate_splits(b, sb, tol);
   const pmc::SolidClassifier in_a(a, {tol}), in_b(b, {tol});

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <limits>
 
+#include "boolean/repeated_curves.hpp"
 #include "geom/closest_point.hpp"
 #include "geom/curve_intersection.hpp"
 #include "geom/joining.hpp"
@@ -12,9 +13,6 @@
 namespace brep::boolean {
 
 namespace {
-
-// Points sampled along a cut piece to tell whether another piece already covers it.
-constexpr int kRepeatSamples = 8;
 
 // Parameters where the pcurve crosses the patch's trim loops.
 void trim_crossings(const geom::NurbsCurve2& pcurve, const TrimmedPatch& patch, double tol, std::vector<double>& out) {
@@ -64,25 +62,12 @@ CutCurve aligned(const CutCurve& c, const TrimmedPatch& patch, const geom::Nurbs
 }
 
 // Cut pieces that run along another piece of the same pair are one edge found twice (SSI can
-// trace a branch along a domain boundary twice, from two seeds, or twice through a pole): the
-// longer pieces are kept, and a piece whose samples all lie within the vertex reach of kept
-// ones is dropped.
+// trace a branch along a domain boundary twice, from two seeds, or twice through a pole).
 void drop_repeated_cuts(std::vector<CutCurve>& cuts, double reach) {
-  if (cuts.size() < 2) return;
-  const auto length = [](const CutCurve& c) { return c.curve.last_param() - c.curve.first_param(); };
-  std::stable_sort(cuts.begin(), cuts.end(), [&](const CutCurve& a, const CutCurve& b) { return length(a) > length(b); });
+  std::vector<const geom::NurbsCurve3*> curves;
+  for (const CutCurve& c : cuts) curves.push_back(&c.curve);
   std::vector<CutCurve> kept;
-  for (CutCurve& c : cuts) {
-    bool covered = !kept.empty();
-    for (int k = 0; k <= kRepeatSamples && covered; ++k) {
-      const double t = c.curve.first_param() + length(c) * k / kRepeatSamples;
-      const geom::Vec3 p = c.curve.evaluate(t);
-      covered = std::any_of(kept.begin(), kept.end(), [&](const CutCurve& o) {
-        return geom::closest_point(o.curve, p).distance <= reach;
-      });
-    }
-    if (!covered) kept.push_back(std::move(c));
-  }
+  for (const std::size_t i : distinct_curves(curves, reach)) kept.push_back(std::move(cuts[i]));
   cuts = std::move(kept);
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "boolean/unmatched_edges.hpp"
 #include "brep/mass_properties.hpp"
 #include "brep/shell_components.hpp"
 #include "pmc/classify.hpp"
@@ -23,6 +24,7 @@ std::vector<Solid> assemble_solids(std::vector<TrimmedPatch> patches, double lin
   std::vector<Solid> out;
   if (patches.empty()) return out;
   Solid all = link_by_geometry(patches, link_tol);
+  if (split_unmatched_segments(all, patches, link_tol)) all = link_by_geometry(patches, link_tol);
   const std::vector<std::vector<int>> parts = shell_components(all);
   if (parts.size() == 1) {
     out.push_back(std::move(all));

@@ -3,6 +3,7 @@ brep_add_library(brep_core core
     csg_tree.cpp
     mass_properties.cpp
     shell_components.cpp
+    trim_projection.cpp
     primitives.cpp
     solid.cpp
     text_format.cpp

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "base/error.hpp"
+#include "brep/trim_projection.hpp"
 #include "geom/curve_on_surface.hpp"
 
 namespace brep {
@@ -86,6 +87,17 @@ Solid link_by_geometry(std::vector<TrimmedPatch> patches, double tol) {
     const TrimmedPatch& patch = patches[static_cast<std::size_t>(u.patch)];
     return geom::exact_image(patch.surface, patch.region.loop(u.loop).segments()[static_cast<std::size_t>(u.segment)].curve);
   };
+  // The middles agree, or (two parametrisations of one curve, a u-line and a fitted pcurve,
+  // put their parameter middles apart) each middle lies on the other's image.
+  auto same_middle = [&](const Image& a, const Image& b) {
+    if ((a.middle - b.middle).norm() <= tol) return true;
+    const auto on = [&](const SegmentUse& u, const geom::Vec3& x) {
+      const TrimmedPatch& patch = patches[static_cast<std::size_t>(u.patch)];
+      return nearest_on_trim(patch.surface, patch.region.loop(u.loop).segments()[static_cast<std::size_t>(u.segment)].curve, x)
+                 .distance <= tol;
+    };
+    return on(a.use, b.middle) && on(b.use, a.middle);
+  };
   for (std::size_t i = 0; i < images.size(); ++i) {
     if (done[i]) continue;
     const Image& a = images[i];
@@ -99,7 +111,7 @@ Solid link_by_geometry(std::vector<TrimmedPatch> patches, double tol) {
       for (std::size_t j = i + 1; j < images.size(); ++j) {
         const Image& b = images[j];
         if (done[j]) continue;
-        if ((a.start - b.end).norm() <= tol && (a.end - b.start).norm() <= tol && (a.middle - b.middle).norm() <= tol) {
+        if ((a.start - b.end).norm() <= tol && (a.end - b.start).norm() <= tol && same_middle(a, b)) {
           done[j] = true;
           assign(b.use, id);
           break;

@@ -186,6 +186,9 @@ TEST(StressRegressions, ACylinderThroughABlobAtAMillimetreScale) {
   expect_passes(1, 9, "cylinder and blob in general position, scaled by 0.00151");
 }
 
+// The cone cuts the wall along its base circle twice, by its cap and by its side: once.
+TEST(StressRegressions, AConesBaseCircleOnACylindersWall) { expect_passes(1, 2, "a cone's base circle on a cylinder's side"); }
+
 // The run CI makes: seed 1, three cases per family, against the verdicts recorded when the
 // suite was last brought up to date (tests/stress/data/seed1_verdicts.txt). The current
 // verdicts are written to the working directory as seed1_verdicts.txt for updating it.
@@ -206,7 +209,7 @@ TEST(StressRun, AFixedSeedRunIsNoWorseThanRecorded) {
   StressOptions options;
   options.seed = 1;
   options.count = 3 * kFamilyCount;
-  options.run.time_limit = 15.0;  // a Boolean that runs longer ends in an error
+  options.run.time_limit = 6.0;  // a Boolean that runs longer ends in an error (the slowest passing one: 0.9 s)
   options.failure_dir.clear();
   const StressSummary s = run_stress(options);
   ASSERT_EQ(s.verdicts.size(), static_cast<std::size_t>(options.count));
