@@ -393,3 +393,25 @@ TEST(Cli, ConnectJoinsTwoFacesSmoothlyAndRefusesBadTension) {
 }
 
 }  // namespace
+
+namespace {
+
+// brep stress: the JSON summary's fields, one verdict per case, a failing case reported with
+// the command that reproduces it, and usage errors for bad options.
+TEST(Cli, StressPrintsItsSummaryAsJsonAndRefusesBadOptions) {
+  const CliRun run = run_cli("stress --families nested,point-contact --count 4 --seed 3 --json --no-files --no-occt");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  for (const char* field : {"\"cases\":4", "\"passed\":", "\"wrong\":", "\"errors\":", "\"crashed\":0",
+                            "\"timed_out\":0", "\"families\":", "\"nested\":", "\"point-contact\":", "\"verdicts\":["}) {
+    EXPECT_NE(run.output.find(field), std::string::npos) << field << " in " << run.output;
+  }
+  const CliRun one = run_cli("stress --case 1 --seed 3 --families nested --no-files --no-occt");
+  EXPECT_EQ(one.exit_code, 0) << one.output;
+  EXPECT_NE(one.output.find("reproduce: brep stress --seed 3 --case 1 --families nested"), std::string::npos) << one.output;
+  const CliRun family = run_cli("stress --families nope");
+  EXPECT_EQ(family.exit_code, 2);
+  EXPECT_NE(family.output.find("unknown stress family 'nope'"), std::string::npos) << family.output;
+  EXPECT_EQ(run_cli("stress --time-limit 0").exit_code, 2);
+}
+
+}  // namespace
