@@ -15,6 +15,7 @@
 #include "boolean/cut_curves.hpp"
 #include "boolean/repeated_curves.hpp"
 #include "boolean/result_solids.hpp"
+#include "brep/region_faces.hpp"
 #include "brep/trim_projection.hpp"
 #include "geom/bounds.hpp"
 #include "geom/closest_point.hpp"
@@ -270,8 +271,10 @@ void keep_pieces(Operation op, bool first, const TrimmedPatch& patch, int index,
     if (loops->empty()) continue;
     const bool flipped = loops == &keep_flipped;
     try {
-      out.push_back({patch.surface, CsgTree2D::from_handedness(std::move(*loops), ptol),
-                     flipped ? !patch.reversed : patch.reversed});
+      // One patch per connected face: the two pieces of a plate cut through are two solids'.
+      for (CsgTree2D& face : region_faces(CsgTree2D::from_handedness(std::move(*loops), ptol), ptol)) {
+        out.push_back({patch.surface, std::move(face), flipped ? !patch.reversed : patch.reversed});
+      }
     } catch (const Error& e) {
       throw Error(e.code(), fmt::format("boolean: the kept faces of patch {} of {}: {}", index, first ? "A" : "B",
                                         e.what()));

@@ -2,6 +2,7 @@ brep_add_library(brep_core core
   SOURCES
     csg_tree.cpp
     mass_properties.cpp
+    region_faces.cpp
     shell_components.cpp
     trim_projection.cpp
     primitives.cpp

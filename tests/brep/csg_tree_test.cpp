@@ -1,4 +1,5 @@
 #include "brep/csg_tree.hpp"
+#include "brep/region_faces.hpp"
 
 #include <cmath>
 #include <numbers>
@@ -74,6 +75,18 @@ TEST(CsgTree2D, NestedIslandsAndLakesAtAnyDepth) {
   EXPECT_EQ(t.classify(Vec2(1.5, 2), kTol), Containment::kOn);  // on the inner island's edge
   const double area = 16 - kPi * 2.25 + 1 - kPi * 0.0625 + 1;
   EXPECT_NEAR(t.area(), area, 1e-13);
+  // As connected faces: the square minus the lake, the small square minus the small lake, the
+  // square beside them; together the same region.
+  const std::vector<CsgTree2D> faces = region_faces(t, kTol);
+  ASSERT_EQ(faces.size(), 3u);
+  EXPECT_NEAR(faces[0].area(), 16 - kPi * 2.25, 1e-13);
+  EXPECT_NEAR(faces[1].area(), 1 - kPi * 0.0625, 1e-13);
+  EXPECT_NEAR(faces[2].area(), 1.0, 1e-13);
+  for (const Vec2& p : {Vec2(0.2, 0.2), Vec2(2, 0.9), Vec2(1.6, 1.6), Vec2(2, 2), Vec2(5.5, 0.5), Vec2(4.5, 0.5)}) {
+    int in = 0;
+    for (const CsgTree2D& f : faces) in += f.classify(p, kTol) == Containment::kIn ? 1 : 0;
+    EXPECT_EQ(in, t.classify(p, kTol) == Containment::kIn ? 1 : 0) << p.transpose();
+  }
 }
 
 TEST(CsgTree2D, HandednessAndOddWindingAgree) {

@@ -158,7 +158,9 @@ void expect_passes(std::uint64_t seed, int index, const std::string& variant) {
   RunOptions options;
   options.time_limit = 60.0;
   const CaseReport r = run_case(c, options);
-  EXPECT_EQ(r.verdict, Verdict::kPassed) << reproduce_command(StressOptions{}, index);
+  StressOptions run;
+  run.seed = seed;
+  EXPECT_EQ(r.verdict, Verdict::kPassed) << reproduce_command(run, index);
   for (const std::string& p : r.problems) ADD_FAILURE() << p;
 }
 
@@ -188,6 +190,10 @@ TEST(StressRegressions, ACylinderThroughABlobAtAMillimetreScale) {
 
 // The cone cuts the wall along its base circle twice, by its cap and by its side: once.
 TEST(StressRegressions, AConesBaseCircleOnACylindersWall) { expect_passes(1, 2, "a cone's base circle on a cylinder's side"); }
+
+// A - B cut the plate in two, and both pieces were one patch of the top face with two islands:
+// exported as one face of one shell, which OCCT calls not connected. One patch per island now.
+TEST(StressRegressions, APlateCutInTwoIsTwoSolids) { expect_passes(2, 42, "thin plates crossing, 0.055 thick"); }
 
 // The run CI makes: seed 1, three cases per family, against the verdicts recorded when the
 // suite was last brought up to date (tests/stress/data/seed1_verdicts.txt). The current
