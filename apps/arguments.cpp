@@ -64,6 +64,16 @@ long Arguments::integer(const std::string& name, long fallback) const {
   return x;
 }
 
+std::size_t Arguments::mebibytes(const std::string& name, std::size_t fallback) const {
+  const auto v = value(name);
+  if (!v) return fallback;
+  const double mib = parse_number(name, *v);
+  if (mib < 0.0 || mib > 1e12) {
+    throw UsageError(fmt::format("option '{}': '{}' is not a size in MiB from 0 to 1e12", name, *v));
+  }
+  return static_cast<std::size_t>(mib * 1048576.0);
+}
+
 geom::Vec3 Arguments::vector(const std::string& name, const geom::Vec3& fallback) const {
   const auto v = value(name);
   if (!v) return fallback;

@@ -3,6 +3,7 @@
 // positional arguments. Every error is a UsageError, which the dispatcher turns into one
 // line and exit status 2.
 
+#include <cstddef>
 #include <map>
 #include <optional>
 #include <set>
@@ -32,6 +33,8 @@ class Arguments {
   std::optional<std::string> value(const std::string& name) const;
   double number(const std::string& name, double fallback) const;
   long integer(const std::string& name, long fallback) const;
+  // A size given in MiB (fractions allowed), in bytes.
+  std::size_t mebibytes(const std::string& name, std::size_t fallback) const;
   geom::Vec3 vector(const std::string& name, const geom::Vec3& fallback) const;
   const std::vector<std::string>& positional() const { return positional_; }
   // Exactly `count` positional arguments, named in the error when missing.

@@ -18,7 +18,8 @@ namespace brep::cli {
 
 namespace {
 
-constexpr const char* kHelp = R"(usage: brep boolean union|intersection|difference A B -o OUT [--json] [--threads N] [--time-limit SEC] [--schema ap214|ap242]
+constexpr const char* kHelp = R"(usage: brep boolean union|intersection|difference A B -o OUT [--json] [--threads N] [--time-limit SEC]
+                    [--memory-limit MIB] [--schema ap214|ap242]
 
 The Boolean of the solids of A and B (formats: {}; a model with several solids stands for
 their union), written to OUT in A's length unit. Prints the result's summary (solids, patches, volume, area, validity) and
@@ -26,6 +27,7 @@ the time taken; an empty result is written as an empty model where the format al
 reported.
   --threads N   surface pairs in parallel; 0 for all cores [0]
   --time-limit SEC  give up with an error after SEC seconds; 0 for no limit [0]
+  --memory-limit MIB  give up with an error when the heap has grown by MIB mebibytes; 0 for no limit [0]
   --json        the summary as JSON, with "op", "milliseconds" and the SSI statistics
   --schema      the STEP schema of OUT [ap214]
 )";
@@ -47,7 +49,7 @@ const Model& only_solids(const Model& m, const std::string& path) {
 }  // namespace
 
 int boolean_command(Args args, std::ostream& out, std::ostream& err) {
-  const Arguments a(args, {"-o", "--threads", "--schema", "--time-limit"}, {"--help", "--json"});
+  const Arguments a(args, {"-o", "--threads", "--schema", "--time-limit", "--memory-limit"}, {"--help", "--json"});
   if (a.flag("--help")) {
     out << fmt::format(kHelp, model_formats());
     return kExitOk;
@@ -66,6 +68,7 @@ int boolean_command(Args args, std::ostream& out, std::ostream& err) {
   options.threads = static_cast<int>(threads);
   options.time_limit = a.number("--time-limit", 0.0);
   if (!(options.time_limit >= 0.0)) throw UsageError("option '--time-limit' must not be negative");
+  options.memory_limit = a.mebibytes("--memory-limit", 0);
   boolean::BooleanStats stats;
   const auto start = std::chrono::steady_clock::now();
   Model result = boolean::combine(op, only_solids(ma, a.positional()[1]), only_solids(mb, a.positional()[2]), options,

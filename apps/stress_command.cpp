@@ -41,6 +41,8 @@ families: general, point-contact, curve-tangent, coincident, shared-edge, near-c
   --families F,..  only these families, in turn [all]
   --time-limit SEC per Boolean of the engine, which then gives up with an error [60]; a case's
                    process is killed (timed out) after 4 SEC + 30 s per step
+  --memory-limit MIB  per Boolean of the engine: the heap may grow by MIB mebibytes before it
+                   gives up with an error; 0 for no limit [4096]
   --agreement R    volumes agree within R times the larger operand's volume [1e-6]
   --out DIR        where failing cases are written [stress-failures]
   --no-files       write nothing
@@ -159,7 +161,7 @@ void progress_bar(int done, int total, const stress::StressSummary& s) {
 }  // namespace
 
 int stress_command(Args args, std::ostream& out, std::ostream& err) {
-  const Arguments a(args, {"--seed", "--count", "--case", "--families", "--time-limit", "--agreement", "--out", "--threads"},
+  const Arguments a(args, {"--seed", "--count", "--case", "--families", "--time-limit", "--memory-limit", "--agreement", "--out", "--threads"},
                     {"--help", "--json", "--no-files", "--no-occt"});
   if (a.flag("--help")) {
     out << kHelp;
@@ -180,6 +182,7 @@ int stress_command(Args args, std::ostream& out, std::ostream& err) {
   if (const auto f = a.value("--families")) options.families = parse_families(*f);
   options.run.time_limit = a.number("--time-limit", options.run.time_limit);
   if (!(options.run.time_limit > 0)) throw UsageError("option '--time-limit' must be positive");
+  options.run.memory_limit = a.mebibytes("--memory-limit", options.run.memory_limit);
   options.run.agreement = a.number("--agreement", options.run.agreement);
   if (!(options.run.agreement > 0)) throw UsageError("option '--agreement' must be positive");
   const long threads = a.integer("--threads", 0);

@@ -331,15 +331,18 @@ std::string_view to_string(Operation op) {
   return "union";
 }
 
-Model combine(Operation op, const Solid& first, const Solid& second, const BooleanOptions& options,
-              BooleanStats* stats) {
+namespace {
+
+// One Boolean of two solids within the budget of the whole operation (a model's solids are
+// united first, all on one budget).
+Model combine_within(Operation op, const Solid& first, const Solid& second, const BooleanOptions& options,
+                     const Budget& budget, BooleanStats* stats) {
   require_closed(first, "A");
   require_closed(second, "B");
   const bool swap = op != Operation::kDifference && fingerprint(second) < fingerprint(first);
   const Solid& a = swap ? second : first;
   const Solid& b = swap ? first : second;
   const double tol = options.tolerance;
-  const Deadline deadline = Deadline::after(options.time_limit);
   std::vector<geom::Box3> boxes_a, boxes_b;
   for (const TrimmedPatch& p : a.patches()) boxes_a.push_back(geom::tight_box(p.surface));
   for (const TrimmedPatch& p : b.patches()) boxes_b.push_back(geom::tight_box(p.surface));
@@ -356,7 +359,7 @@ Model combine(Operation op, const Solid& first, const Solid& second, const Boole
     tbb::parallel_for(std::size_t{0}, pairs.size(), [&](std::size_t k) {
       const auto [i, j] = pairs[k];
       try {
-        found[k] = cut_curves(a.patch(i), b.patch(j), tol, deadline);
+        found[k] = cut_curves(a.patch(i), b.patch(j), tol, budget);
       } catch (const Error& e) {
         throw Error(e.code(), fmt::format("boolean: patch {} of A with patch {} of B: {}", i, j, e.what()));
       }
@@ -387,12 +390,12 @@ Model combine(Operation op, const Solid& first, const Solid& second, const Boole
   const pmc::SolidClassifier in_a(a, {tol}), in_b(b, {tol});
   std::vector<TrimmedPatch> patches;
   for (std::size_t i = 0; i < a.patches().size(); ++i) {
-    deadline.check("boolean: classifying the pieces");
+    budget.check("boolean: classifying the pieces");
     keep_pieces(op, true, a.patches()[i], static_cast<int>(i), sa.cuts[i], sa.along[i], sa.splits[i], b, in_b, tol,
                 patches);
   }
   for (std::size_t j = 0; j < b.patches().size(); ++j) {
-    deadline.check("boolean: classifying the pieces");
+    budget.check("boolean: classifying the pieces");
     keep_pieces(op, false, b.patches()[j], static_cast<int>(j), sb.cuts[j], sb.along[j], sb.splits[j], a, in_a, tol,
                 patches);
   }
@@ -402,18 +405,36 @@ Model combine(Operation op, const Solid& first, const Solid& second, const Boole
   return result;
 }
 
-Solid unite(const Model& m, const BooleanOptions& options) {
+Solid unite_within(const Model& m, const BooleanOptions& options, const Budget& budget) {
   if (m.solids.empty()) throw Error(ErrorCode::kInvalidArgument, "boolean: the model has no closed solid");
   Solid acc = m.solids.front();
   for (std::size_t k = 1; k < m.solids.size(); ++k) {
-    Model u = combine(Operation::kUnion, acc, m.solids[k], options);
+    Model u = combine_within(Operation::kUnion, acc, m.solids[k], options, budget, nullptr);
     acc = merge_shells(u.solids, kVertexReach * options.tolerance);  // not empty: neither operand is
   }
   return acc;
 }
 
+Budget budget_of(const BooleanOptions& options) { return Budget::of(options.time_limit, options.memory_limit); }
+
+}  // namespace
+
+Model combine(Operation op, const Solid& a, const Solid& b, const BooleanOptions& options, BooleanStats* stats) {
+  return combine_within(op, a, b, options, budget_of(options), stats);
+}
+
+Solid unite(const Model& m, const BooleanOptions& options) { return unite_within(m, options, budget_of(options)); }
+
+Solid as_one_solid(const Model& result, const BooleanOptions& options) {
+  if (result.solids.empty()) throw Error(ErrorCode::kInvalidArgument, "boolean: the result has no solid");
+  if (result.solids.size() == 1) return result.solids.front();
+  return merge_shells(result.solids, kVertexReach * options.tolerance);
+}
+
 Model combine(Operation op, const Model& a, const Model& b, const BooleanOptions& options, BooleanStats* stats) {
-  Model result = combine(op, unite(a, options), unite(b, options), options, stats);
+  const Budget budget = budget_of(options);
+  Model result = combine_within(op, unite_within(a, options, budget), unite_within(b, options, budget), options,
+                                budget, stats);
   result.length_unit = a.length_unit;
   return result;
 }

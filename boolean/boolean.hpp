@@ -7,6 +7,7 @@
 // along them, every piece classified by one interior point against the other solid (pmc/),
 // the pieces the formula keeps collected as the result's patches, and their boundaries linked.
 
+#include <cstddef>
 #include <string>
 
 #include "brep/solid.hpp"
@@ -23,6 +24,9 @@ struct BooleanOptions {
   int threads = 0;          // surface pairs in parallel; 0: all cores
   // Seconds the operation may take before it gives up with a brep::Error; 0: no limit.
   double time_limit = 0.0;
+  // Bytes the heap may grow by during the operation before it gives up likewise; 0: no limit.
+  // (The growth of the whole process: see base/budget.hpp.)
+  std::size_t memory_limit = 0;
 };
 
 struct BooleanStats {
@@ -40,6 +44,10 @@ Model combine(Operation op, const Solid& a, const Solid& b, const BooleanOptions
 // The union of a model's solids, as one solid (several shells where they do not meet). Throws
 // brep::Error when the model has none.
 Solid unite(const Model& m, const BooleanOptions& options = {});
+
+// The solids of one Boolean result (their interiors apart) as one solid of all their shells,
+// without another Boolean. Throws brep::Error when the result is empty.
+Solid as_one_solid(const Model& result, const BooleanOptions& options = {});
 
 // Models: each stands for the union of its solids (an assembly's parts merged first), then the
 // operation. Throws brep::Error when a model has no solid.

@@ -73,10 +73,10 @@ void drop_repeated_cuts(std::vector<CutCurve>& cuts, double reach) {
 
 }  // namespace
 
-PatchCuts cut_curves(const TrimmedPatch& a, const TrimmedPatch& b, double tol, const Deadline& deadline) {
+PatchCuts cut_curves(const TrimmedPatch& a, const TrimmedPatch& b, double tol, const Budget& budget) {
   PatchCuts out;
   ssi::SsiOptions options;
-  options.deadline = deadline;
+  options.budget = budget;
   const ssi::SsiResult r = ssi::intersect(a.surface, b.surface, options);
   out.branches = static_cast<int>(r.branches.size());
   for (const ssi::SsiBranch& br : r.branches) {

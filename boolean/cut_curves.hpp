@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "base/deadline.hpp"
+#include "base/budget.hpp"
 #include "brep/trimmed_patch.hpp"
 #include "geom/nurbs_curve.hpp"
 
@@ -30,6 +30,6 @@ struct PatchCuts {
 inline constexpr double kVertexReach = 10.0;
 
 // `tol`: linear tolerance (model units).
-PatchCuts cut_curves(const TrimmedPatch& a, const TrimmedPatch& b, double tol, const Deadline& deadline = {});
+PatchCuts cut_curves(const TrimmedPatch& a, const TrimmedPatch& b, double tol, const Budget& budget = {});
 
 }  // namespace brep::boolean

@@ -96,7 +96,7 @@ struct Search {
   }
 
   void run(const CurvePiece& c, const geom::BezierPatch& q, int depth) {
-    surfaces.options().deadline.check("ssi: crossing piece boundaries");
+    surfaces.options().budget.check("ssi: crossing piece boundaries");
     const geom::Box3 bc = curve_box(c), bq = q.control_box();
     if (!bc.overlaps(bq, surfaces.point_tolerance())) return;
     const double sc = bc.diagonal(), sq = bq.diagonal();

@@ -70,7 +70,7 @@ class Marcher {
     const Vec3 p0 = 0.5 * (f.a.point + f.b.point);
     double h = step_limit(f, t, kInfinity);
     for (std::size_t k = 0;; ++k) {
-      o_.deadline.check("ssi: marching a branch");
+      o_.budget.check("ssi: marching a branch");
       if (half.states.size() > static_cast<std::size_t>(o_.max_points)) {
         throw Error(ErrorCode::kNotConverged,
                     fmt::format("ssi: a branch has more than {} points, at {}", o_.max_points, place(s_, x)));

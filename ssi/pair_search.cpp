@@ -69,7 +69,7 @@ PairSearch search_pairs(const SurfacePair& surfaces, PieceTree& a, PieceTree& b)
   while (!stack.empty()) {
     const PiecePair pair = stack.back();
     stack.pop_back();
-    o.deadline.check("ssi: pairing the surfaces' pieces");
+    o.budget.check("ssi: pairing the surfaces' pieces");
     if (++out.examined > o.max_pairs) {
       const Piece& pa = a.piece(pair.a);
       const Piece& pb = b.piece(pair.b);

@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "base/deadline.hpp"
+#include "base/budget.hpp"
 #include "geom/nurbs_curve.hpp"
 #include "geom/nurbs_surface.hpp"
 
@@ -42,7 +42,7 @@ struct SsiOptions {
   int max_newton = 12;       // corrector iterations per step
   int max_halvings = 40;     // step halvings before a marching error
   int max_refinements = 8;   // rounds of point insertion while fitting
-  Deadline deadline;         // the caller's time budget, checked by the pair search and marching
+  Budget budget;             // the caller's time and memory budget, checked by the pair search and marching
 };
 
 enum PointFlag : std::uint8_t {

@@ -63,6 +63,7 @@ Engine run_engine(Operation op, const Solid& a, const Solid& b, double tol, cons
   bo.tolerance = tol;
   bo.threads = options.threads;
   bo.time_limit = options.time_limit;
+  bo.memory_limit = options.memory_limit;
   const auto start = std::chrono::steady_clock::now();
   try {
     e.result = boolean::combine(op, a, b, bo);
@@ -208,9 +209,9 @@ CaseReport run_case(const StressCase& c, const RunOptions& options) {
       running_volume = vb;
     } else {
       try {
-        running = carried.result.solids.size() == 1 ? carried.result.solids[0] : boolean::unite(carried.result);
+        running = boolean::as_one_solid(carried.result, {.tolerance = c.tolerance});
       } catch (const Error& e) {
-        degrade(r, Verdict::kError, fmt::format("step {}: the result's solids cannot be united: {}", k + 1, e.what()));
+        degrade(r, Verdict::kError, fmt::format("step {}: the result's solids cannot be joined: {}", k + 1, e.what()));
         break;
       }
       running_volume = carried.report.volume;

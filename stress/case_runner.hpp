@@ -6,6 +6,7 @@
 // operand's volume; against OCCT, also within OCCT's own tolerance band (the operands' area
 // times the tolerance), which decides at millimetre sizes.
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,7 @@ struct RunOptions {
   bool compare_with_occt = true;  // ignored in a build without OCCT
   int threads = 0;                // for the engine's Booleans; 0: all cores
   double time_limit = 60.0;       // seconds per engine Boolean (BooleanOptions::time_limit)
+  std::size_t memory_limit = std::size_t{4} << 30;  // heap growth per engine Boolean, bytes; 0: none
   // When set, the operands of the first failing step are written there (a.btx, b.btx and,
   // with OCCT, a.step, b.step).
   std::string failure_dir;

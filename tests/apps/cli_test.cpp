@@ -412,6 +412,9 @@ TEST(Cli, StressPrintsItsSummaryAsJsonAndRefusesBadOptions) {
   EXPECT_EQ(family.exit_code, 2);
   EXPECT_NE(family.output.find("unknown stress family 'nope'"), std::string::npos) << family.output;
   EXPECT_EQ(run_cli("stress --time-limit 0").exit_code, 2);
+  const CliRun memory = run_cli("stress --memory-limit -1");
+  EXPECT_EQ(memory.exit_code, 2);
+  EXPECT_NE(memory.output.find("option '--memory-limit': '-1' is not a size in MiB"), std::string::npos) << memory.output;
 }
 
 }  // namespace

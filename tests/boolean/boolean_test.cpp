@@ -279,5 +279,25 @@ TEST(Boolean, ATimeLimitEndsTheOperationWithAnError) {
   EXPECT_GT(volume(combine(Operation::kUnion, a, b, options)), 4.0);
 }
 
+// The heap grows by far more than a kilobyte while two blobs are intersected (SSI's patches
+// and marched points alone), so a 1 KiB budget ends the union with an error saying so; a
+// generous one changes nothing.
+TEST(Boolean, AMemoryLimitEndsTheOperationWithAnError) {
+  const Solid a = make_blob(1.0, 0.2, 3), b = make_blob(1.0, 0.2, 4, Placement{Vec3(0.5, 0.2, 0.1)});
+  BooleanOptions options;
+  options.threads = 1;
+  options.memory_limit = 1024;
+  try {
+    (void)combine(Operation::kUnion, a, b, options);
+    ADD_FAILURE() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("the memory budget of 1024 bytes ran out"), std::string::npos) << e.what();
+  }
+  options.memory_limit = std::size_t{1} << 34;
+  const double limited = volume(combine(Operation::kUnion, a, b, options));
+  options.memory_limit = 0;
+  EXPECT_EQ(limited, volume(combine(Operation::kUnion, a, b, options)));
+}
+
 }  // namespace
 }  // namespace brep::boolean

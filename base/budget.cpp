@@ -1,0 +1,63 @@
+#include "base/budget.hpp"
+
+#include <malloc.h>
+
+#include <cmath>
+#include <string>
+
+#include <fmt/format.h>
+
+#include "base/error.hpp"
+
+namespace brep {
+
+namespace {
+
+// mallinfo2 walks malloc's free lists: measuring on every check would cost more than the
+// loops being guarded.
+constexpr auto kMeasureEvery = std::chrono::milliseconds(1);
+
+std::string size_text(std::size_t bytes) {
+  if (bytes < (std::size_t{1} << 20)) return fmt::format("{} bytes", bytes);
+  return fmt::format("{:.1f} MiB", static_cast<double>(bytes) / (1 << 20));
+}
+
+}  // namespace
+
+std::size_t heap_in_use() {
+  const struct mallinfo2 m = ::mallinfo2();
+  return m.uordblks + m.hblkhd;  // small blocks in use plus mmapped large ones
+}
+
+Budget Budget::of(double seconds, std::size_t bytes) {
+  Budget b;
+  if (seconds > 0.0 && std::isfinite(seconds)) {
+    b.at_ = std::chrono::steady_clock::now() +
+            std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(seconds));
+    b.seconds_ = seconds;
+  }
+  if (bytes > 0) {
+    b.bytes_ = bytes;
+    b.heap_at_start_ = heap_in_use();
+  }
+  return b;
+}
+
+void Budget::fail_time(std::string_view what) const {
+  throw Error(ErrorCode::kNotConverged, fmt::format("{}: the time budget of {:g} s ran out", what, seconds_));
+}
+
+void Budget::check_memory(std::string_view what) const {
+  thread_local std::chrono::steady_clock::time_point last_measured{};
+  const auto now = std::chrono::steady_clock::now();
+  if (now - last_measured < kMeasureEvery) return;
+  last_measured = now;
+  const std::size_t heap = heap_in_use();
+  if (heap > heap_at_start_ && heap - heap_at_start_ > bytes_) {
+    throw Error(ErrorCode::kNotConverged,
+                fmt::format("{}: the memory budget of {} ran out (the heap grew by {})", what, size_text(bytes_),
+                            size_text(heap - heap_at_start_)));
+  }
+}
+
+}  // namespace brep
