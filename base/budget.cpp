@@ -2,6 +2,7 @@
 
 #include <malloc.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -13,9 +14,11 @@ namespace brep {
 
 namespace {
 
-// mallinfo2 walks malloc's free lists: measuring on every check would cost more than the
-// loops being guarded.
-constexpr auto kMeasureEvery = std::chrono::milliseconds(1);
+// mallinfo2 walks malloc's free lists and locks each arena while it does: on a large
+// fragmented heap one call takes milliseconds. A thread measures again only after 10 ms and
+// after a hundred times its last measurement took, so the checks cost at most 1%.
+constexpr auto kMeasureEvery = std::chrono::milliseconds(10);
+constexpr int kMeasureDuty = 100;
 
 std::string size_text(std::size_t bytes) {
   if (bytes < (std::size_t{1} << 20)) return fmt::format("{} bytes", bytes);
@@ -48,11 +51,12 @@ void Budget::fail_time(std::string_view what) const {
 }
 
 void Budget::check_memory(std::string_view what) const {
-  thread_local std::chrono::steady_clock::time_point last_measured{};
+  thread_local std::chrono::steady_clock::time_point next_measurement{};
   const auto now = std::chrono::steady_clock::now();
-  if (now - last_measured < kMeasureEvery) return;
-  last_measured = now;
+  if (now < next_measurement) return;
   const std::size_t heap = heap_in_use();
+  const auto done = std::chrono::steady_clock::now();
+  next_measurement = done + std::max<std::chrono::steady_clock::duration>(kMeasureEvery, kMeasureDuty * (done - now));
   if (heap > heap_at_start_ && heap - heap_at_start_ > bytes_) {
     throw Error(ErrorCode::kNotConverged,
                 fmt::format("{}: the memory budget of {} ran out (the heap grew by {})", what, size_text(bytes_),

@@ -23,7 +23,7 @@ class Budget {
   static Budget of(double seconds, std::size_t bytes = 0);
 
   // Throws brep::Error (kNotConverged) saying which budget ran out during `what`. The heap is
-  // measured at most once a millisecond per thread, so checks are cheap enough for inner loops.
+  // measured at most every 10 ms per thread, so checks are cheap enough for inner loops.
   void check(std::string_view what) const {
     if (at_ && std::chrono::steady_clock::now() >= *at_) fail_time(what);
     if (bytes_ > 0) check_memory(what);

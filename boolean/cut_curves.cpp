@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <limits>
 
+#include <fmt/format.h>
+
+#include "base/error.hpp"
 #include "boolean/repeated_curves.hpp"
 #include "geom/closest_point.hpp"
 #include "geom/curve_intersection.hpp"
@@ -71,6 +74,18 @@ void drop_repeated_cuts(std::vector<CutCurve>& cuts, double reach) {
   cuts = std::move(kept);
 }
 
+// A branch whose fitted curves stray from the surfaces by more than the edges' linking
+// reach would give edges that do not meet (or cut the wrong pieces): a clear error instead.
+void require_fitted(const ssi::SsiBranch& br, double reach) {
+  const double worst = std::max({br.curve_deviation, br.pcurve_a_deviation, br.pcurve_b_deviation});
+  if (worst <= reach) return;
+  const ssi::SsiPoint& p = br.points.front();
+  throw Error(ErrorCode::kNotConverged,
+              fmt::format("ssi: a branch of {} points from A(u, v) = ({:.9g}, {:.9g}), B(u, v) = ({:.9g}, {:.9g}) "
+                          "could not be fitted within {:.3g} (its curves stray {:.3g} from the surfaces)",
+                          br.points.size(), p.uv_a[0], p.uv_a[1], p.uv_b[0], p.uv_b[1], reach, worst));
+}
+
 }  // namespace
 
 PatchCuts cut_curves(const TrimmedPatch& a, const TrimmedPatch& b, double tol, const Budget& budget) {
@@ -80,6 +95,7 @@ PatchCuts cut_curves(const TrimmedPatch& a, const TrimmedPatch& b, double tol, c
   const ssi::SsiResult r = ssi::intersect(a.surface, b.surface, options);
   out.branches = static_cast<int>(r.branches.size());
   for (const ssi::SsiBranch& br : r.branches) {
+    require_fitted(br, kVertexReach * tol);
     const double t0 = br.curve.first_param(), t1 = br.curve.last_param();
     std::vector<double> cuts{t0, t1};
     trim_crossings(br.pcurve_a, a, tol, cuts);

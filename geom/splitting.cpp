@@ -1,5 +1,7 @@
 #include "geom/splitting.hpp"
 
+#include <cmath>
+
 #include <fmt/format.h>
 
 #include "base/error.hpp"
@@ -26,10 +28,30 @@ void keep_polynomial(std::vector<P>& points, int dim) {
   }
 }
 
+// A split this close (relative to the domain) to a knot is at that knot: else the piece
+// between them is a span of a few ulps, whose control points coincide and which other systems
+// refuse (OCCT: "Knots interval values too close").
+constexpr double kKnotSnap = 1e-12;
+
+double snapped_to_knot(const std::vector<double>& knots, double u, double first, double last) {
+  const double reach = kKnotSnap * (last - first);
+  for (double k : knots) {
+    if (k != u && std::abs(k - u) <= reach) return k;
+  }
+  return u;
+}
+
+// Snapped to an interior knot only: a split at an end is no split.
+double split_parameter(const std::vector<double>& knots, double u, double first, double last) {
+  const double snapped = snapped_to_knot(knots, u, first, last);
+  return snapped > first && snapped < last ? snapped : u;
+}
+
 }  // namespace
 
 template <int Dim>
 std::pair<NurbsCurve<Dim>, NurbsCurve<Dim>> split(const NurbsCurve<Dim>& c, double u) {
+  u = split_parameter(c.knots(), u, c.first_param(), c.last_param());
   check_inside(u, c.first_param(), c.last_param(), "split (curve)");
   auto [left, right] = detail::split(detail::as_spline(c), u);
   if (!c.is_rational()) {
@@ -45,6 +67,12 @@ NurbsCurve<Dim> segment(const NurbsCurve<Dim>& c, double a, double b) {
     throw Error(ErrorCode::kInvalidArgument, fmt::format("segment (curve): [{}, {}] is not a part of the domain [{}, {}]",
                                                          a, b, c.first_param(), c.last_param()));
   }
+  a = snapped_to_knot(c.knots(), a, c.first_param(), c.last_param());
+  b = snapped_to_knot(c.knots(), b, c.first_param(), c.last_param());
+  if (!(a < b)) {
+    throw Error(ErrorCode::kInvalidArgument,
+                fmt::format("segment (curve): [{}, {}] is shorter than the knot resolution", a, b));
+  }
   NurbsCurve<Dim> out = a > c.first_param() ? split(c, a).second : c;
   return b < out.last_param() ? split(out, b).first : out;
 }
@@ -52,6 +80,7 @@ NurbsCurve<Dim> segment(const NurbsCurve<Dim>& c, double a, double b) {
 std::pair<NurbsSurface, NurbsSurface> split(const NurbsSurface& s, Direction d, double t) {
   const auto& k = s.knots(d);
   const int p = s.degree(d);
+  t = split_parameter(k, t, k[static_cast<std::size_t>(p)], k[static_cast<std::size_t>(s.count(d))]);
   check_inside(t, k[static_cast<std::size_t>(p)], k[static_cast<std::size_t>(s.count(d))], "split (surface)");
   auto [low, high] = detail::split(detail::as_spline(s, d), t);
   return {detail::as_surface(s, d, std::move(low)), detail::as_surface(s, d, std::move(high))};

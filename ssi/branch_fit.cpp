@@ -28,6 +28,13 @@ std::vector<double> chord_parameters(const std::vector<SsiPoint>& points, bool c
   return t;
 }
 
+// Whether q, corrected onto the curve between the points a and b, lies near them: a corrector
+// can land on another part of the curve (the plane normal to a circle meets it on the far
+// side too) or across a seam.
+bool between(const Vec3& a, const Vec3& q, const Vec3& b) {
+  return (q - a).norm() + (b - q).norm() <= 2.0 * (b - a).norm();
+}
+
 // Points closer than this (x L) are one point to the fit.
 constexpr double kSamePoint = 1e-10;
 
@@ -92,9 +99,11 @@ std::vector<std::size_t> find_breaks(const SurfacePair& s, std::vector<SsiPoint>
       c.kind = Constraint::Kind::kParameter;
       c.index = which.first;
       c.value = which.second;
-      const std::optional<State> x = correct(x0 + fraction * (x1 - x0), c);
+      const State guess = x0 + fraction * (x1 - x0);
+      const std::optional<State> x = correct(guess, c);
       if (!x) continue;
-      const SsiPoint q = s.point(*x);
+      const SsiPoint q = s.point(s.copy_near(*x, guess));
+      if (!between(out.back().point, q.point, next.point)) continue;
       // Two knot lines crossed at one place (coaxial surfaces share their knots' angles).
       const double same = kSamePoint * s.size();
       if ((q.point - out.back().point).norm() > same && (q.point - next.point).norm() > same) out.push_back(q);
@@ -193,11 +202,30 @@ SpanError measure_span(const SurfacePair& s, const Fitted& f, double t0, double 
   return e;
 }
 
+// A point on top of its predecessor (a contact's point added at a branch end the march had
+// already reached, a tangent curve's corrector landing twice on one place) would give the
+// interpolation two equal parameters; the first copy stays (an end keeps its place).
+void drop_repeated_points(const SurfacePair& s, std::vector<SsiPoint>& points, bool closed) {
+  const double same = kSamePoint * s.size();
+  std::vector<SsiPoint> kept;
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    const bool last = k + 1 == points.size();
+    if (!kept.empty() && (points[k].point - kept.back().point).norm() <= same) {
+      if (last && !closed) kept.back() = points[k];  // the end point is the one to keep
+      continue;
+    }
+    kept.push_back(points[k]);
+  }
+  if (closed && kept.size() > 1 && (kept.back().point - kept.front().point).norm() <= same) kept.pop_back();
+  points = std::move(kept);
+}
+
 }  // namespace
 
 void fit_branch(const SurfacePair& s, SsiBranch& branch, const BranchCorrector& correct) {
   const double target = s.options().fit_tolerance * s.size();
   auto& points = branch.points;
+  drop_repeated_points(s, points, branch.closed);
   for (int round = 0;; ++round) {
     const std::vector<std::size_t> breaks = find_breaks(s, points, branch.closed, correct);
     const std::vector<double> t = chord_parameters(points, branch.closed);
@@ -226,11 +254,12 @@ void fit_branch(const SurfacePair& s, SsiBranch& branch, const BranchCorrector& 
       c.normal = f.curve.tangent(at);
       const std::optional<State> x = correct(x0, c);
       if (!x) continue;
-      const SsiPoint q = s.point(*x);
+      const SsiPoint q = s.point(s.copy_near(*x, x0));
       // Only strictly between its neighbours along the curve: never a reordering.
       const Vec3& before = points[k].point;
       const Vec3& after = points[(k + 1) % points.size()].point;
       if ((q.point - before).dot(c.normal) <= 0.0 || (after - q.point).dot(c.normal) <= 0.0) continue;
+      if (!between(before, q.point, after)) continue;
       points.insert(points.begin() + static_cast<std::ptrdiff_t>(k + 1), q);
     }
   }

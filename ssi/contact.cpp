@@ -31,7 +31,11 @@ std::optional<Vec2> least_norm_solve(const Eigen::Matrix2d& j, const Vec2& r) {
 std::optional<std::pair<Vec2, Vec2>> parallel_residual(const SurfacePair& s, const Vec2& uv, const Vec2& foot_start) {
   const geom::SurfaceD1 a = s.a().evaluate_d1(uv[0], uv[1]);
   const Vec2 foot = local_foot(s.b(), foot_start, a.point);
-  const Vec3 nb = s.b().normal(foot[0], foot[1]);
+  // The normal at the true nearest point, across B's seam when a's point lies beyond it (a
+  // tangent curve along the seam, probed by finite differences); the foot carried on stays
+  // on this side, so that a trace still ends at the seam.
+  const Vec2 nearest = s.foot_on_b(foot, a.point);
+  const Vec3 nb = s.b().normal(nearest[0], nearest[1]);
   return std::pair{Vec2(nb.dot(a.du) / a.du.norm(), nb.dot(a.dv) / a.dv.norm()), foot};
 }
 

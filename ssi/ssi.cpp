@@ -23,6 +23,10 @@ constexpr double kSameNode = 1e-7;
 constexpr double kNodeReach = 1e-4;
 // Branch ends this close (x L) on a seam continue each other.
 constexpr double kSameEnd = 1e-8;
+// Two tangent curves this close (x L) along the whole of one are one curve traced twice.
+constexpr double kTangentCurveReach = 1e-5;
+// Knots and weights of two surfaces this close (relative) are the same.
+constexpr double kKnotAgreement = 1e-12;
 
 struct Seed {
   State x;
@@ -216,6 +220,51 @@ void mark_tangential(SsiBranch& b) {
   }
 }
 
+struct TracedCurve {
+  SsiBranch branch;
+  std::vector<double> curvature;  // at each point
+};
+
+// Whether every point of `inner` lies within `reach` of the curve through the points of
+// `outer` (its chords, widened by their sagitta).
+bool covered_by(const SsiBranch& inner, const TracedCurve& outer, double reach) {
+  const std::vector<SsiPoint>& q = outer.branch.points;
+  const std::size_t n = q.size();
+  if (n < 2) return false;
+  const std::size_t segments = outer.branch.closed ? n : n - 1;
+  for (const SsiPoint& p : inner.points) {
+    bool near = false;
+    for (std::size_t k = 0; k < segments && !near; ++k) {
+      const Vec3 &a = q[k].point, &b = q[(k + 1) % n].point;
+      const double h = (b - a).norm();
+      const double kappa = std::max(outer.curvature[k], outer.curvature[(k + 1) % n]);
+      near = distance_to_segment(p.point, a, b) <= 0.25 * h * h * kappa + reach;
+    }
+    if (!near) return false;
+  }
+  return true;
+}
+
+// A tangent curve traced from two contacts whose first trace stopped short (at a seam, an
+// edge) is traced twice over part of its length; the two copies differ by the curve's
+// uncertainty across, about sqrt(tolerance x radius), far more than the tolerance, so the
+// Boolean would see two cuts a sliver apart. The shorter copy goes.
+void drop_covered(const SurfacePair& s, std::vector<TracedCurve>& tangent) {
+  const double reach = kTangentCurveReach * s.size();
+  std::vector<bool> gone(tangent.size(), false);
+  for (std::size_t i = 0; i < tangent.size(); ++i) {
+    for (std::size_t j = 0; j < tangent.size() && !gone[i]; ++j) {
+      if (i == j || gone[j] || polyline_length(tangent[j].branch) < polyline_length(tangent[i].branch)) continue;
+      gone[i] = covered_by(tangent[i].branch, tangent[j], reach);
+    }
+  }
+  std::vector<TracedCurve> kept;
+  for (std::size_t i = 0; i < tangent.size(); ++i) {
+    if (!gone[i]) kept.push_back(std::move(tangent[i]));
+  }
+  tangent = std::move(kept);
+}
+
 // Tangent-curve contacts become tangential branches traced through them; the contacts they
 // cover are no longer nodes.
 void trace_tangent_curves(const SurfacePair& s, SsiResult& r) {
@@ -228,6 +277,7 @@ void trace_tangent_curves(const SurfacePair& s, SsiResult& r) {
     }
     contacts.push_back({State(n.at.uv_a[0], n.at.uv_a[1], n.at.uv_b[0], n.at.uv_b[1]), n.at, false});
   }
+  std::vector<TracedCurve> tangent;
   for (Seed& c : contacts) {
     if (c.used) continue;
     c.used = true;
@@ -239,8 +289,12 @@ void trace_tangent_curves(const SurfacePair& s, SsiResult& r) {
     SsiBranch branch = make_branch(s, trace);
     for (SsiPoint& p : branch.points) p.flags |= kTangential;
     consume_seeds(s, branch.points, trace.curvature, trace.closed, true, contacts);
-    r.stats.points += static_cast<int>(branch.points.size());
-    r.branches.push_back(std::move(branch));
+    tangent.push_back({std::move(branch), trace.curvature});
+  }
+  drop_covered(s, tangent);
+  for (TracedCurve& c : tangent) {
+    r.stats.points += static_cast<int>(c.branch.points.size());
+    r.branches.push_back(std::move(c.branch));
   }
   r.nodes = std::move(kept);
 }
@@ -269,12 +323,49 @@ void add_regions(const SurfacePair& s, const PieceTree& ta, const PieceTree& tb,
   }
 }
 
+// The same surface twice (a solid combined with itself or a copy): every point of one lies on
+// the other, so the answer is one coincident region of both whole domains and no branch. The
+// general search would march along the coincidence and jam.
+bool same_surface(const geom::NurbsSurface& a, const geom::NurbsSurface& b, double point_tol) {
+  if (a.degree_u() != b.degree_u() || a.degree_v() != b.degree_v() || a.count_u() != b.count_u() ||
+      a.count_v() != b.count_v()) {
+    return false;
+  }
+  const auto same_knots = [](const std::vector<double>& x, const std::vector<double>& y) {
+    const double span = std::max(1.0, std::abs(x.back() - x.front()));
+    for (std::size_t k = 0; k < x.size(); ++k) {
+      if (std::abs(x[k] - y[k]) > kKnotAgreement * span) return false;
+    }
+    return true;
+  };
+  if (!same_knots(a.knots_u(), b.knots_u()) || !same_knots(a.knots_v(), b.knots_v())) return false;
+  const std::vector<geom::Vec4>& pa = a.homogeneous_points();
+  const std::vector<geom::Vec4>& pb = b.homogeneous_points();
+  for (std::size_t k = 0; k < pa.size(); ++k) {
+    if (std::abs(pa[k][3] - pb[k][3]) > kKnotAgreement * std::abs(pa[k][3])) return false;
+    if ((pa[k].head<3>() / pa[k][3] - pb[k].head<3>() / pb[k][3]).norm() > point_tol) return false;
+  }
+  return true;
+}
+
+CoincidentRegion whole_domains(const geom::NurbsSurface& a, const geom::NurbsSurface& b) {
+  CoincidentRegion r;
+  r.same_orientation = true;
+  r.rectangles_a.emplace_back(Vec2(a.first_u(), a.first_v()), Vec2(a.last_u(), a.last_v()));
+  r.rectangles_b.emplace_back(Vec2(b.first_u(), b.first_v()), Vec2(b.last_u(), b.last_v()));
+  return r;
+}
+
 }  // namespace
 
 SsiResult intersect(const geom::NurbsSurface& a, const geom::NurbsSurface& b, const SsiOptions& options) {
   const SurfacePair s(a, b, options);
   SsiResult result;
   result.model_size = s.size();
+  if (same_surface(a, b, s.point_tolerance())) {
+    result.regions.push_back(whole_domains(a, b));
+    return result;
+  }
   PieceTree ta(a), tb(b);
   const PairSearch pairs = search_pairs(s, ta, tb);
   result.stats.pairs = pairs.examined;

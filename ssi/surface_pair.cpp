@@ -64,6 +64,38 @@ bool SurfacePair::inside(const State& x, double slack) const {
 
 State SurfacePair::clamped(const State& x) const { return x.cwiseMax(low_).cwiseMin(high_); }
 
+Vec2 SurfacePair::foot_on_b(const Vec2& start, const Vec3& p) const {
+  Vec2 foot = local_foot(b_, start, p);
+  // Kept in the domain, the search cannot cross B's seam: a point just across it would get a
+  // foot stuck on the seam. From the seam's other copy it can go on.
+  for (int i = 0; i < 2; ++i) {
+    const int k = 2 + i;
+    if (!(period_[k] > 0.0)) continue;
+    const double eps = 1e-12 * period_[k];
+    const bool at_low = foot[i] <= low_[k] + eps, at_high = foot[i] >= high_[k] - eps;
+    if (!at_low && !at_high) continue;
+    Vec2 other_start = foot;
+    other_start[i] = at_low ? high_[k] : low_[k];
+    const Vec2 other = local_foot(b_, other_start, p);
+    if ((b_.evaluate(other[0], other[1]) - p).norm() < (b_.evaluate(foot[0], foot[1]) - p).norm()) foot = other;
+  }
+  return foot;
+}
+
+State SurfacePair::copy_near(State x, const State& near) const {
+  for (int k = 0; k < 4; ++k) {
+    const double p = period_[k];
+    if (p <= 0.0) continue;
+    for (const double other : {x[k] - p, x[k] + p}) {
+      const double reach = 1e-12 * p;  // a seam point's other copy, up to rounding
+      if (other >= low_[k] - reach && other <= high_[k] + reach && std::abs(other - near[k]) < std::abs(x[k] - near[k])) {
+        x[k] = std::clamp(other, low_[k], high_[k]);
+      }
+    }
+  }
+  return x;
+}
+
 std::optional<State> SurfacePair::correct(const State& x0, const Constraint& c) const {
   State x = clamped(x0);
   const double tol = 0.1 * point_tolerance();

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "base/error.hpp"
+#include "geom/circle.hpp"
 #include "geom/clamping.hpp"
 #include "geom/degree_elevation.hpp"
 #include "geom/knot_insertion.hpp"
@@ -173,6 +174,26 @@ TEST(BezierExtraction, ACurveCutByAFullMultiplicityKnot) {
   EXPECT_EQ(pieces[0].control_point(2), Vec2(2, 0));
   EXPECT_EQ(pieces[1].control_point(0), Vec2(5, 5));
   EXPECT_EQ(pieces[1].control_point(2), Vec2(7, 5));
+}
+
+// Found by brep stress: a cut a few ulps from a circle's knot at 3 pi / 2 left a span of 1e-15
+// whose control points coincide, which OCCT refuses ("Knots interval values too close"). The
+// split snaps to the knot: every span of the pieces is long, and the shape is kept.
+TEST(Splitting, ACutAFewUlpsFromAKnotIsAtTheKnot) {
+  const NurbsCurve3 c = circle<3>(Vec3::Zero(), Vec3::UnitX(), Vec3::UnitY(), 1.0);
+  const double knot = 1.5 * 3.141592653589793;
+  const double near = std::nextafter(std::nextafter(knot, 10.0), 10.0);
+  const NurbsCurve3 piece = segment(c, 0.5, near);
+  EXPECT_EQ(piece.last_param(), knot);
+  const std::vector<double>& k = piece.knots();
+  for (std::size_t i = 0; i + 1 < k.size(); ++i) {
+    EXPECT_TRUE(k[i + 1] == k[i] || k[i + 1] - k[i] > 1e-6) << "knots " << k[i] << " and " << k[i + 1];
+  }
+  EXPECT_LT((piece.evaluate(knot) - Vec3(0, -1, 0)).norm(), 1e-15);
+  EXPECT_LT((piece.evaluate(2.0) - c.evaluate(2.0)).norm(), 1e-15);
+  const auto [left, right] = split(c, near);
+  EXPECT_EQ(left.last_param(), knot);
+  EXPECT_EQ(right.first_param(), knot);
 }
 
 }  // namespace

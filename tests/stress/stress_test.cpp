@@ -195,6 +195,24 @@ TEST(StressRegressions, AConesBaseCircleOnACylindersWall) { expect_passes(1, 2, 
 // exported as one face of one shell, which OCCT calls not connected. One patch per island now.
 TEST(StressRegressions, APlateCutInTwoIsTwoSolids) { expect_passes(2, 42, "thin plates crossing, 0.055 thick"); }
 
+// The same blob twice: SSI searched the coincident surfaces piece by piece and marched along
+// them until the points repeated. The same surface twice is one coincident region now.
+TEST(StressRegressions, IdenticalBlobs) { expect_passes(2, 3, "identical blobs"); }
+
+// The torus touches the cylinder's wall along the cap circle, which is also the torus's seam:
+// B's foot point stuck on the seam made the tangent curve jagged by 1e-5, a corrector landed
+// across the seam and the fit broke; one trace stopped short at the seam and a second copy
+// a sliver away cut the wall twice.
+TEST(StressRegressions, ATorusWhoseEquatorIsACylindersCapEdge) {
+  expect_passes(2, 24, "a torus whose equator is a cylinder's cap edge");
+}
+
+// The line where the cylinders touch was cut a few ulps from a knot of the cap circle: a span
+// of 1e-15 that OCCT refuses ("Knots interval values too close"). Splits snap to knots now.
+TEST(StressRegressions, ACylinderTouchingTheInsideOfACylinder) {
+  expect_passes(2, 90, "a cylinder touching the inside of a cylinder along a line");
+}
+
 // The run CI makes: seed 1, three cases per family, against the verdicts recorded when the
 // suite was last brought up to date (tests/stress/data/seed1_verdicts.txt). The current
 // verdicts are written to the working directory as seed1_verdicts.txt for updating it.
