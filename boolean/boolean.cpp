@@ -127,6 +127,9 @@ std::optional<Where> locate(const geom::Vec3& p, const geom::Vec3& n, const Soli
   return std::nullopt;
 }
 
+// Face points this far from every curve (x the domain's diagonal) are taken at once.
+constexpr double kClearFacePoint = 1e-3;
+
 // A point of the face to the left of the cycle, well inside it: next to the middle of one of its
 // segments (a cut one where there is one), as far to the left as stays clear of every curve.
 std::optional<geom::Vec2> face_point(const TrimmedPatch& patch, const Cycle& cycle,
@@ -145,13 +148,19 @@ std::optional<geom::Vec2> face_point(const TrimmedPatch& patch, const Cycle& cyc
     if (!cycle.is_cut[static_cast<std::size_t>(k)]) order.push_back(k);
   }
   const bool ccw = cycle.loop.counter_clockwise();
+  // A point a hair from a curve may be classified from the wrong side where the solids touch
+  // (next to a tangent line the other surface is within the tolerance): the first point clear
+  // by a good margin is taken, else the clearest one found.
+  const double good = kClearFacePoint * domain.diagonal();
+  std::optional<geom::Vec2> best;
+  double best_delta = 0.0;
   for (int k : order) {
     const geom::NurbsCurve2& c = cycle.loop.segments()[static_cast<std::size_t>(k)].curve;
     const double tm = 0.5 * (c.first_param() + c.last_param());
     const geom::Vec2 p = c.evaluate(tm), d = c.derivative(tm, 1);
     if (!(d.norm() > 0.0)) continue;
     const geom::Vec2 left(-d.y() / d.norm(), d.x() / d.norm());
-    for (double delta = 1e-2 * domain.diagonal(); delta > 2.0 * ptol; delta *= 0.5) {
+    for (double delta = 1e-2 * domain.diagonal(); delta > 2.0 * ptol && delta > best_delta; delta *= 0.5) {
       const geom::Vec2 q = p + delta * left;
       if (patch.region.classify(q, ptol) != Containment::kIn) continue;
       // On the cycle's left, not across a thin part of its face (a lens near a pole is far
@@ -162,10 +171,14 @@ std::optional<geom::Vec2> face_point(const TrimmedPatch& patch, const Cycle& cyc
       const bool clear = std::all_of(curves.begin(), curves.end(), [&](const geom::NurbsCurve2& other) {
         return geom::closest_point(other, q).distance >= 0.5 * delta;
       });
-      if (clear) return q;
+      if (!clear) continue;
+      if (delta >= good) return q;
+      best = q;
+      best_delta = delta;
+      break;
     }
   }
-  return std::nullopt;
+  return best;
 }
 
 // The fate of every face of the split domain, each classified by one point inside it.

@@ -84,13 +84,13 @@ class Marcher {
         // A branch that runs along a domain edge (a meridian on a sphere's seam) has a zero
         // rate across it up to rounding: it stays on the edge instead of leaving.
         const double speed[4] = {f.a.du.norm(), f.a.dv.norm(), f.b.du.norm(), f.b.dv.norm()};
+        bool along_edge[4];
         for (int i = 0; i < 4; ++i) {
-          if (speed[i] * std::abs(h * rate[i]) <= kAlongEdge * h) {
-            predicted[i] = std::clamp(predicted[i], s_.low()[i], s_.high()[i]);
-          }
+          along_edge[i] = speed[i] * std::abs(h * rate[i]) <= kAlongEdge * h;
+          if (along_edge[i]) predicted[i] = std::clamp(predicted[i], s_.low()[i], s_.high()[i]);
         }
         if (!s_.inside(predicted)) {
-          const Exit exit = exit_point(x, rate, h);
+          const Exit exit = exit_point(x, rate, h, along_edge);
           if (exit.fraction <= 0.0) return half;  // leaving the domain at once: nothing to add
           Constraint c;
           c.kind = Constraint::Kind::kParameter;
@@ -173,12 +173,14 @@ class Marcher {
     return false;
   }
 
-  Exit exit_point(const State& x, const State& rate, double h) const {
+  // Where the step first leaves the domains; parameters that only round across an edge the
+  // branch runs along (`along_edge`) do not leave (two planes meeting along a box edge).
+  Exit exit_point(const State& x, const State& rate, double h, const bool (&along_edge)[4]) const {
     Exit e;
     e.fraction = kInfinity;
     for (int k = 0; k < 4; ++k) {
       const double d = h * rate[k];
-      if (d == 0.0) continue;
+      if (d == 0.0 || along_edge[k]) continue;
       const double bound = d > 0.0 ? s_.high()[k] : s_.low()[k];
       const double fr = std::max(0.0, (bound - x[k]) / d);
       if (x[k] + d > s_.high()[k] || x[k] + d < s_.low()[k]) {

@@ -213,6 +213,20 @@ TEST(StressRegressions, ACylinderTouchingTheInsideOfACylinder) {
   expect_passes(2, 90, "a cylinder touching the inside of a cylinder along a line");
 }
 
+// Two planes meeting along a box edge: the marcher took a rate of 1e-16 across the edge for
+// leaving the domain and stopped part way, so one line was two overlapping branches.
+TEST(StressRegressions, BoxesOverlappingWithCoplanarFaces) {
+  expect_passes(2, 36, "boxes overlapping with coplanar faces");
+  expect_passes(2, 26, "boxes overlapping along four edges");
+}
+
+// The wall's face point was taken 3e-6 from the line where the cylinders touch, where the
+// other wall is within the tolerance: "on" it, so the union dropped the wall. Face points are
+// taken clear of every curve by a margin where one exists.
+TEST(StressRegressions, ParallelCylindersTouchingAlongALine) {
+  expect_passes(2, 68, "parallel cylinders touching along a line");
+}
+
 // The run CI makes: seed 1, three cases per family, against the verdicts recorded when the
 // suite was last brought up to date (tests/stress/data/seed1_verdicts.txt). The current
 // verdicts are written to the working directory as seed1_verdicts.txt for updating it.
