@@ -40,7 +40,7 @@ families: general, point-contact, curve-tangent, coincident, shared-edge, near-c
   --case K         only case K of the run (the reproduction of a failure), in detail
   --families F,..  only these families, in turn [all]
   --time-limit SEC per Boolean of the engine, which then gives up with an error [60]; a case's
-                   process is killed (timed out) after 4 SEC + 30 s per step
+                   process is killed (timed out) after 6 SEC + 30 s per step (OCCT's Booleans get SEC each too)
   --memory-limit MIB  per Boolean of the engine: the heap may grow by MIB mebibytes before it
                    gives up with an error; 0 for no limit [4096]
   --agreement R    volumes agree within R times the larger operand's volume [1e-6]

@@ -3,6 +3,7 @@
 #include <BRepAlgoAPI_Common.hxx>
 #include <BRepAlgoAPI_Cut.hxx>
 #include <BRepAlgoAPI_Fuse.hxx>
+#include <BRepAlgoAPI_BooleanOperation.hxx>
 #include <BRepCheck.hxx>
 #include <BRepCheck_Analyzer.hxx>
 #include <BRepCheck_ListOfStatus.hxx>
@@ -16,12 +17,19 @@
 #include <GeomInt_IntSS.hxx>
 #include <Geom_TrimmedCurve.hxx>
 #include <Geom_Curve.hxx>
+#include <Message_ProgressIndicator.hxx>
+#include <Message_ProgressScope.hxx>
 #include <Standard_Failure.hxx>
 #include <TopExp.hxx>
 #include <TopExp_Explorer.hxx>
 #include <TopTools_IndexedDataMapOfShapeListOfShape.hxx>
+#include <TopTools_ListOfShape.hxx>
 #include <TopoDS.hxx>
 #include <fmt/format.h>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <optional>
 #include <sstream>
 
 #include "base/error.hpp"
@@ -108,6 +116,30 @@ Containment containment(TopAbs_State s) {
   }
 }
 
+// OCCT's algorithms ask their progress indicator whether to stop: this one says yes once the
+// time is up, which is how an OCCT Boolean gets a time limit.
+class DeadlineProgress : public Message_ProgressIndicator {
+ public:
+  explicit DeadlineProgress(double seconds) {
+    if (seconds > 0.0 && std::isfinite(seconds)) {
+      at_ = std::chrono::steady_clock::now() +
+            std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(seconds));
+    }
+  }
+  bool ran_out() const { return ran_out_; }
+
+ protected:
+  Standard_Boolean UserBreak() override {
+    if (at_ && std::chrono::steady_clock::now() >= *at_) ran_out_ = true;
+    return ran_out_;
+  }
+  void Show(const Message_ProgressScope&, const Standard_Boolean) override {}
+
+ private:
+  std::optional<std::chrono::steady_clock::time_point> at_;
+  std::atomic<bool> ran_out_{false};
+};
+
 }  // namespace
 
 std::vector<OracleSolid> oracle_solids(const std::string& path) { return solids_of(read_shape(path)); }
@@ -128,18 +160,28 @@ std::vector<Containment> oracle_classify(const Solid& solid, double tol, const s
   return out;
 }
 
-Model oracle_boolean(OracleOperation op, const Solid& a, const Solid& b, double tol) {
+Model oracle_boolean(OracleOperation op, const Solid& a, const Solid& b, double tol, double time_limit) {
   try {
     const TopoDS_Shape sa = solid_to_shape(a, tol, 0, true), sb = solid_to_shape(b, tol, 1, true);
+    Handle(DeadlineProgress) progress = new DeadlineProgress(time_limit);
     TopoDS_Shape result;
-    const auto run = [&](auto&& algo) {
+    const auto run = [&](BRepAlgoAPI_BooleanOperation&& algo) {
+      TopTools_ListOfShape arguments, tools;
+      arguments.Append(sa);
+      tools.Append(sb);
+      algo.SetArguments(arguments);
+      algo.SetTools(tools);
+      algo.Build(progress->Start());
+      if (progress->ran_out()) {
+        throw Error(ErrorCode::kNotConverged, fmt::format("OCCT's Boolean was still running after {:g} s", time_limit));
+      }
       if (!algo.IsDone() || algo.HasErrors()) throw Error(ErrorCode::kNotConverged, "OCCT's Boolean failed");
       result = algo.Shape();
     };
     switch (op) {
-      case OracleOperation::kUnion: run(BRepAlgoAPI_Fuse(sa, sb)); break;
-      case OracleOperation::kIntersection: run(BRepAlgoAPI_Common(sa, sb)); break;
-      case OracleOperation::kDifference: run(BRepAlgoAPI_Cut(sa, sb)); break;
+      case OracleOperation::kUnion: run(BRepAlgoAPI_Fuse()); break;
+      case OracleOperation::kIntersection: run(BRepAlgoAPI_Common()); break;
+      case OracleOperation::kDifference: run(BRepAlgoAPI_Cut()); break;
     }
     return shape_to_model(result, "OCCT's Boolean result", ImportOptions{tol, false}, nullptr);
   } catch (const Standard_Failure& f) {

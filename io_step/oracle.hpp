@@ -39,8 +39,9 @@ std::vector<Containment> oracle_classify(const Solid& solid, double tol, const s
 
 enum class OracleOperation { kUnion, kIntersection, kDifference };
 // BRepAlgoAPI_Fuse, _Common or _Cut on the two solids converted to OCCT, imported back.
-// Throws brep::Error when OCCT fails.
-Model oracle_boolean(OracleOperation op, const Solid& a, const Solid& b, double tol);
+// Throws brep::Error when OCCT fails, or when it is still running after `time_limit` seconds
+// (0: no limit; OCCT looks at it between its steps, through its progress indicator's break).
+Model oracle_boolean(OracleOperation op, const Solid& a, const Solid& b, double tol, double time_limit = 0.0);
 
 // GeomInt_IntSS (what GeomAPI_IntSS runs) on the two surfaces converted to OCCT B-splines at
 // tolerance `tol`: each line sampled at `samples` points, and the isolated points. Throws

@@ -282,11 +282,13 @@ void trace_tangent_curves(const SurfacePair& s, SsiResult& r) {
     if (c.used) continue;
     c.used = true;
     const Trace trace = trace_tangent_curve(s, c.x);
-    if (trace.states.size() < 2) {
+    SsiBranch branch = make_branch(s, trace);
+    // A trace that goes nowhere (the surfaces touch at a point: both halves stop at once) is
+    // the contact point itself.
+    if (trace.states.size() < 2 || polyline_length(branch) <= 10.0 * s.point_tolerance()) {
       kept.push_back({c.at, SsiNode::Kind::kTangentContact, {}});
       continue;
     }
-    SsiBranch branch = make_branch(s, trace);
     for (SsiPoint& p : branch.points) p.flags |= kTangential;
     consume_seeds(s, branch.points, trace.curvature, trace.closed, true, contacts);
     tangent.push_back({std::move(branch), trace.curvature});

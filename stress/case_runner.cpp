@@ -21,6 +21,10 @@ namespace brep::stress {
 namespace {
 
 using boolean::Operation;
+// OCCT's Booleans get the engine's time limit each too (they stop at their next progress
+// check once it has passed).
+constexpr double kOcctTimeFactor = 1.0;
+
 constexpr std::array<Operation, 3> kOperations{Operation::kUnion, Operation::kIntersection, Operation::kDifference};
 
 double volume(const Model& m) {
@@ -106,7 +110,7 @@ void run_occt(OpReport& o, const Solid& a, const Solid& b, double tol, const Run
   const auto start = std::chrono::steady_clock::now();
   try {
     const io::OracleOperation op = static_cast<io::OracleOperation>(static_cast<int>(o.op));
-    o.occt_volume = volume(io::oracle_boolean(op, a, b, tol));
+    o.occt_volume = volume(io::oracle_boolean(op, a, b, tol, kOcctTimeFactor * options.time_limit));
   } catch (const std::exception& err) {
     // Kept apart from the engine's own error: OCCT failing is recorded, not held against it.
     if (o.occt_error.empty()) o.occt_error = fmt::format("OCCT's Boolean failed: {}", err.what());

@@ -46,7 +46,7 @@ CaseOutcome run_one(const StressOptions& options, int index) {
   run.failure_dir = dir;
   const auto start = std::chrono::steady_clock::now();
   const double limit =
-      (4.0 * options.run.time_limit + 30.0) * static_cast<double>(std::max<std::size_t>(1, out.c.steps.size()));
+      (6.0 * options.run.time_limit + 30.0) * static_cast<double>(std::max<std::size_t>(1, out.c.steps.size()));
   const IsolatedResult isolated = run_isolated([&] { return encode(run_case(out.c, run)); }, limit);
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (isolated.end == IsolatedResult::End::kFinished) {

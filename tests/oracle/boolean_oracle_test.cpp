@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include "base/error.hpp"
 #include "boolean/boolean.hpp"
 #include "brep/mass_properties.hpp"
 #include "brep/primitives.hpp"
@@ -79,6 +80,21 @@ TEST(BooleanOracle, TouchingSolidsAndHollowResultsAreValidShellsForOcct) {
     }
   }
   EXPECT_NEAR(volume(hollow), 27.0 - 4.0 / 3.0 * std::acos(-1.0), 1e-9 * 27.0);
+}
+
+// OCCT's Boolean has no time limit of its own: the oracle's progress indicator breaks it once
+// the limit has passed (the stress run gives it the engine's), and says so; without a limit it
+// runs to the end.
+TEST(BooleanOracle, OcctsBooleanStopsAtItsTimeLimit) {
+  const Solid a = make_sphere(1.0), b = make_sphere(1.0, Placement{Vec3(0.5, 0.2, 0.1)});
+  try {
+    (void)io::oracle_boolean(io::OracleOperation::kUnion, a, b, 1e-7, 1e-9);
+    ADD_FAILURE() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("OCCT's Boolean was still running after 1e-09 s"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_GT(volume(io::oracle_boolean(io::OracleOperation::kUnion, a, b, 1e-7, 0.0)), 4.0);
 }
 
 // Sample parts from occt-misc drilled by cylinders, against OCCT on the same solids.

@@ -227,6 +227,12 @@ TEST(StressRegressions, ParallelCylindersTouchingAlongALine) {
   expect_passes(2, 68, "parallel cylinders touching along a line");
 }
 
+// The spheres touch at a point: the tangent trace from it went nowhere, and its two equal
+// points left one after the repeats were dropped, too few to fit. It is a contact point.
+TEST(StressRegressions, ASphereTouchingTheInsideOfASphere) {
+  expect_passes(2, 23, "a sphere touching the inside of a sphere at a point");
+}
+
 // The run CI makes: seed 1, three cases per family, against the verdicts recorded when the
 // suite was last brought up to date (tests/stress/data/seed1_verdicts.txt). The current
 // verdicts are written to the working directory as seed1_verdicts.txt for updating it.
