@@ -118,6 +118,12 @@ PairSearch search_pairs(const SurfacePair& surfaces, PieceTree& a, PieceTree& b)
       continue;
     }
     bool split_a = wa > wb || (wa == wb && pa.box.diagonal() >= pb.box.diagonal());
+    if (partly_coincident) {
+      // Down to the regions' resolution, the larger piece first: a piece below it is not
+      // split again (a plane's corner on another plane's edge split one side to depth 40).
+      const double resolution = kRegionResolution * surfaces.size();
+      split_a = pb.box.diagonal() <= resolution || (pa.box.diagonal() > resolution && pa.box.diagonal() >= pb.box.diagonal());
+    }
     if (a_floor) split_a = false;
     if (b_floor) split_a = true;
     if (split_a) {

@@ -233,6 +233,14 @@ TEST(StressRegressions, ASphereTouchingTheInsideOfASphere) {
   expect_passes(2, 23, "a sphere touching the inside of a sphere at a point");
 }
 
+// The standing box's face has a corner on the other face's edge: the pieces there partly
+// coincide, and the pair search split the small side on and on (400000 pairs) instead of the
+// large one. Pieces below the regions' resolution are not split again.
+TEST(StressRegressions, ABoxCornerOnTheEdgeOfAFaceItStandsOn) {
+  expect_passes(2, 47, "a box standing on part of a box face");
+  expect_passes(2, 21, "ten Booleans of boxes on a quarter-unit grid");
+}
+
 // The run CI makes: seed 1, three cases per family, against the verdicts recorded when the
 // suite was last brought up to date (tests/stress/data/seed1_verdicts.txt). The current
 // verdicts are written to the working directory as seed1_verdicts.txt for updating it.
