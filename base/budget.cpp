@@ -25,12 +25,13 @@ std::string size_text(std::size_t bytes) {
   return fmt::format("{:.1f} MiB", static_cast<double>(bytes) / (1 << 20));
 }
 
-}  // namespace
-
+// Bytes of heap the process has in use now: small blocks plus mmapped large ones.
 std::size_t heap_in_use() {
   const struct mallinfo2 m = ::mallinfo2();
-  return m.uordblks + m.hblkhd;  // small blocks in use plus mmapped large ones
+  return m.uordblks + m.hblkhd;
 }
+
+}  // namespace
 
 Budget Budget::of(double seconds, std::size_t bytes) {
   Budget b;

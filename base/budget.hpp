@@ -25,12 +25,11 @@ class Budget {
   // Throws brep::Error (kNotConverged) saying which budget ran out during `what`. The heap is
   // measured at most every 10 ms per thread, so checks are cheap enough for inner loops.
   void check(std::string_view what) const {
-    if (at_ && std::chrono::steady_clock::now() >= *at_) fail_time(what);
+    if (time_passed()) fail_time(what);
     if (bytes_ > 0) check_memory(what);
   }
-
-  bool limits_time() const { return at_.has_value(); }
-  bool limits_memory() const { return bytes_ > 0; }
+  // The time part alone, without throwing (for code that stops another way: OCCT's break).
+  bool time_passed() const { return at_ && std::chrono::steady_clock::now() >= *at_; }
 
  private:
   [[noreturn]] void fail_time(std::string_view what) const;
@@ -41,8 +40,5 @@ class Budget {
   std::size_t bytes_ = 0;
   std::size_t heap_at_start_ = 0;
 };
-
-// Bytes of heap the process has in use now (allocated and not yet freed).
-std::size_t heap_in_use();
 
 }  // namespace brep

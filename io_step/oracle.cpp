@@ -27,11 +27,9 @@
 #include <TopoDS.hxx>
 #include <fmt/format.h>
 #include <atomic>
-#include <chrono>
-#include <cmath>
-#include <optional>
 #include <sstream>
 
+#include "base/budget.hpp"
 #include "base/error.hpp"
 #include "io_step/occt_geometry.hpp"
 #include "io_step/occt_shape.hpp"
@@ -120,23 +118,18 @@ Containment containment(TopAbs_State s) {
 // time is up, which is how an OCCT Boolean gets a time limit.
 class DeadlineProgress : public Message_ProgressIndicator {
  public:
-  explicit DeadlineProgress(double seconds) {
-    if (seconds > 0.0 && std::isfinite(seconds)) {
-      at_ = std::chrono::steady_clock::now() +
-            std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(seconds));
-    }
-  }
+  explicit DeadlineProgress(double seconds) : budget_(Budget::of(seconds)) {}
   bool ran_out() const { return ran_out_; }
 
  protected:
   Standard_Boolean UserBreak() override {
-    if (at_ && std::chrono::steady_clock::now() >= *at_) ran_out_ = true;
+    if (budget_.time_passed()) ran_out_ = true;
     return ran_out_;
   }
   void Show(const Message_ProgressScope&, const Standard_Boolean) override {}
 
  private:
-  std::optional<std::chrono::steady_clock::time_point> at_;
+  Budget budget_;
   std::atomic<bool> ran_out_{false};
 };
 

@@ -34,7 +34,7 @@ std::optional<std::pair<Vec2, Vec2>> parallel_residual(const SurfacePair& s, con
   // The normal at the true nearest point, across B's seam when a's point lies beyond it (a
   // tangent curve along the seam, probed by finite differences); the foot carried on stays
   // on this side, so that a trace still ends at the seam.
-  const Vec2 nearest = s.foot_on_b(foot, a.point);
+  const Vec2 nearest = s.foot_across_b_seam(foot, a.point);
   const Vec3 nb = s.b().normal(nearest[0], nearest[1]);
   return std::pair{Vec2(nb.dot(a.du) / a.du.norm(), nb.dot(a.dv) / a.dv.norm()), foot};
 }

@@ -64,8 +64,7 @@ bool SurfacePair::inside(const State& x, double slack) const {
 
 State SurfacePair::clamped(const State& x) const { return x.cwiseMax(low_).cwiseMin(high_); }
 
-Vec2 SurfacePair::foot_on_b(const Vec2& start, const Vec3& p) const {
-  Vec2 foot = local_foot(b_, start, p);
+Vec2 SurfacePair::foot_across_b_seam(Vec2 foot, const Vec3& p) const {
   // Kept in the domain, the search cannot cross B's seam: a point just across it would get a
   // foot stuck on the seam. From the seam's other copy it can go on.
   for (int i = 0; i < 2; ++i) {
