@@ -15,6 +15,7 @@ brep_add_library(brep_geom geom
     interpolation.cpp
     joining.cpp
     coordinate_crossings.cpp
+    coordinate_map.cpp
     curve_intersection.cpp
     curve_on_surface.cpp
     knot_insertion.cpp

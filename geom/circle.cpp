@@ -1,5 +1,6 @@
 #include "geom/circle.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -9,15 +10,24 @@
 
 namespace brep::geom {
 
-UnitArc unit_arc(double start, double end) {
+namespace {
+
+// The number of equal pieces of at most a quarter turn the arc is made of.
+int arc_pieces(double start, double end) {
   constexpr double kTurn = 2.0 * std::numbers::pi;
   const double sweep = end - start;
   if (!(std::isfinite(start) && std::isfinite(end) && sweep > 0.0 && sweep <= kTurn * (1.0 + 1e-15))) {
     throw Error(ErrorCode::kInvalidArgument,
                 fmt::format("circle arc: sweep from {} to {} is not in (0, 2 pi]", start, end));
   }
-  const int arcs = std::max(1, static_cast<int>(std::ceil(sweep / (0.5 * std::numbers::pi) - 1e-12)));
-  const double step = sweep / arcs;
+  return std::max(1, static_cast<int>(std::ceil(sweep / (0.5 * std::numbers::pi) - 1e-12)));
+}
+
+}  // namespace
+
+UnitArc unit_arc(double start, double end) {
+  const int arcs = arc_pieces(start, end);
+  const double step = (end - start) / arcs;
   const double w_mid = std::cos(0.5 * step);
   UnitArc arc;
   arc.knots.assign(3, start);
@@ -34,6 +44,19 @@ UnitArc unit_arc(double start, double end) {
   }
   arc.knots.insert(arc.knots.end(), 3, end);
   return arc;
+}
+
+double unit_arc_parameter(double start, double end, double angle) {
+  const int arcs = arc_pieces(start, end);
+  const double step = (end - start) / arcs;
+  // A rational quadratic arc with end weights 1 is the stereographic (tangent half-angle)
+  // parametrisation of its piece: tan((angle - mid) / 2) runs linearly from -tan(step / 4)
+  // to tan(step / 4). Angles just outside the arc extend its first or last piece.
+  const int i = std::clamp(static_cast<int>(std::floor((angle - start) / step)), 0, arcs - 1);
+  const double piece_start = i == 0 ? start : start + i * step;
+  const double mid = start + (i + 0.5) * step;
+  const double s = 0.5 * (1.0 + std::tan(0.5 * (angle - mid)) / std::tan(0.25 * step));
+  return piece_start + s * step;
 }
 
 template <int Dim>

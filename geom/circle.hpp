@@ -17,6 +17,9 @@ struct UnitArc {
   std::vector<double> weights;
 };
 UnitArc unit_arc(double start, double end);
+// The parameter of unit_arc(start, end) at which the arc is at `angle` (the inverse of its
+// parametrisation; exact to rounding, monotone, and the identity at the knots).
+double unit_arc_parameter(double start, double end, double angle);
 
 // The arc center + r (cos a * x_axis + sin a * y_axis), a in [start, end]; x_axis and
 // y_axis orthonormal (checked).

@@ -23,5 +23,19 @@ struct CurveFit {
 template <int Dim>
 CurveFit<Dim> fit_least_squares(std::span<const typename NurbsCurve<Dim>::Point> points, int degree,
                                 int control_points, std::span<const double> params = {});
+// The same curve without measuring its deviation (a closest-point search per data point),
+// for callers that check the fit their own way.
+template <int Dim>
+NurbsCurve<Dim> least_squares_curve(std::span<const typename NurbsCurve<Dim>::Point> points, int degree,
+                                    int control_points, std::span<const double> params = {});
+
+// The least-squares curve on a given clamped knot vector, through the first and last points,
+// at the given increasing parameters (which must span the knots' domain and put enough data
+// in every span: degree + 1 points a span is always enough). Solved by the banded normal
+// equations, in time linear in the number of control points. Throws brep::Error when the
+// data do not determine the control points.
+template <int Dim>
+NurbsCurve<Dim> least_squares_on_knots(std::span<const typename NurbsCurve<Dim>::Point> points, int degree,
+                                       std::vector<double> knots, std::span<const double> params);
 
 }  // namespace brep::geom

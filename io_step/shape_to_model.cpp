@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include <BRepBuilderAPI_NurbsConvert.hxx>
 #include <BRepTools.hxx>
@@ -19,6 +20,11 @@
 #include <Geom_BSplineSurface.hxx>
 #include <Geom_RectangularTrimmedSurface.hxx>
 #include <Geom_TrimmedCurve.hxx>
+#include <Geom2d_Curve.hxx>
+#include <Geom_Curve.hxx>
+#include <Geom_Surface.hxx>
+#include <gp_Pnt.hxx>
+#include <gp_Pnt2d.hxx>
 #include <Standard_Failure.hxx>
 #include <TopExp.hxx>
 #include <TopExp_Explorer.hxx>
@@ -31,6 +37,7 @@
 
 #include "base/error.hpp"
 #include "geom/reparametrization.hpp"
+#include "io_step/elementary_surface.hpp"
 #include "io_step/occt_geometry.hpp"
 #include "io_step/occt_shape.hpp"
 
@@ -71,21 +78,9 @@ geom::NurbsSurface face_surface(const TopoDS_Face& face, double& period_u, doubl
   period_v = bs->IsVPeriodic() ? bs->VPeriod() : 0.0;
   Standard_Real su0, su1, sv0, sv1;
   bs->Bounds(su0, su1, sv0, sv1);
-  // A periodic direction used over (nearly) a whole period stays whole: OCCT would normalise
-  // the cut into another period. Otherwise cut periodic directions anywhere, the others inside
-  // their bounds.
-  constexpr double kWhole = 1e-9;  // of the period
-  const auto range = [&](double period, double& a, double& b, double lo, double hi) {
-    if (period > 0.0 && b - a >= period * (1.0 - kWhole)) {
-      a = lo, b = hi;
-    } else if (period > 0.0) {
-      b = std::min(b, a + period);
-    } else {
-      a = std::max(a, lo), b = std::min(b, hi);
-    }
-  };
-  range(period_u, u0, u1, su0, su1);
-  range(period_v, v0, v1, sv0, sv1);
+  // A whole period stays the B-spline's own: OCCT would normalise a cut into another period.
+  face_range(period_u, su0, su1, u0, u1);
+  face_range(period_v, sv0, sv1, v0, v1);
   if (u1 > u0 && v1 > v0 && !(u0 == su0 && u1 == su1 && v0 == sv0 && v1 == sv1)) bs->CheckAndSegment(u0, u1, v0, v1);
   return from_occt(*bs);
 }
@@ -105,19 +100,47 @@ TrimLoop into_domain(TrimLoop loop, int axis, double period, double lo, double h
   return loop;
 }
 
-// The pcurve of the oriented edge on the face, as the wire traverses it.
-geom::NurbsCurve2 pcurve(const TopoDS_Edge& edge, const TopoDS_Face& face) {
+// Raised where the engine's own conversion of a face cannot be trusted: the face then goes
+// through OCCT's, which rebuilds its pcurves from the 3D edges.
+struct LeftToOcct : Error {
+  explicit LeftToOcct(const std::string& why) : Error(ErrorCode::kUnsupported, why) {}
+};
+
+// How far the pcurve strays from the edge's 3D curve, at the same parameters (OCCT's
+// same-parameter property), sampled; 0 where there is nothing to compare.
+double pcurve_deviation(const TopoDS_Edge& edge, const Geom2d_Curve& c, const Geom_Surface& surface) {
+  if (!BRep_Tool::SameParameter(edge) || BRep_Tool::Degenerated(edge)) return 0.0;
+  Standard_Real f, l;
+  const Handle(Geom_Curve) c3 = BRep_Tool::Curve(edge, f, l);
+  if (c3.IsNull()) return 0.0;
+  constexpr int kSamples = 8;
+  double worst = 0.0;
+  for (int i = 0; i <= kSamples; ++i) {
+    const double t = f + (l - f) * i / kSamples;
+    const gp_Pnt2d uv = c.Value(t);
+    worst = std::max(worst, surface.Value(uv.X(), uv.Y()).Distance(c3->Value(t)));
+  }
+  return worst;
+}
+
+// The pcurve of the oriented edge on the face, as the wire traverses it. With `surface` (the
+// face's, located), a pcurve that strays from its 3D edge by more than `trusted` at the
+// samples is refused (LeftToOcct): some files carry pcurves that only OCCT's re-projection
+// makes agree with their edges.
+geom::NurbsCurve2 pcurve(const TopoDS_Edge& edge, const TopoDS_Face& face, const Geom_Surface* surface = nullptr,
+                         double trusted = 0.0) {
   Standard_Real f, l;
   const Handle(Geom2d_Curve) c = BRep_Tool::CurveOnSurface(edge, face, f, l);
   if (c.IsNull()) throw Error(ErrorCode::kUnsupported, "an edge has no pcurve on the face");
+  if (surface && pcurve_deviation(edge, *c, *surface) > trusted) {
+    throw LeftToOcct("a pcurve strays from its edge by more than the edge's tolerance");
+  }
   const Handle(Geom2d_BSplineCurve) bs = Handle(Geom2d_BSplineCurve)::DownCast(c);
   geom::NurbsCurve2 out = bs.IsNull() ? from_occt(*Geom2dConvert::CurveToBSplineCurve(new Geom2d_TrimmedCurve(c, f, l)))
                                       : from_occt(*bs, f, l);
   return edge.Orientation() == TopAbs_REVERSED ? geom::reversed(out) : out;
 }
 
-// `tol`: the engine's linear tolerance (the file's own, often far looser, would blur the
-// nesting of nearby loops).
 // Whether the face's surface converts to a B-spline in its own parametrisation, so that its
 // pcurves stay valid as they are. Analytic surfaces with angular parameters (cylinders,
 // spheres, ...) do not: OCCT's NURBS conversion recomputes their pcurves.
@@ -155,42 +178,121 @@ NurbsFace nurbs_face(const TopoDS_Face& face) {
   return out;
 }
 
-TrimmedPatch face_to_patch(const TopoDS_Face& oriented, const TopTools_IndexedMapOfShape& edges, double tol) {
-  // Explored forward, so that loops follow the surface's own orientation (material on the
-  // left); the face's orientation becomes the patch's flag.
-  const NurbsFace converted = nurbs_face(TopoDS::Face(oriented.Oriented(TopAbs_FORWARD)));
-  const TopoDS_Face& face = converted.face;
-  const auto edge_id = [&](const TopoDS_Edge& e) {
-    const TopoDS_Shape* original = converted.original_edge.Seek(e);
-    return EdgeId{edges.FindIndex(original ? *original : e) - 1};
-  };
-  double period_u = 0.0, period_v = 0.0;
-  geom::NurbsSurface surface = face_surface(face, period_u, period_v);
+// Planar faces may come without pcurves (BREP files written by OCCT leave them out): OCCT then
+// projects the edge onto the plane on every request, and wire exploration and conversion ask
+// for each pcurve more than once. Stored once, they are looked up instead. The shape gains
+// the representations it implied; its geometry is unchanged.
+void store_plane_pcurves(const TopoDS_Face& face) {
+  if (GeomAdaptor_Surface(BRep_Tool::Surface(face)).GetType() != GeomAbs_Plane) return;
+  BRep_Builder builder;
+  for (TopExp_Explorer e(face, TopAbs_EDGE); e.More(); e.Next()) {
+    const TopoDS_Edge& edge = TopoDS::Edge(e.Current());
+    Standard_Real f, l;
+    Standard_Boolean stored = Standard_True;
+    const Handle(Geom2d_Curve) c = BRep_Tool::CurveOnSurface(edge, face, f, l, &stored);
+    if (!stored && !c.IsNull()) builder.UpdateEdge(edge, c, face, BRep_Tool::Tolerance(edge));
+  }
+}
+
+// The face's wires as loops of its pcurves, in its surface's parameters; `original` gives the
+// edges of the imported shape the face's edges stand for (EdgeIds refer to those). With
+// `trusted` > 0, pcurves are checked against their edges (see pcurve).
+std::vector<TrimLoop> wire_loops(const TopoDS_Face& face, const TopTools_DataMapOfShapeShape& original,
+                                 const TopTools_IndexedMapOfShape& edges, double trusted) {
+  const Handle(Geom_Surface) surface = trusted > 0.0 ? BRep_Tool::Surface(face) : Handle(Geom_Surface)();
   std::vector<TrimLoop> loops;
   for (TopExp_Explorer w(face, TopAbs_WIRE); w.More(); w.Next()) {
     std::vector<TrimSegment> segments;
     for (BRepTools_WireExplorer e(TopoDS::Wire(w.Current()), face); e.More(); e.Next()) {
       const TopoDS_Edge& edge = e.Current();
-      segments.push_back({pcurve(edge, face), edge_id(edge)});
+      const TopoDS_Shape* from = original.Seek(edge);
+      segments.push_back({pcurve(edge, face, surface.get(), trusted), EdgeId{edges.FindIndex(from ? *from : edge) - 1}});
     }
-    if (segments.empty()) continue;
-    TrimLoop loop = into_domain(TrimLoop(std::move(segments)), 0, period_u, surface.first_u(), surface.last_u());
-    loops.push_back(into_domain(std::move(loop), 1, period_v, surface.first_v(), surface.last_v()));
+    if (!segments.empty()) loops.emplace_back(std::move(segments));
   }
   if (loops.empty()) throw Error(ErrorCode::kUnsupported, "the face has no wire");
+  return loops;
+}
+
+// The face's surface as the patch's, its loops in the pcurves' parameters, and the maps from
+// those to the patch's.
+struct FaceGeometry {
+  geom::NurbsSurface surface;
+  std::vector<TrimLoop> loops;
+  geom::CoordinateMap u, v;
+  double period_u = 0.0, period_v = 0.0;
+};
+
+// Through the engine's own conversion of the surface where it has one for it (and the
+// pcurves agree with their edges within `trusted`), else through OCCT's NURBS conversion of
+// the face.
+FaceGeometry face_geometry(const TopoDS_Face& face, const TopTools_IndexedMapOfShape& edges, double trusted,
+                           bool own_conversion) {
+  store_plane_pcurves(face);
+  if (own_conversion && !keeps_parametrisation(face)) {
+    std::vector<TrimLoop> loops = wire_loops(face, {}, edges, trusted);
+    geom::Box2 box = loops.front().bounds();
+    for (const TrimLoop& loop : loops) box.extend(loop.bounds());
+    if (std::optional<ElementarySurface> e =
+            elementary_surface(BRep_Tool::Surface(face), box.min.x(), box.max.x(), box.min.y(), box.max.y())) {
+      return {std::move(e->surface), std::move(loops), e->u, e->v, e->period_u, e->period_v};
+    }
+  }
+  const NurbsFace converted = nurbs_face(face);
+  double period_u = 0.0, period_v = 0.0;
+  geom::NurbsSurface surface = face_surface(converted.face, period_u, period_v);
+  return {std::move(surface), wire_loops(converted.face, converted.original_edge, edges, 0.0),
+          geom::CoordinateMap::identity(), geom::CoordinateMap::identity(), period_u, period_v};
+}
+
+// How close a pcurve carried to the patch's parameters stays to the exact one, as a fraction
+// of the parametric tolerance: well inside it, so that the import adds no error that counts.
+constexpr double kPcurveFit = 1e-2;
+
+// `tol`: the engine's linear tolerance (the file's own, often far looser, would blur the
+// nesting of nearby loops); `trusted`: how far pcurves may stray from their edges.
+TrimmedPatch face_to_patch(const TopoDS_Face& oriented, const TopTools_IndexedMapOfShape& edges, double tol,
+                           double trusted, bool own_conversion) {
+  // Explored forward, so that loops follow the surface's own orientation (material on the
+  // left); the face's orientation becomes the patch's flag.
+  FaceGeometry g = face_geometry(TopoDS::Face(oriented.Oriented(TopAbs_FORWARD)), edges, trusted, own_conversion);
+  const geom::NurbsSurface& surface = g.surface;
   // Nearly degenerate nets (a tiny speed bound) would turn `tol` into a band as wide as the
   // domain; nesting never needs one wider than a small fraction of it.
   constexpr double kWidestBand = 1e-7;  // of the domain's diagonal
   const double domain = std::hypot(surface.last_u() - surface.first_u(), surface.last_v() - surface.first_v());
   const double uv_tol = std::min(parametric_tolerance(surface, tol), kWidestBand * domain);
+  const bool mapped = !g.u.is_identity() || !g.v.is_identity();
+  for (TrimLoop& loop : g.loops) {
+    // The domain's ends are the same in the pcurves' parameters and the patch's.
+    loop = into_domain(std::move(loop), 0, g.period_u, surface.first_u(), surface.last_u());
+    loop = into_domain(std::move(loop), 1, g.period_v, surface.first_v(), surface.last_v());
+    if (mapped) {
+      for (TrimSegment& seg : loop.segments()) seg.curve = geom::mapped_curve(seg.curve, g.u, g.v, kPcurveFit * uv_tol);
+    }
+  }
   CsgTree2D region;
   try {
-    region = CsgTree2D::from_handedness(loops, uv_tol);
+    region = CsgTree2D::from_handedness(g.loops, uv_tol);
   } catch (const Error&) {
     // Some writers orient inner wires loosely; nesting alone still defines the region.
-    region = CsgTree2D::from_odd_winding(std::move(loops), uv_tol);
+    region = CsgTree2D::from_odd_winding(std::move(g.loops), uv_tol);
   }
-  return {std::move(surface), std::move(region), oriented.Orientation() == TopAbs_REVERSED};
+  return {std::move(g.surface), std::move(region), oriented.Orientation() == TopAbs_REVERSED};
+}
+
+// The face through the engine's own conversion of its surface, else (another kind of surface,
+// a pcurve the conversion cannot carry to its tolerance, or one that disagrees with its edge)
+// through OCCT's.
+TrimmedPatch face_to_patch(const TopoDS_Face& oriented, const TopTools_IndexedMapOfShape& edges, double tol,
+                           double trusted) {
+  try {
+    return face_to_patch(oriented, edges, tol, trusted, true);
+  } catch (const LeftToOcct&) {
+  } catch (const Error& e) {
+    if (e.code() != ErrorCode::kNotConverged) throw;
+  }
+  return face_to_patch(oriented, edges, tol, trusted, false);
 }
 
 Edge edge_entry(const TopoDS_Edge& e) {
@@ -205,8 +307,13 @@ Edge edge_entry(const TopoDS_Edge& e) {
   return out;
 }
 
+// `model_tol`: the tolerance the model is held to; pcurves the engine converts itself must
+// agree with their edges within half of it at the samples (the rest is the margin for what
+// the samples miss: screw.step's torus edges stray 2e-4 at 9 samples, 7.7e-4 at 51, with a
+// tolerance of 3e-4).
 Solid shell_to_solid(const TopoDS_Shape& shell, int& face_number, const std::string& source,
-                     const ImportOptions& options, ImportReport* report) {
+                     const ImportOptions& options, double model_tol, ImportReport* report) {
+  const double trusted = 0.5 * model_tol;
   TopTools_IndexedMapOfShape edges;
   TopExp::MapShapes(shell, TopAbs_EDGE, edges);
   std::vector<Edge> table;
@@ -215,7 +322,7 @@ Solid shell_to_solid(const TopoDS_Shape& shell, int& face_number, const std::str
   for (TopExp_Explorer f(shell, TopAbs_FACE); f.More(); f.Next(), ++face_number) {
     const TopoDS_Face& face = TopoDS::Face(f.Current());
     try {
-      patches.push_back(face_to_patch(face, edges, options.tolerance));
+      patches.push_back(face_to_patch(face, edges, options.tolerance, trusted));
     } catch (const Error& e) {
       const std::string what = fmt::format("{}: face {} ({}): {}", source, face_number,
                                            surface_type_name(BRep_Tool::Surface(face)), e.what());
@@ -252,11 +359,11 @@ Model shape_to_model(const TopoDS_Shape& shape, const std::string& source, const
     model.tolerance = std::max(options.tolerance, shape_tolerance(shape));
     int face_number = 0;
     for (TopExp_Explorer s(shape, TopAbs_SOLID); s.More(); s.Next()) {
-      Solid solid = shell_to_solid(s.Current(), face_number, source, options, report);
+      Solid solid = shell_to_solid(s.Current(), face_number, source, options, model.tolerance, report);
       if (!solid.patches().empty()) model.solids.push_back(std::move(solid));  // files hold empty solids too
     }
     for (TopExp_Explorer s(shape, TopAbs_SHELL, TopAbs_SOLID); s.More(); s.Next()) {
-      model.open_shells.push_back(shell_to_solid(s.Current(), face_number, source, options, report));
+      model.open_shells.push_back(shell_to_solid(s.Current(), face_number, source, options, model.tolerance, report));
     }
     TopoDS_Compound loose;
     bool any_loose = false;
@@ -266,7 +373,7 @@ Model shape_to_model(const TopoDS_Shape& shape, const std::string& source, const
       builder.Add(loose, f.Current());
       any_loose = true;
     }
-    if (any_loose) model.open_shells.push_back(shell_to_solid(loose, face_number, source, options, report));
+    if (any_loose) model.open_shells.push_back(shell_to_solid(loose, face_number, source, options, model.tolerance, report));
     if (model.solids.empty() && model.open_shells.empty()) {
       throw Error(ErrorCode::kIo, fmt::format("{}: the file holds no faces", source));
     }

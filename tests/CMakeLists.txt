@@ -33,6 +33,7 @@ brep_add_test(geom_test SOURCES
   geom/curve_intersection_test.cpp
   geom/fitting_test.cpp
   geom/arc_length_test.cpp
+  geom/coordinate_map_test.cpp
   DEPS fmt::fmt)
 
 brep_add_test(brep_test SOURCES
