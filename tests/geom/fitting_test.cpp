@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "base/error.hpp"
+#include "tests/support/random_nurbs.hpp"
 
 namespace brep::geom {
 namespace {
@@ -60,6 +61,40 @@ TEST(Fitting, RefusesUnderdeterminedInput) {
   EXPECT_THROW(fit_least_squares<2>(pts, 3, 5), Error);
   const std::vector<double> bad{0.0, 0.5, 0.5};
   EXPECT_THROW(fit_least_squares<2>(pts, 1, 2, bad), Error);
+}
+
+// The banded solve on given knots: data sampled from a spline on those knots give it back
+// (its control points to rounding), and a gap in the data is refused, not papered over.
+TEST(Fitting, OnGivenKnotsASplinesOwnSamplesGiveItBack) {
+  test::Rng rng(11);
+  for (int degree : {3, 5, 9}) {
+    const NurbsCurve2 c = test::random_curve<2>(rng, degree, degree + 12, false, 2);
+    std::vector<double> t;
+    std::vector<Vec2> p;
+    for (int i = 0; i <= 400; ++i) {
+      t.push_back(c.first_param() + (c.last_param() - c.first_param()) * i / 400.0);
+      p.push_back(c.evaluate(t.back()));
+    }
+    const NurbsCurve2 fit = least_squares_on_knots<2>(p, degree, c.knots(), t);
+    for (int i = 0; i < c.size(); ++i) {
+      EXPECT_LT((fit.control_point(i) - c.control_point(i)).norm(), 1e-9) << "degree " << degree << " point " << i;
+    }
+  }
+  std::vector<double> uniform = {0, 0, 0, 0};
+  for (int k = 1; k <= 8; ++k) uniform.push_back(k / 9.0);
+  uniform.insert(uniform.end(), {1, 1, 1, 1});
+  std::vector<Vec2> net;
+  for (int i = 0; i < 12; ++i) net.emplace_back(i, (i * 7) % 5);
+  const NurbsCurve2 c(3, uniform, net);  // basis function 4 lives on [4/9, 8/9] alone
+  std::vector<double> t;
+  std::vector<Vec2> p;
+  for (int i = 0; i <= 40; ++i) {
+    const double x = c.first_param() + (c.last_param() - c.first_param()) * i / 40.0;
+    if (x > 0.4 && x < 0.9) continue;  // spans there hold no data
+    t.push_back(x);
+    p.push_back(c.evaluate(x));
+  }
+  EXPECT_THROW(least_squares_on_knots<2>(p, 3, c.knots(), t), Error);
 }
 
 }  // namespace
