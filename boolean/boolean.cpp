@@ -348,6 +348,21 @@ namespace {
 
 // One Boolean of two solids within the budget of the whole operation (a model's solids are
 // united first, all on one budget).
+// A result with an edge that only one face uses is open there: the pieces did not meet (a
+// sliver the cuts missed, a cut a tolerance off its twin). A clear error, not a wrong solid.
+void require_closed(const Model& result) {
+  for (const Solid& solid : result.solids) {
+    for (std::size_t e = 0; e < solid.edges().size(); ++e) {
+      const Edge& edge = solid.edges()[e];
+      if (edge.degenerate || edge.uses.size() != 1) continue;
+      const SegmentUse& u = edge.uses.front();
+      throw Error(ErrorCode::kNotConverged,
+                  fmt::format("boolean: the result is open: its edge {} (patch {} loop {} segment {}) has no twin",
+                              e, u.patch, u.loop, u.segment));
+    }
+  }
+}
+
 Model combine_within(Operation op, const Solid& first, const Solid& second, const BooleanOptions& options,
                      const Budget& budget, BooleanStats* stats) {
   require_closed(first, "A");
@@ -415,6 +430,7 @@ Model combine_within(Operation op, const Solid& first, const Solid& second, cons
   Model result;
   result.tolerance = tol;
   result.solids = assemble_solids(std::move(patches), kVertexReach * tol, tol);
+  require_closed(result);
   return result;
 }
 

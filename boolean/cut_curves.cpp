@@ -2,12 +2,15 @@
 
 #include <algorithm>
 #include <limits>
+#include <optional>
 
 #include <fmt/format.h>
 
 #include "base/error.hpp"
 #include "boolean/repeated_curves.hpp"
 #include "geom/closest_point.hpp"
+#include "geom/bounds.hpp"
+#include "geom/coordinate_crossings.hpp"
 #include "geom/curve_intersection.hpp"
 #include "geom/joining.hpp"
 #include "geom/splitting.hpp"
@@ -16,6 +19,14 @@
 namespace brep::boolean {
 
 namespace {
+
+// How far past their domains planar faces are intersected, in tolerances: less than one, so
+// that what SSI finds there is within the tolerance of the faces.
+constexpr double kWidening = 0.9;
+// Planes whose normals' cross product is below this are parallel (not widened).
+constexpr double kParallelSine = 1e-3;
+// The shortest piece past a domain's edge that counts as running along it, in tolerances.
+constexpr double kPressedEdge = 100.0;
 
 // Parameters where the pcurve crosses the patch's trim loops.
 void trim_crossings(const geom::NurbsCurve2& pcurve, const TrimmedPatch& patch, double tol, std::vector<double>& out) {
@@ -86,13 +97,107 @@ void require_fitted(const ssi::SsiBranch& br, double reach) {
                           br.points.size(), p.uv_a[0], p.uv_a[1], p.uv_b[0], p.uv_b[1], reach, worst));
 }
 
+// A degree-1 polynomial surface (planar faces of boxes and prisms) carried `reach` further
+// past each edge of its domain, by its own linear extension: faces a tolerance apart touch
+// there (one box's side face ends a hair short of the other box's face), and SSI only sees
+// what lies on its surfaces' domains.
+// Degree-1 polynomial patches whose four sides are all real edges (a collapsed side is a
+// degenerate edge, which widening would open up).
+bool widens(const geom::NurbsSurface& s) {
+  if (s.degree_u() != 1 || s.degree_v() != 1 || s.is_rational()) return false;
+  const int nu = s.count_u(), nv = s.count_v();
+  const auto side_length = [&](bool along_u, int fixed) {
+    double length = 0.0;
+    const int n = along_u ? nu : nv;
+    for (int i = 0; i + 1 < n; ++i) {
+      const geom::Vec3 p = along_u ? s.control_point(i, fixed) : s.control_point(fixed, i);
+      const geom::Vec3 q = along_u ? s.control_point(i + 1, fixed) : s.control_point(fixed, i + 1);
+      length += (q - p).norm();
+    }
+    return length;
+  };
+  return side_length(true, 0) > 0.0 && side_length(true, nv - 1) > 0.0 && side_length(false, 0) > 0.0 &&
+         side_length(false, nu - 1) > 0.0;
+}
+
+geom::NurbsSurface widened(const geom::NurbsSurface& s, double reach) {
+  if (!widens(s)) return s;
+  std::vector<geom::Vec4> net = s.homogeneous_points();
+  std::vector<double> ku = s.knots_u(), kv = s.knots_v();
+  const int nu = s.count_u(), nv = s.count_v();
+  const auto at = [&](int i, int j) -> geom::Vec4& { return net[static_cast<std::size_t>(i * nv + j)]; };
+  // Each end row moves along its own direction by `reach` in 3D at the slowest row's speed.
+  const auto extend = [&](bool along_u) {
+    std::vector<double>& k = along_u ? ku : kv;
+    const int n = along_u ? nu : nv, m = along_u ? nv : nu;
+    const auto point = [&](int i, int j) -> geom::Vec4& { return along_u ? at(i, j) : at(j, i); };
+    double shortest = std::numeric_limits<double>::infinity();
+    for (int j = 0; j < m; ++j) {
+      shortest = std::min(shortest, (point(1, j) - point(0, j)).head<3>().norm() / (k[2] - k[1]));
+      shortest = std::min(shortest, (point(n - 1, j) - point(n - 2, j)).head<3>().norm() /
+                                        (k[static_cast<std::size_t>(n)] - k[static_cast<std::size_t>(n - 1)]));
+    }
+    if (!(shortest > 0.0)) return false;
+    const double d = reach / shortest;
+    const double first = k[2] - k[1], last = k[static_cast<std::size_t>(n)] - k[static_cast<std::size_t>(n - 1)];
+    for (int j = 0; j < m; ++j) {
+      point(0, j) += (point(0, j) - point(1, j)) * (d / first);
+      point(n - 1, j) += (point(n - 1, j) - point(n - 2, j)) * (d / last);
+    }
+    k[0] = k[1] = k[0] - d;
+    k[static_cast<std::size_t>(n)] = k[static_cast<std::size_t>(n + 1)] = k.back() + d;
+    return true;
+  };
+  if (!extend(true) || !extend(false)) return s;
+  return geom::NurbsSurface::from_homogeneous(1, 1, std::move(ku), std::move(kv), nu, nv, std::move(net));
+}
+
+// Where the pcurve crosses the edges of the patch's untrimmed domain (when SSI ran on the
+// widened surface, branches run on past them).
+void domain_crossings(const geom::NurbsCurve2& pcurve, const geom::NurbsSurface& s, std::vector<double>& out) {
+  const double t_tol = 1e-12 * (pcurve.last_param() - pcurve.first_param());
+  for (double t : geom::coordinate_crossings(pcurve, 0, s.first_u(), t_tol)) out.push_back(t);
+  for (double t : geom::coordinate_crossings(pcurve, 0, s.last_u(), t_tol)) out.push_back(t);
+  for (double t : geom::coordinate_crossings(pcurve, 1, s.first_v(), t_tol)) out.push_back(t);
+  for (double t : geom::coordinate_crossings(pcurve, 1, s.last_v(), t_tol)) out.push_back(t);
+}
+
+// A piece of a pcurve on the widened surface that lies past the untrimmed domain: nothing
+// when it strays further than `reach` (in parameters) or past more than one side, else
+// pressed onto that side (it runs along the face's edge, a tolerance off).
+std::optional<geom::NurbsCurve2> into_domain(const geom::NurbsCurve2& c, const geom::NurbsSurface& s, double reach) {
+  const geom::Box2 box = geom::control_box(c);
+  const double out_u = std::max({s.first_u() - box.min.x(), box.max.x() - s.last_u(), 0.0});
+  const double out_v = std::max({s.first_v() - box.min.y(), box.max.y() - s.last_v(), 0.0});
+  if (out_u == 0.0 && out_v == 0.0) return c;
+  // Past one side only (rounding aside): a piece past a corner would press into a point.
+  const double rounding = 1e-3 * reach;
+  if (std::max(out_u, out_v) > reach || (out_u > rounding && out_v > rounding)) return std::nullopt;
+  std::vector<geom::Vec3> h = c.homogeneous_points();
+  for (geom::Vec3& p : h) {
+    p.x() = std::clamp(p.x(), s.first_u() * p.z(), s.last_u() * p.z());
+    p.y() = std::clamp(p.y(), s.first_v() * p.z(), s.last_v() * p.z());
+  }
+  return geom::NurbsCurve2::from_homogeneous(c.degree(), c.knots(), std::move(h));
+}
+
 }  // namespace
 
 PatchCuts cut_curves(const TrimmedPatch& a, const TrimmedPatch& b, double tol, const Budget& budget) {
   PatchCuts out;
   ssi::SsiOptions options;
   options.budget = budget;
-  const ssi::SsiResult r = ssi::intersect(a.surface, b.surface, options);
+  // Planes meet planes a tolerance short of their edges (near-coincident boxes); curved
+  // surfaces keep their domains (a widened plane would graze them past its corners).
+  // Parallel planes are left alone: their coincident regions must stay on the faces.
+  const auto normal = [](const geom::NurbsSurface& s) {
+    return s.normal(0.5 * (s.first_u() + s.last_u()), 0.5 * (s.first_v() + s.last_v()));
+  };
+  const bool wide = widens(a.surface) && widens(b.surface) &&
+                    normal(a.surface).cross(normal(b.surface)).norm() > kParallelSine;
+  const ssi::SsiResult r = wide ? ssi::intersect(widened(a.surface, kWidening * tol),
+                                                 widened(b.surface, kWidening * tol), options)
+                                : ssi::intersect(a.surface, b.surface, options);
   out.branches = static_cast<int>(r.branches.size());
   for (const ssi::SsiBranch& br : r.branches) {
     require_fitted(br, kVertexReach * tol);
@@ -111,19 +216,39 @@ PatchCuts cut_curves(const TrimmedPatch& a, const TrimmedPatch& b, double tol, c
       if (t - at.back() > reach && t1 - t > reach) at.push_back(t);
     }
     at.push_back(t1);
+    // The edges of the untrimmed domains cut always: what lies past them is not on the faces.
+    std::vector<double> edges;
+    if (wide) {
+      domain_crossings(br.pcurve_a, a.surface, edges);
+      domain_crossings(br.pcurve_b, b.surface, edges);
+    }
+    for (double t : edges) {
+      if (t > t0 && t < t1) at.push_back(t);
+    }
+    std::sort(at.begin(), at.end());
+    at.erase(std::unique(at.begin(), at.end()), at.end());
     const bool loop = br.closed && at.size() == 2;  // crosses no trim: in or out as a whole
     if (loop) at.push_back(t1);
     for (std::size_t k = 0; k + 1 < at.size() - (loop ? 1 : 0); ++k) {
       const double s0 = loop ? t0 : at[k], s1 = loop ? t1 : at[k + 1];
+      if (s1 - s0 <= reach) continue;
+      // Pressed onto a domain's edge only where it runs along it: a piece that merely grazes
+      // past a corner (a sphere touching a box's corner) is no edge.
+      const double pressable = s1 - s0 >= kPressedEdge * tol ? 1.0 : 0.0;
+      const auto piece = [&](const geom::NurbsCurve2& c, const TrimmedPatch& p) -> std::optional<geom::NurbsCurve2> {
+        geom::NurbsCurve2 part = loop ? c : geom::segment(c, s0, s1);
+        if (!wide) return part;
+        return into_domain(part, p.surface, pressable * parametric_tolerance(p.surface, tol));
+      };
+      std::optional<geom::NurbsCurve2> on_a = piece(br.pcurve_a, a), on_b = piece(br.pcurve_b, b);
+      if (!on_a || !on_b) continue;
       const double tm = 0.5 * (s0 + s1);
-      const Containment in_a = where(a, br.pcurve_a.evaluate(tm), tol);
-      const Containment in_b = where(b, br.pcurve_b.evaluate(tm), tol);
+      const Containment in_a = where(a, on_a->evaluate(tm), tol);
+      const Containment in_b = where(b, on_b->evaluate(tm), tol);
       // Outside either region, or along trims of both (an edge on an edge): no new edge.
       if (in_a == Containment::kOut || in_b == Containment::kOut) continue;
       if (in_a == Containment::kOn && in_b == Containment::kOn) continue;
-      CutCurve c = loop ? CutCurve{br.curve, br.pcurve_a, br.pcurve_b, true}
-                        : CutCurve{geom::segment(br.curve, s0, s1), geom::segment(br.pcurve_a, s0, s1),
-                                   geom::segment(br.pcurve_b, s0, s1), false};
+      CutCurve c{loop ? br.curve : geom::segment(br.curve, s0, s1), std::move(*on_a), std::move(*on_b), loop};
       c.along_a = in_a == Containment::kOn;
       c.along_b = in_b == Containment::kOn;
       if (loop && c.along_a) c = aligned(c, a, c.on_a);

@@ -241,6 +241,28 @@ TEST(StressRegressions, ABoxCornerOnTheEdgeOfAFaceItStandsOn) {
   expect_passes(2, 21, "ten Booleans of boxes on a quarter-unit grid");
 }
 
+// Faces 0.1x the tolerance apart: B's side face stops 1e-8 short of A's top, its line there
+// lay just past the side's untrimmed domain, SSI never saw it and the top was dropped whole.
+// Transversal planes are intersected a little past their edges now, and what SSI finds
+// there pressed onto the edge.
+TEST(StressRegressions, BoxesWithTopFacesATenthOfTheToleranceApart) {
+  expect_passes(2, 60, "boxes with top faces 0.1x the tolerance apart");
+}
+
+// Faces exactly the tolerance apart: the union came out open (a cut a tolerance off its
+// twin). Until that is handled, an open result is a clear error, not a wrong solid.
+TEST(StressRegressions, BoxesAToleranceApartEndInAClearError) {
+  const StressCase c = generate_case(2, 93);
+  ASSERT_EQ(c.what, "boxes side by side apart by 1x the tolerance") << "the generator changed";
+  RunOptions options;
+  options.time_limit = 60.0;
+  const CaseReport r = run_case(c, options);
+  EXPECT_EQ(r.verdict, Verdict::kError);
+  bool named = false;
+  for (const std::string& p : r.problems) named |= p.find("the result is open: its edge") != std::string::npos;
+  EXPECT_TRUE(named) << "the error names the open edge";
+}
+
 // The run CI makes: seed 1, three cases per family, against the verdicts recorded when the
 // suite was last brought up to date (tests/stress/data/seed1_verdicts.txt). The current
 // verdicts are written to the working directory as seed1_verdicts.txt for updating it.
