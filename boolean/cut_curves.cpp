@@ -193,11 +193,11 @@ PatchCuts cut_curves(const TrimmedPatch& a, const TrimmedPatch& b, double tol, c
   const auto normal = [](const geom::NurbsSurface& s) {
     return s.normal(0.5 * (s.first_u() + s.last_u()), 0.5 * (s.first_v() + s.last_v()));
   };
-  const bool wide = widens(a.surface) && widens(b.surface) &&
+  // Only where the domains themselves miss each other: a pair that meets keeps its cuts.
+  ssi::SsiResult r = ssi::intersect(a.surface, b.surface, options);
+  const bool wide = r.branches.empty() && widens(a.surface) && widens(b.surface) &&
                     normal(a.surface).cross(normal(b.surface)).norm() > kParallelSine;
-  const ssi::SsiResult r = wide ? ssi::intersect(widened(a.surface, kWidening * tol),
-                                                 widened(b.surface, kWidening * tol), options)
-                                : ssi::intersect(a.surface, b.surface, options);
+  if (wide) r = ssi::intersect(widened(a.surface, kWidening * tol), widened(b.surface, kWidening * tol), options);
   out.branches = static_cast<int>(r.branches.size());
   for (const ssi::SsiBranch& br : r.branches) {
     require_fitted(br, kVertexReach * tol);

@@ -65,6 +65,10 @@ bool SurfacePair::inside(const State& x, double slack) const {
 State SurfacePair::clamped(const State& x) const { return x.cwiseMax(low_).cwiseMin(high_); }
 
 Vec2 SurfacePair::foot_across_b_seam(Vec2 foot, const Vec3& p) const {
+  // Searched again from the given foot first: local_foot stops at its iteration bound, and the
+  // second search sharpens what the first left (without it a tangent line between parallel
+  // cylinders and a sphere's contact inside a sphere lost their fits: seed 2 cases 13, 45).
+  foot = local_foot(b_, foot, p);
   // Kept in the domain, the search cannot cross B's seam: a point just across it would get a
   // foot stuck on the seam. From the seam's other copy it can go on.
   for (int i = 0; i < 2; ++i) {

@@ -53,8 +53,8 @@ class SurfacePair {
   // Whether x lies on a pole of either surface.
   bool on_pole(const State& x) const;
   State clamped(const State& x) const;
-  // B's foot point of p given local_foot's `foot`, which stops on a seam that p lies just
-  // across: searched on from the seam's other copy too, the nearer one.
+  // B's foot point of p from local_foot's `foot`, searched on from there, and from the seam's
+  // other copy too (local_foot stops on a seam that p lies just across), the nearer one.
   Vec2 foot_across_b_seam(Vec2 foot, const Vec3& p) const;
   // x with each periodic parameter on the seam moved to the seam's other copy where that is
   // nearer `near` (a point corrected next to its neighbours keeps their side of the seam).

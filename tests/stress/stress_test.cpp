@@ -247,6 +247,15 @@ TEST(StressRegressions, ABoxCornerOnTheEdgeOfAFaceItStandsOn) {
 // there pressed onto the edge.
 TEST(StressRegressions, BoxesWithTopFacesATenthOfTheToleranceApart) {
   expect_passes(2, 60, "boxes with top faces 0.1x the tolerance apart");
+  // Widening pairs that meet anyway changed their cuts and opened this union.
+  expect_passes(2, 83, "boxes overlapping by 9.6e-06");
+}
+
+// B's foot point was searched once where it needs twice (local_foot stops at its bound):
+// the tangent line's fit and the contact point's trace failed.
+TEST(StressRegressions, ATangentLineAndAnInnerContactNeedTheSharpenedFoot) {
+  expect_passes(2, 13, "parallel cylinders touching along a line");
+  expect_passes(2, 45, "a sphere touching the inside of a sphere at a point");
 }
 
 // Faces exactly the tolerance apart: the union came out open (a cut a tolerance off its
