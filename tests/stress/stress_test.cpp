@@ -152,7 +152,10 @@ TEST(StressIsolation, ACrashOrAHangEndsTheChildNotTheCaller) {
 // as `brep stress --seed S --case K` runs it (closed forms, both validity checks,
 // inclusion-exclusion, OCCT) and must pass. The variant is asserted too, so that a change of
 // the generator, which would make (seed, index) another case, is noticed.
-void expect_passes(std::uint64_t seed, int index, const std::string& variant) {
+// The verdict of case (seed, index), which must be `variant`, and its problems; `message`, when
+// given, must be part of one of them (the error that ends the case names what went wrong).
+void expect_verdict(std::uint64_t seed, int index, const std::string& variant, Verdict expected,
+                    const std::string& message = {}) {
   const StressCase c = generate_case(seed, index);
   ASSERT_EQ(c.what, variant) << "the generator changed: find the variant again with brep stress";
   RunOptions options;
@@ -160,8 +163,17 @@ void expect_passes(std::uint64_t seed, int index, const std::string& variant) {
   const CaseReport r = run_case(c, options);
   StressOptions run;
   run.seed = seed;
-  EXPECT_EQ(r.verdict, Verdict::kPassed) << reproduce_command(run, index);
-  for (const std::string& p : r.problems) ADD_FAILURE() << p;
+  EXPECT_EQ(r.verdict, expected) << reproduce_command(run, index);
+  bool named = message.empty();
+  for (const std::string& p : r.problems) {
+    named |= !message.empty() && p.find(message) != std::string::npos;
+    if (expected == Verdict::kPassed) ADD_FAILURE() << p;
+  }
+  EXPECT_TRUE(named) << "no problem says '" << message << "'";
+}
+
+void expect_passes(std::uint64_t seed, int index, const std::string& variant) {
+  expect_verdict(seed, index, variant, Verdict::kPassed);
 }
 
 // A cut a hair longer than the tangent line it ends (it crossed the cap circle 7e-9 from its
@@ -261,15 +273,8 @@ TEST(StressRegressions, ATangentLineAndAnInnerContactNeedTheSharpenedFoot) {
 // Faces exactly the tolerance apart: the union came out open (a cut a tolerance off its
 // twin). Until that is handled, an open result is a clear error, not a wrong solid.
 TEST(StressRegressions, BoxesAToleranceApartEndInAClearError) {
-  const StressCase c = generate_case(2, 93);
-  ASSERT_EQ(c.what, "boxes side by side apart by 1x the tolerance") << "the generator changed";
-  RunOptions options;
-  options.time_limit = 60.0;
-  const CaseReport r = run_case(c, options);
-  EXPECT_EQ(r.verdict, Verdict::kError);
-  bool named = false;
-  for (const std::string& p : r.problems) named |= p.find("the result is open: its edge") != std::string::npos;
-  EXPECT_TRUE(named) << "the error names the open edge";
+  expect_verdict(2, 93, "boxes side by side apart by 1x the tolerance", Verdict::kError,
+                 "the result is open: its edge");
 }
 
 // The run CI makes: seed 1, three cases per family, against the verdicts recorded when the
