@@ -97,4 +97,10 @@ void Arguments::require_positional(std::size_t count, const char* names) const {
   if (positional_.size() > count) throw UsageError(fmt::format("unexpected argument '{}'", positional_[count]));
 }
 
+double fuzzy_tolerance(const Arguments& a) {
+  const double t = a.number("--fuzzy", 0.0);
+  if (!(t >= 0.0) || !std::isfinite(t)) throw UsageError("option '--fuzzy' must be a finite length >= 0");
+  return t;
+}
+
 }  // namespace brep::cli

@@ -46,4 +46,9 @@ class Arguments {
   std::vector<std::string> positional_;
 };
 
+// `--fuzzy T` of the Boolean commands: faces and edges closer than T are taken as one, and T
+// becomes the operation's linear tolerance when it exceeds the models' own; 0 when absent.
+// Throws UsageError unless T is a finite number >= 0.
+double fuzzy_tolerance(const Arguments& a);
+
 }  // namespace brep::cli

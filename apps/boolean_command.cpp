@@ -18,13 +18,16 @@ namespace brep::cli {
 
 namespace {
 
-constexpr const char* kHelp = R"(usage: brep boolean union|intersection|difference A B -o OUT [--json] [--threads N] [--time-limit SEC]
-                    [--memory-limit MIB] [--schema ap214|ap242]
+constexpr const char* kHelp = R"(usage: brep boolean union|intersection|difference A B -o OUT [--json] [--fuzzy T] [--threads N]
+                    [--time-limit SEC] [--memory-limit MIB] [--schema ap214|ap242]
 
 The Boolean of the solids of A and B (formats: {}; a model with several solids stands for
 their union), written to OUT in A's length unit. Prints the result's summary (solids, patches, volume, area, validity) and
 the time taken; an empty result is written as an empty model where the format allows it, and
 reported.
+  --fuzzy T     faces and edges closer than T (model units) are one: near-coincident faces
+                merge; the operation and the result's validity use T as the tolerance when it
+                exceeds the models' own [0]
   --threads N   surface pairs in parallel; 0 for all cores [0]
   --time-limit SEC  give up with an error after SEC seconds; 0 for no limit [0]
   --memory-limit MIB  give up with an error when the heap has grown by MIB mebibytes; 0 for no limit [0]
@@ -49,7 +52,8 @@ const Model& only_solids(const Model& m, const std::string& path) {
 }  // namespace
 
 int boolean_command(Args args, std::ostream& out, std::ostream& err) {
-  const Arguments a(args, {"-o", "--threads", "--schema", "--time-limit", "--memory-limit"}, {"--help", "--json"});
+  const Arguments a(args, {"-o", "--threads", "--schema", "--time-limit", "--memory-limit", "--fuzzy"},
+                    {"--help", "--json"});
   if (a.flag("--help")) {
     out << fmt::format(kHelp, model_formats());
     return kExitOk;
@@ -64,7 +68,7 @@ int boolean_command(Args args, std::ostream& out, std::ostream& err) {
   const Model ma = load_model(a.positional()[1], Tolerance{}.linear, false, &err);
   const Model mb = load_model(a.positional()[2], Tolerance{}.linear, false, &err);
   boolean::BooleanOptions options;
-  options.tolerance = std::max(ma.tolerance, mb.tolerance);
+  options.tolerance = std::max({ma.tolerance, mb.tolerance, fuzzy_tolerance(a)});
   options.threads = static_cast<int>(threads);
   options.time_limit = a.number("--time-limit", 0.0);
   if (!(options.time_limit >= 0.0)) throw UsageError("option '--time-limit' must not be negative");

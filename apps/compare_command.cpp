@@ -22,12 +22,13 @@ namespace brep::cli {
 
 namespace {
 
-constexpr const char* kHelp = R"(usage: brep compare union|intersection|difference A B [--json]
+constexpr const char* kHelp = R"(usage: brep compare union|intersection|difference A B [--json] [--fuzzy T]
 
 Runs the Boolean of A and B (formats: {}; each model's solids united first) with the engine and
 with OpenCASCADE (BRepAlgoAPI on the same solids converted exactly), and prints for both the
 volume, the time and whether the result is valid (the engine's by its own check and, exported,
 by OCCT's BRepCheck_Analyzer with no free edges), and OCCT's time over the engine's.
+  --fuzzy T  the tolerance of both operations when it exceeds the models' own (see brep boolean)
   --json   {{"op", "engine": {{...}}, "occt": {{...}}, "volume_difference", "speedup"}}
 )";
 
@@ -41,7 +42,7 @@ double milliseconds(F&& f) {
 }  // namespace
 
 int compare_command(Args args, std::ostream& out, std::ostream& err) {
-  const Arguments a(args, {}, {"--help", "--json"});
+  const Arguments a(args, {"--fuzzy"}, {"--help", "--json"});
   if (a.flag("--help")) {
     out << fmt::format(kHelp, model_formats());
     return kExitOk;
@@ -66,7 +67,7 @@ int compare_command(Args args, std::ostream& out, std::ostream& err) {
   const Model ma = load_model(a.positional()[1], Tolerance{}.linear, false, &err);
   const Model mb = load_model(a.positional()[2], Tolerance{}.linear, false, &err);
   boolean::BooleanOptions options;
-  options.tolerance = std::max(ma.tolerance, mb.tolerance);
+  options.tolerance = std::max({ma.tolerance, mb.tolerance, fuzzy_tolerance(a)});
   Model ours, theirs;
   const double ours_ms = milliseconds([&] { ours = boolean::combine(op, ma, mb, options); });
   // OCCT on the same solids: the engine's united operands, converted.

@@ -21,6 +21,8 @@ using geom::Vec2;
 
 // How far along a cut curve (fraction of its parameter range) its direction at an end is taken.
 constexpr double kChordFraction = 1e-3;
+// Ends this many parametric tolerances apart may still be one vertex, when they are in 3D.
+constexpr double kNearInDomain = 100.0;
 
 struct DirectedEdge {
   NurbsCurve2 curve;  // oriented as traversed
@@ -31,20 +33,30 @@ struct DirectedEdge {
   bool used = false;
 };
 
+// Ends within the parametric tolerance are one vertex; so are ends that are one point in 3D
+// (within `reach`) and close in the domain: near a cone's apex or a sphere's pole a surface
+// moves little with u, and the parametric tolerance, taken at the surface's fastest, is far
+// tighter there than the 3D one. Not across a seam: its two sides are a domain apart.
 class Vertices {
  public:
-  explicit Vertices(double tol) : tol_(tol) {}
+  Vertices(const geom::NurbsSurface& surface, double ptol, double reach)
+      : surface_(surface), ptol_(ptol), reach_(reach) {}
   int at(const Vec2& p) {
+    const geom::Vec3 x = surface_.evaluate(p.x(), p.y());
     for (std::size_t i = 0; i < points_.size(); ++i) {
-      if ((points_[i] - p).norm() <= tol_) return static_cast<int>(i);
+      const double d = (points_[i] - p).norm();
+      if (d <= ptol_ || (d <= kNearInDomain * ptol_ && (images_[i] - x).norm() <= reach_)) return static_cast<int>(i);
     }
     points_.push_back(p);
+    images_.push_back(x);
     return static_cast<int>(points_.size()) - 1;
   }
 
  private:
-  double tol_;
+  const geom::NurbsSurface& surface_;
+  double ptol_, reach_;
   std::vector<Vec2> points_;
+  std::vector<geom::Vec3> images_;
 };
 
 // The direction a curve leaves an end in (looking along it from that end). Trims are exact:
@@ -113,7 +125,7 @@ void prune_dangling_cuts(std::vector<DirectedEdge>& edges) {
 }  // namespace
 
 std::vector<Cycle> arrange(const TrimmedPatch& patch, const std::vector<NurbsCurve2>& cuts,
-                           const std::vector<Vec2>& splits, double ptol) {
+                           const std::vector<Vec2>& splits, double ptol, double reach) {
   std::vector<Cycle> cycles;
   std::vector<Vec2> ends = splits;
   std::vector<const NurbsCurve2*> open;
@@ -131,7 +143,7 @@ std::vector<Cycle> arrange(const TrimmedPatch& patch, const std::vector<NurbsCur
     ends.push_back(b);
     open.push_back(&c);
   }
-  Vertices vertices(ptol);
+  Vertices vertices(patch.surface, ptol, reach);
   std::vector<DirectedEdge> edges;
   auto add = [&](NurbsCurve2 curve, bool cut) {
     DirectedEdge e{std::move(curve), cut};

@@ -19,8 +19,9 @@ struct Cycle {
 // `cuts`: curves in the patch's domain that run inside its trimmed region from boundary to
 // boundary (or to each other's ends), or are closed; `splits`: more points on the trims where
 // they must be cut (ends of edges that run along them). `ptol`: the parametric tolerance at
-// which ends meet. Throws brep::Error when the arrangement does not close up (a dangling end).
+// which ends meet; `reach`: the distance in 3D at which nearby ends meet too. Throws
+// brep::Error when the arrangement does not close up (a dangling end).
 std::vector<Cycle> arrange(const TrimmedPatch& patch, const std::vector<geom::NurbsCurve2>& cuts,
-                           const std::vector<geom::Vec2>& splits, double ptol);
+                           const std::vector<geom::Vec2>& splits, double ptol, double reach);
 
 }  // namespace brep::boolean

@@ -129,6 +129,10 @@ std::optional<Where> locate(const geom::Vec3& p, const geom::Vec3& n, const Soli
 
 // Face points this far from every curve (x the domain's diagonal) are taken at once.
 constexpr double kClearFacePoint = 1e-3;
+// Where no face point is found, offsets from this many parametric tolerances down by this
+// ratio are tried.
+constexpr double kSliverOffsets = 4.0;
+constexpr double kSliverRatio = 0.95;
 
 // A point of the face to the left of the cycle, well inside it: next to the middle of one of its
 // segments (a cut one where there is one), as far to the left as stays clear of every curve.
@@ -154,30 +158,38 @@ std::optional<geom::Vec2> face_point(const TrimmedPatch& patch, const Cycle& cyc
   const double good = kClearFacePoint * domain.diagonal();
   std::optional<geom::Vec2> best;
   double best_delta = 0.0;
-  for (int k : order) {
-    const geom::NurbsCurve2& c = cycle.loop.segments()[static_cast<std::size_t>(k)].curve;
-    const double tm = 0.5 * (c.first_param() + c.last_param());
-    const geom::Vec2 p = c.evaluate(tm), d = c.derivative(tm, 1);
-    if (!(d.norm() > 0.0)) continue;
-    const geom::Vec2 left(-d.y() / d.norm(), d.x() / d.norm());
-    for (double delta = 1e-2 * domain.diagonal(); delta > 2.0 * ptol && delta > best_delta; delta *= 0.5) {
-      const geom::Vec2 q = p + delta * left;
-      if (patch.region.classify(q, ptol) != Containment::kIn) continue;
-      // On the cycle's left, not across a thin part of its face (a lens near a pole is far
-      // thinner in one parameter than the other): inside a counter-clockwise cycle, outside a
-      // clockwise one.
-      const std::optional<int> winding = cycle.loop.winding_number(q, ptol);
-      if (!winding || (*winding != 0) != ccw) continue;
-      const bool clear = std::all_of(curves.begin(), curves.end(), [&](const geom::NurbsCurve2& other) {
-        return geom::closest_point(other, q).distance >= 0.5 * delta;
-      });
-      if (!clear) continue;
-      if (delta >= good) return q;
-      best = q;
-      best_delta = delta;
-      break;
+  // Offsets from 1e-2 of the domain's diagonal down by halves; a sliver a few tolerances wide
+  // (boxes overlapping by ten tolerances) has room only between 2 and 4 ptol, which halving
+  // can step over: those are tried more finely when nothing else is found.
+  const auto search = [&](double from, double ratio) -> std::optional<geom::Vec2> {
+    for (int k : order) {
+      const geom::NurbsCurve2& c = cycle.loop.segments()[static_cast<std::size_t>(k)].curve;
+      const double tm = 0.5 * (c.first_param() + c.last_param());
+      const geom::Vec2 p = c.evaluate(tm), d = c.derivative(tm, 1);
+      if (!(d.norm() > 0.0)) continue;
+      const geom::Vec2 left(-d.y() / d.norm(), d.x() / d.norm());
+      for (double delta = from; delta > 2.0 * ptol && delta > best_delta; delta *= ratio) {
+        const geom::Vec2 q = p + delta * left;
+        if (patch.region.classify(q, ptol) != Containment::kIn) continue;
+        // On the cycle's left, not across a thin part of its face (a lens near a pole is far
+        // thinner in one parameter than the other): inside a counter-clockwise cycle, outside a
+        // clockwise one.
+        const std::optional<int> winding = cycle.loop.winding_number(q, ptol);
+        if (!winding || (*winding != 0) != ccw) continue;
+        const bool clear = std::all_of(curves.begin(), curves.end(), [&](const geom::NurbsCurve2& other) {
+          return geom::closest_point(other, q).distance >= 0.5 * delta;
+        });
+        if (!clear) continue;
+        if (delta >= good) return q;
+        best = q;
+        best_delta = delta;
+        break;
+      }
     }
-  }
+    return std::nullopt;
+  };
+  if (const auto q = search(1e-2 * domain.diagonal(), 0.5)) return q;
+  if (!best) search(kSliverOffsets * ptol, kSliverRatio);
   return best;
 }
 
@@ -256,7 +268,7 @@ void keep_pieces(Operation op, bool first, const TrimmedPatch& patch, int index,
     all.insert(all.end(), trims.begin(), trims.end());
     return all;
   };
-  std::vector<Cycle> cycles = arrange(patch, cuts, splits, ptol);
+  std::vector<Cycle> cycles = arrange(patch, cuts, splits, ptol, kVertexReach * tol);
   std::vector<Fate> fates = classify_faces(op, first, patch, index, cycles, with_trims(cuts), other_solid, other, tol, ptol);
   const std::vector<bool> needed = separating(cuts, cycles, fates, ptol);
   if (std::find(needed.begin(), needed.end(), false) != needed.end()) {
@@ -269,7 +281,7 @@ void keep_pieces(Operation op, bool first, const TrimmedPatch& patch, int index,
         splits.push_back(cuts[k].evaluate(cuts[k].last_param()));
       }
     }
-    cycles = arrange(patch, kept, splits, ptol);
+    cycles = arrange(patch, kept, splits, ptol, kVertexReach * tol);
     fates = classify_faces(op, first, patch, index, cycles, with_trims(kept), other_solid, other, tol, ptol);
   }
   std::vector<TrimLoop> keep_straight, keep_flipped;
@@ -346,8 +358,6 @@ std::string_view to_string(Operation op) {
 
 namespace {
 
-// One Boolean of two solids within the budget of the whole operation (a model's solids are
-// united first, all on one budget).
 // A result with an edge that only one face uses is open there: the pieces did not meet (a
 // sliver the cuts missed, a cut a tolerance off its twin). A clear error, not a wrong solid.
 void require_closed(const Model& result) {
@@ -363,6 +373,45 @@ void require_closed(const Model& result) {
   }
 }
 
+// Pieces linked within the vertex reach can still lie further apart than the tolerance (a cut
+// a tolerance off the trim it was taken to run along): an error, not an invalid solid. Checked
+// where it shows, cheaply: consecutive segments' ends, and each twin's middle on the other.
+void require_joined(const Model& result, double tol) {
+  const auto fail = [](const std::string& what) {
+    throw Error(ErrorCode::kNotConverged, "boolean: the result is not valid: " + what);
+  };
+  const auto at = [](const TrimmedPatch& p, const geom::Vec2& uv) { return p.surface.evaluate(uv.x(), uv.y()); };
+  for (const Solid& solid : result.solids) {
+    for (int p = 0; p < static_cast<int>(solid.patches().size()); ++p) {
+      const TrimmedPatch& patch = solid.patch(p);
+      for (int l = 0; l < patch.region.size(); ++l) {
+        const auto& segments = patch.region.loop(l).segments();
+        for (std::size_t k = 0; k < segments.size(); ++k) {
+          const double gap = (at(patch, segments[k].end()) - at(patch, segments[(k + 1) % segments.size()].start())).norm();
+          if (gap > tol) fail(fmt::format("patch {} loop {}: segment {} ends {:.3g} away from the next one", p, l, k, gap));
+        }
+      }
+    }
+    for (std::size_t e = 0; e < solid.edges().size(); ++e) {
+      const Edge& edge = solid.edges()[e];
+      if (edge.degenerate || edge.uses.size() != 2) continue;
+      for (int side = 0; side < 2; ++side) {
+        const SegmentUse& u = edge.uses[static_cast<std::size_t>(side)];
+        const SegmentUse& v = edge.uses[static_cast<std::size_t>(1 - side)];
+        const geom::NurbsCurve2& c = solid.segment(u).curve;
+        const geom::Vec3 middle = at(solid.patch(u.patch), c.evaluate(0.5 * (c.first_param() + c.last_param())));
+        const double d = nearest_on_trim(solid.patch(v.patch).surface, solid.segment(v).curve, middle).distance;
+        if (d > tol) {
+          fail(fmt::format("edge {}: the middle of patch {} loop {} segment {} is {:.3g} from its twin", e, u.patch,
+                           u.loop, u.segment, d));
+        }
+      }
+    }
+  }
+}
+
+// One Boolean of two solids within the budget of the whole operation (a model's solids are
+// united first, all on one budget).
 Model combine_within(Operation op, const Solid& first, const Solid& second, const BooleanOptions& options,
                      const Budget& budget, BooleanStats* stats) {
   require_closed(first, "A");
@@ -431,6 +480,7 @@ Model combine_within(Operation op, const Solid& first, const Solid& second, cons
   result.tolerance = tol;
   result.solids = assemble_solids(std::move(patches), kVertexReach * tol, tol);
   require_closed(result);
+  require_joined(result, tol);
   return result;
 }
 

@@ -243,8 +243,10 @@ PatchCuts cut_curves(const TrimmedPatch& a, const TrimmedPatch& b, double tol, c
       std::optional<geom::NurbsCurve2> on_a = piece(br.pcurve_a, a), on_b = piece(br.pcurve_b, b);
       if (!on_a || !on_b) continue;
       const double tm = 0.5 * (s0 + s1);
-      const Containment in_a = where(a, on_a->evaluate(tm), tol);
-      const Containment in_b = where(b, on_b->evaluate(tm), tol);
+      // Within the vertex reach of a trim is along it: a piece between it and a trim closer
+      // than that would bound a face with no room inside (boxes a tolerance apart).
+      const Containment in_a = where(a, on_a->evaluate(tm), kVertexReach * tol);
+      const Containment in_b = where(b, on_b->evaluate(tm), kVertexReach * tol);
       // Outside either region, or along trims of both (an edge on an edge): no new edge.
       if (in_a == Containment::kOut || in_b == Containment::kOut) continue;
       if (in_a == Containment::kOn && in_b == Containment::kOn) continue;

@@ -27,7 +27,7 @@ struct PatchCuts {
 };
 
 // Ends of cut curves and trims within this many linear tolerances are one vertex.
-inline constexpr double kVertexReach = 10.0;
+inline constexpr double kVertexReach = 3.0;
 
 // `tol`: linear tolerance (model units).
 PatchCuts cut_curves(const TrimmedPatch& a, const TrimmedPatch& b, double tol, const Budget& budget = {});

@@ -237,6 +237,23 @@ TEST(Cli, BooleanDrillsABoxAndReportsEmptyResults) {
   EXPECT_EQ(run_cli("boolean union " + pair).exit_code, 2);
 }
 
+// Boxes a micrometre apart: two solids at the default tolerance, one with --fuzzy 1e-5.
+TEST(Cli, BooleanFuzzyMergesNearCoincidentFaces) {
+  ASSERT_EQ(run_cli("make box -o " + temp("fuzzy_a.btx")).exit_code, 0);
+  ASSERT_EQ(run_cli("make box --size 0.5,0.75,1 --center 0.25,0.125,1.000001 -o " + temp("fuzzy_b.btx")).exit_code, 0);
+  const std::string pair = temp("fuzzy_a.btx") + " " + temp("fuzzy_b.btx") + " -o " + temp("fuzzy_u.btx");
+  const CliRun apart = run_cli("boolean union " + pair);
+  ASSERT_EQ(apart.exit_code, 0) << apart.output;
+  EXPECT_NE(apart.output.find("solids: 2"), std::string::npos) << apart.output;
+  const CliRun merged = run_cli("boolean union " + pair + " --fuzzy 1e-5");
+  ASSERT_EQ(merged.exit_code, 0) << merged.output;
+  EXPECT_NE(merged.output.find("solids: 1"), std::string::npos) << merged.output;
+  EXPECT_NE(merged.output.find("valid: yes"), std::string::npos) << merged.output;
+  EXPECT_NEAR(printed_volume(merged.output), 1.375, 0.375 * 1e-5) << merged.output;
+  EXPECT_EQ(run_cli("boolean union " + pair + " --fuzzy -1").exit_code, 2);
+  EXPECT_EQ(run_cli("boolean union " + pair + " --fuzzy nan").exit_code, 2);
+}
+
 TEST(Cli, MeshWritesAClosedMeshOfABooleanResult) {
   ASSERT_EQ(run_cli("make box --size 2,2,2 -o " + temp("mesh_box.btx")).exit_code, 0);
   ASSERT_EQ(run_cli("make cylinder --radius 0.5 --height 4 --center 1,1,-1 -o " + temp("mesh_drill.btx")).exit_code, 0);

@@ -205,6 +205,53 @@ TEST(Boolean, BoxFacesOnTheSeamAndThroughThePoles) {
   check_all(ball, make_box(Vec3(2, 4, 4), Placement{Vec3(0.3, -2, -2)}), {vs + 32.0 - cap, cap, vs - cap}, 3e-9);
 }
 
+// Near-coincident faces: B stands on A's top face, its bottom `offset` into A (or above it,
+// when negative). At ten tolerances the overlap is a slab of its own; at a tenth of one the
+// faces are one and the slab is within the tolerance of nothing (area x tolerance).
+void check_stacked(double offset, double slack) {
+  const Solid a = make_box(Vec3(1, 1, 1));
+  const Solid b = make_box(Vec3(0.5, 0.75, 1), Placement{Vec3(0.25, 0.125, 1.0 - offset)});
+  const double slab = std::max(offset, 0.0) * 0.5 * 0.75, vb = 0.375;
+  const Model u = combine(Operation::kUnion, a, b);
+  const Model i = combine(Operation::kIntersection, a, b);
+  const Model d = combine(Operation::kDifference, a, b);
+  expect_valid(u);
+  expect_valid(i);
+  expect_valid(d);
+  EXPECT_NEAR(volume(u), 1.0 + vb - slab, slack) << "union, offset " << offset;
+  EXPECT_NEAR(volume(i), slab, slack) << "intersection, offset " << offset;
+  EXPECT_NEAR(volume(d), 1.0 - slab, slack) << "difference, offset " << offset;
+  // Apart by more than the tolerance the union is two solids; touching or overlapping, one.
+  EXPECT_EQ(u.solids.size(), offset < -1e-7 ? 2u : 1u) << "offset " << offset;
+}
+
+TEST(Boolean, NearCoincidentFacesTenTolerancesApart) {
+  check_stacked(1e-6, 1e-12);
+  check_stacked(-1e-6, 1e-12);
+}
+
+TEST(Boolean, NearCoincidentFacesATenthOfTheToleranceApart) {
+  const double area_times_tolerance = 0.375 * 1e-7;
+  check_stacked(1e-8, area_times_tolerance);
+  check_stacked(-1e-8, area_times_tolerance);
+}
+
+// Faces ten tolerances apart merge when asked (the operation's tolerance raised to the fuzzy
+// value): the union of boxes a hair apart is one solid.
+TEST(Boolean, AFuzzyToleranceMergesNearCoincidentFaces) {
+  const Solid a = make_box(Vec3(1, 1, 1));
+  const Solid b = make_box(Vec3(0.5, 0.75, 1), Placement{Vec3(0.25, 0.125, 1.0 + 1e-6)});
+  EXPECT_EQ(combine(Operation::kUnion, a, b).solids.size(), 2u);
+  BooleanOptions fuzzy;
+  fuzzy.tolerance = 1e-5;
+  const Model u = combine(Operation::kUnion, a, b, fuzzy);
+  ASSERT_EQ(u.solids.size(), 1u);
+  EXPECT_TRUE(check(u.solids.front(), Tolerance{1e-5}).empty());
+  EXPECT_NEAR(volume(u), 1.375, 0.375 * 1e-5);
+  EXPECT_TRUE(combine(Operation::kIntersection, a, b, fuzzy).solids.empty());
+  EXPECT_NEAR(volume(combine(Operation::kDifference, a, b, fuzzy)), 1.0, 1e-12);
+}
+
 // Tangent contact along lines: a cylinder inside a box touching two of its faces.
 TEST(Boolean, CylinderTouchingBoxFacesAlongLines) {
   const Solid box = make_box(Vec3(2, 1, 1));

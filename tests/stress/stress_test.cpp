@@ -277,6 +277,30 @@ TEST(StressRegressions, BoxesAToleranceApartEndInAClearError) {
                  "the result is open: its edge");
 }
 
+// Overlaps of ten and twenty tolerances: the short cut across the overlap was no longer than
+// the vertex reach (then ten tolerances) and closed on itself, and no face point fitted in the
+// sliver. Ends within three tolerances are one vertex now, and slivers a few parametric
+// tolerances wide are searched finely for a face point.
+TEST(StressRegressions, BoxesOverlappingByTenTolerances) {
+  expect_passes(2, 27, "boxes side by side overlapping by 10x the tolerance");
+  expect_passes(2, 38, "boxes side by side overlapping by 10x the tolerance");
+  expect_passes(2, 50, "boxes overlapping by 2e-06");
+}
+
+// A cone's side cut by six faces of a ten-Boolean result: two cut ends near the apex were
+// 2.5e-7 apart in u but a hair apart in 3D, and the chain of cuts fell apart. Ends that are one
+// point in 3D and near in the domain are one vertex.
+TEST(StressRegressions, CutEndsNearAConesApexMeet) {
+  expect_passes(2, 76, "ten Booleans of primitives of every kind");
+}
+
+// Boxes overlapping by exactly the tolerance: the result's twins are a tolerance apart (at the
+// limit of its validity). A clear error, not a solid that fails its own check.
+TEST(StressRegressions, BoxesOverlappingByOneToleranceEndInAClearError) {
+  expect_verdict(2, 82, "boxes side by side overlapping by 1x the tolerance", Verdict::kError,
+                 "the result is not valid");
+}
+
 // The run CI makes: seed 1, three cases per family, against the verdicts recorded when the
 // suite was last brought up to date (tests/stress/data/seed1_verdicts.txt). The current
 // verdicts are written to the working directory as seed1_verdicts.txt for updating it.
