@@ -12,6 +12,9 @@ namespace {
 
 using geom::Vec4;
 
+// An iso-line at a smaller sine to the intersection curve touches it rather than crosses.
+constexpr double kTouchingSine = 1e-4;
+
 // A rational Bezier curve (homogeneous points) on [t0, t1] of the surface's free parameter.
 struct CurvePiece {
   std::vector<Vec4> points;
@@ -92,7 +95,20 @@ struct Search {
     const int other = on_a ? 2 : 0;
     if ((*x)[free_slot] < curve_t0 - curve_slack || (*x)[free_slot] > curve_t1 + curve_slack) return;
     if (!other_rect.contains(geom::Vec2((*x)[other], (*x)[other + 1]))) return;
+    if (touches(*x)) return;
     out.push_back(*x);
+  }
+
+  // The intersection curve only touches the iso-line there (a circle inscribed in a plane's
+  // rectangle): Newton is singular, and its point a square root of the tolerance off along
+  // the curve. No start: the curve does not cross the edge, and is found from elsewhere.
+  // (Where the normals are parallel the surfaces touch: a contact, kept.)
+  bool touches(const State& x) const {
+    const PairFrame f = surfaces.frame(x);
+    if (f.sine < kTouchingSine) return false;
+    const geom::SurfaceD2& s = on_a ? f.a : f.b;
+    const geom::Vec3 along = d == geom::Direction::kU ? s.dv : s.du;
+    return along.norm() > 0.0 && f.tangent.cross(along).norm() < kTouchingSine * along.norm();
   }
 
   void run(const CurvePiece& c, const geom::BezierPatch& q, int depth) {

@@ -18,6 +18,8 @@ constexpr double kStallContactSine = 1e-3;
 // A parameter whose change moves the point less than this fraction of the step is not
 // leaving its domain (rounding across an edge the branch runs along).
 constexpr double kAlongEdge = 1e-6;
+// An exit across a bound that moves the point less than this fraction of the step is shallow.
+constexpr double kShallowExit = 1e-2;
 // Steps shorter than this (x L) ignore the pcurves' turn: a branch through a pole turns its
 // pcurve abruptly however short the step.
 constexpr double kParameterTurnFloor = 1e-6;
@@ -89,8 +91,26 @@ class Marcher {
           along_edge[i] = speed[i] * std::abs(h * rate[i]) <= kAlongEdge * h;
           if (along_edge[i]) predicted[i] = std::clamp(predicted[i], s_.low()[i], s_.high()[i]);
         }
+        // Touching a domain's edge from inside (a circle inscribed in a plane's rectangle):
+        // the predictor leaves by the step's sagitta, the curve does not. Corrected from the
+        // domain's nearest point (the corrector keeps to the domains), the step goes on when
+        // it lands off every edge the prediction crossed.
         if (!s_.inside(predicted)) {
-          const Exit exit = exit_point(x, rate, h, along_edge);
+          State within = predicted;
+          for (int i = 0; i < 4; ++i) within[i] = std::clamp(within[i], s_.low()[i], s_.high()[i]);
+          Constraint c;
+          c.normal = t;
+          c.origin = p + h * t;
+          const std::optional<State> y = s_.correct(within, c);
+          bool touching = y && !jumps(within, *y);
+          for (int i = 0; i < 4 && touching; ++i) {
+            const bool at_edge = (*y)[i] <= s_.low()[i] || (*y)[i] >= s_.high()[i];
+            touching = !(within[i] != predicted[i] && at_edge);
+          }
+          if (touching) predicted = within;
+        }
+        if (!s_.inside(predicted)) {
+          const Exit exit = exit_point(x, rate, h, along_edge, speed);
           if (exit.fraction <= 0.0) return half;  // leaving the domain at once: nothing to add
           Constraint c;
           c.kind = Constraint::Kind::kParameter;
@@ -175,7 +195,8 @@ class Marcher {
 
   // Where the step first leaves the domains; parameters that only round across an edge the
   // branch runs along (`along_edge`) do not leave (two planes meeting along a box edge).
-  Exit exit_point(const State& x, const State& rate, double h, const bool (&along_edge)[4]) const {
+  Exit exit_point(const State& x, const State& rate, double h, const bool (&along_edge)[4],
+                  const double (&speed)[4]) const {
     Exit e;
     e.fraction = kInfinity;
     for (int k = 0; k < 4; ++k) {
@@ -185,6 +206,23 @@ class Marcher {
       const double fr = std::max(0.0, (bound - x[k]) / d);
       if (x[k] + d > s_.high()[k] || x[k] + d < s_.low()[k]) {
         if (fr < e.fraction) e = {k, bound, fr};
+      }
+    }
+    // A bound the step runs nearly along (the curve touches that edge) is a poor place to end:
+    // the corrector onto it is ill-conditioned. Another bound the same step crosses steeply
+    // is taken instead (a cylinder's seam where the curve also touches a plane's edge).
+    const auto steep = [&](int k) {
+      return std::abs(h * rate[k]) * speed[k] >= kShallowExit * h;
+    };
+    if (e.fraction != kInfinity && !steep(e.index)) {
+      for (int k = 0; k < 4; ++k) {
+        const double d = h * rate[k];
+        if (k == e.index || d == 0.0 || along_edge[k] || !steep(k)) continue;
+        if (x[k] + d > s_.high()[k] || x[k] + d < s_.low()[k]) {
+          const double bound = d > 0.0 ? s_.high()[k] : s_.low()[k];
+          e = {k, bound, std::max(0.0, (bound - x[k]) / d)};
+          break;
+        }
       }
     }
     if (e.fraction == kInfinity) e.fraction = 1.0;

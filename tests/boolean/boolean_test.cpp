@@ -252,6 +252,20 @@ TEST(Boolean, AFuzzyToleranceMergesNearCoincidentFaces) {
   EXPECT_NEAR(volume(combine(Operation::kDifference, a, b, fuzzy)), 1.0, 1e-12);
 }
 
+// Coaxial cylinders of one radius, one standing on the other's middle: the walls coincide
+// between z = 1 and 2, and each cap's circle lies on the other's wall. The circle is inscribed
+// in the cap's square, touching its edges: SSI's march went on through those touches (it had
+// stopped there, a square root of the tolerance short, and the cut fell apart), and ended on
+// the wall's seam, not on the touch beside it (ref 0 puts the two at one point).
+TEST(Boolean, CoaxialCylindersOfOneRadius) {
+  const Solid a = make_cylinder(1.0, 2.0);
+  for (const double angle : {0.0, 0.3, 1.0}) {
+    SCOPED_TRACE(fmt::format("B's seam at {} rad", angle));
+    const Solid b = make_cylinder(1.0, 2.0, Placement{Vec3(0, 0, 1), Vec3::UnitZ(), Vec3(std::cos(angle), std::sin(angle), 0)});
+    check_all(a, b, {3 * kPi, kPi, kPi});
+  }
+}
+
 // Tangent contact along lines: a cylinder inside a box touching two of its faces.
 TEST(Boolean, CylinderTouchingBoxFacesAlongLines) {
   const Solid box = make_box(Vec3(2, 1, 1));

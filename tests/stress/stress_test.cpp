@@ -301,6 +301,14 @@ TEST(StressRegressions, BoxesOverlappingByOneToleranceEndInAClearError) {
                  "the result is not valid");
 }
 
+// Coaxial cylinders of one radius: each cap's circle on the other's wall came out of SSI in
+// pieces that stopped short of where the circle touches the cap's square, and the union was
+// open. (Boolean.CoaxialCylindersOfOneRadius has the closed forms.)
+TEST(StressRegressions, CoaxialCylindersOfOneRadius) {
+  expect_passes(2, 14, "coaxial cylinders of one radius");
+  expect_passes(2, 102, "coaxial cylinders of one radius");
+}
+
 // The run CI makes: seed 1, three cases per family, against the verdicts recorded when the
 // suite was last brought up to date (tests/stress/data/seed1_verdicts.txt). The current
 // verdicts are written to the working directory as seed1_verdicts.txt for updating it.
