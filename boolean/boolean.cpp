@@ -152,6 +152,9 @@ std::optional<geom::Vec2> face_point(const TrimmedPatch& patch, const Cycle& cyc
     if (!cycle.is_cut[static_cast<std::size_t>(k)]) order.push_back(k);
   }
   const bool ccw = cycle.loop.counter_clockwise();
+  // A curve's control box holds it: a point that far from the box is that far from the curve.
+  std::vector<geom::Box2> boxes;
+  for (const geom::NurbsCurve2& c : curves) boxes.push_back(geom::control_box(c));
   // A point a hair from a curve may be classified from the wrong side where the solids touch
   // (next to a tangent line the other surface is within the tolerance): the first point clear
   // by a good margin is taken, else the clearest one found.
@@ -177,7 +180,9 @@ std::optional<geom::Vec2> face_point(const TrimmedPatch& patch, const Cycle& cyc
         const std::optional<int> winding = cycle.loop.winding_number(q, ptol);
         if (!winding || (*winding != 0) != ccw) continue;
         const bool clear = std::all_of(curves.begin(), curves.end(), [&](const geom::NurbsCurve2& other) {
-          return geom::closest_point(other, q).distance >= 0.5 * delta;
+          const std::size_t k = static_cast<std::size_t>(&other - curves.data());
+          return boxes[k].squared_distance(q) >= 0.25 * delta * delta ||
+                 geom::closest_point(other, q).distance >= 0.5 * delta;
         });
         if (!clear) continue;
         if (delta >= good) return q;
@@ -235,7 +240,8 @@ std::vector<bool> separating(const std::vector<geom::NurbsCurve2>& cuts, const s
     for (std::size_t i = 0; i < cycles.size(); ++i) {
       const auto& segments = cycles[i].loop.segments();
       for (std::size_t j = 0; j < segments.size(); ++j) {
-        if (cycles[i].is_cut[j] && geom::closest_point(segments[j].curve, mid).distance <= ptol) {
+        if (cycles[i].is_cut[j] && geom::control_box(segments[j].curve).contains(mid, ptol) &&
+            geom::closest_point(segments[j].curve, mid).distance <= ptol) {
           sides.push_back(i);
           break;
         }

@@ -8,6 +8,7 @@
 #include <numeric>
 #include <vector>
 
+#include "geom/bounds.hpp"
 #include "geom/closest_point.hpp"
 #include "geom/nurbs_curve.hpp"
 
@@ -28,6 +29,10 @@ std::vector<std::size_t> distinct_curves(const std::vector<const geom::NurbsCurv
     for (std::size_t k = 1; k < p.size(); ++k) length[i] += (p[k] - p[k - 1]).norm();
   }
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return length[a] > length[b]; });
+  // A curve's control box holds it: points outside the box by more than the reach are not
+  // near it, without the projection.
+  std::vector<geom::Box<Dim>> boxes;
+  for (const auto* c : curves) boxes.push_back(geom::control_box(*c));
   std::vector<std::size_t> kept;
   for (const std::size_t i : order) {
     const geom::NurbsCurve<Dim>& c = *curves[i];
@@ -36,7 +41,7 @@ std::vector<std::size_t> distinct_curves(const std::vector<const geom::NurbsCurv
       const double t = c.first_param() + (c.last_param() - c.first_param()) * k / kRepeatSamples;
       const auto p = c.evaluate(t);
       covered = std::any_of(kept.begin(), kept.end(), [&](std::size_t j) {
-        return geom::closest_point(*curves[j], p).distance <= reach;
+        return boxes[j].contains(p, reach) && geom::closest_point(*curves[j], p).distance <= reach;
       });
     }
     if (!covered) kept.push_back(i);
