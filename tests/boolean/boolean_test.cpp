@@ -35,13 +35,22 @@ struct Expected {
   double union_volume, intersection_volume, difference_volume;
 };
 
+struct AllThree {
+  Model u, i, d;
+};
+
+// Union, intersection and difference, each checked valid.
+AllThree combine_valid(const Solid& a, const Solid& b) {
+  AllThree r{combine(Operation::kUnion, a, b), combine(Operation::kIntersection, a, b),
+             combine(Operation::kDifference, a, b)};
+  expect_valid(r.u);
+  expect_valid(r.i);
+  expect_valid(r.d);
+  return r;
+}
+
 void check_all(const Solid& a, const Solid& b, const Expected& want, double rel = 1e-9) {
-  const Model u = combine(Operation::kUnion, a, b);
-  const Model i = combine(Operation::kIntersection, a, b);
-  const Model d = combine(Operation::kDifference, a, b);
-  expect_valid(u);
-  expect_valid(i);
-  expect_valid(d);
+  const auto [u, i, d] = combine_valid(a, b);
   EXPECT_NEAR(volume(u), want.union_volume, rel * want.union_volume) << "union";
   EXPECT_NEAR(volume(i), want.intersection_volume, rel * std::max(want.intersection_volume, 1.0)) << "intersection";
   EXPECT_NEAR(volume(d), want.difference_volume, rel * std::max(want.difference_volume, 1.0)) << "difference";
@@ -212,12 +221,7 @@ void check_stacked(double offset, double slack) {
   const Solid a = make_box(Vec3(1, 1, 1));
   const Solid b = make_box(Vec3(0.5, 0.75, 1), Placement{Vec3(0.25, 0.125, 1.0 - offset)});
   const double slab = std::max(offset, 0.0) * 0.5 * 0.75, vb = 0.375;
-  const Model u = combine(Operation::kUnion, a, b);
-  const Model i = combine(Operation::kIntersection, a, b);
-  const Model d = combine(Operation::kDifference, a, b);
-  expect_valid(u);
-  expect_valid(i);
-  expect_valid(d);
+  const auto [u, i, d] = combine_valid(a, b);
   EXPECT_NEAR(volume(u), 1.0 + vb - slab, slack) << "union, offset " << offset;
   EXPECT_NEAR(volume(i), slab, slack) << "intersection, offset " << offset;
   EXPECT_NEAR(volume(d), 1.0 - slab, slack) << "difference, offset " << offset;
