@@ -180,8 +180,8 @@ std::optional<geom::Vec2> face_point(const TrimmedPatch& patch, const Cycle& cyc
         const std::optional<int> winding = cycle.loop.winding_number(q, ptol);
         if (!winding || (*winding != 0) != ccw) continue;
         const bool clear = std::all_of(curves.begin(), curves.end(), [&](const geom::NurbsCurve2& other) {
-          const std::size_t k = static_cast<std::size_t>(&other - curves.data());
-          return boxes[k].squared_distance(q) >= 0.25 * delta * delta ||
+          const std::size_t at = static_cast<std::size_t>(&other - curves.data());
+          return boxes[at].squared_distance(q) >= 0.25 * delta * delta ||
                  geom::closest_point(other, q).distance >= 0.5 * delta;
         });
         if (!clear) continue;
