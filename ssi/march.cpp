@@ -91,23 +91,27 @@ class Marcher {
           along_edge[i] = speed[i] * std::abs(h * rate[i]) <= kAlongEdge * h;
           if (along_edge[i]) predicted[i] = std::clamp(predicted[i], s_.low()[i], s_.high()[i]);
         }
+        // The corrector's plane: normal to the tangent, a step ahead.
+        Constraint step_plane;
+        step_plane.normal = t;
+        step_plane.origin = p + h * t;
         // Touching a domain's edge from inside (a circle inscribed in a plane's rectangle):
         // the predictor leaves by the step's sagitta, the curve does not. Corrected from the
         // domain's nearest point (the corrector keeps to the domains), the step goes on when
         // it lands off every edge the prediction crossed.
+        std::optional<State> y;
         if (!s_.inside(predicted)) {
           State within = predicted;
           for (int i = 0; i < 4; ++i) within[i] = std::clamp(within[i], s_.low()[i], s_.high()[i]);
-          Constraint c;
-          c.normal = t;
-          c.origin = p + h * t;
-          const std::optional<State> y = s_.correct(within, c);
+          y = s_.correct(within, step_plane);
           bool touching = y && !jumps(within, *y);
           for (int i = 0; i < 4 && touching; ++i) {
             const bool at_edge = (*y)[i] <= s_.low()[i] || (*y)[i] >= s_.high()[i];
             touching = !(within[i] != predicted[i] && at_edge);
           }
           if (touching) predicted = within;
+        } else {
+          y = s_.correct(predicted, step_plane);
         }
         if (!s_.inside(predicted)) {
           const Exit exit = exit_point(x, rate, h, along_edge, speed);
@@ -116,23 +120,19 @@ class Marcher {
           c.kind = Constraint::Kind::kParameter;
           c.index = exit.index;
           c.value = exit.bound;
-          std::optional<State> y = s_.correct(x + exit.fraction * h * rate, c);
-          if (!y && s_.degenerate(exit.index, exit.bound == s_.high()[exit.index])) {
-            y = pole_end(x + exit.fraction * h * rate, exit);
+          std::optional<State> y_end = s_.correct(x + exit.fraction * h * rate, c);
+          if (!y_end && s_.degenerate(exit.index, exit.bound == s_.high()[exit.index])) {
+            y_end = pole_end(x + exit.fraction * h * rate, exit);
           }
-          if (!y) continue;
-          const PairFrame g = s_.frame(*y);
+          if (!y_end) continue;
+          const PairFrame g = s_.frame(*y_end);
           const Vec3 q = 0.5 * (g.a.point + g.b.point);
           if ((q - p).dot(t) <= 0.0 || (q - p).norm() > 1.5 * h) continue;
-          half.states.push_back(*y);
+          half.states.push_back(*y_end);
           half.curvature.push_back(intersection_curvature(g, sign * g.tangent));
           half.end = EndKind::kBoundary;
           return half;
         }
-        Constraint c;
-        c.normal = t;
-        c.origin = p + h * t;
-        const std::optional<State> y = s_.correct(predicted, c);
         if (!y || !s_.inside(*y) || jumps(predicted, *y)) continue;
         const PairFrame g = s_.frame(*y);
         const Vec3 q = 0.5 * (g.a.point + g.b.point);
@@ -197,34 +197,22 @@ class Marcher {
   // branch runs along (`along_edge`) do not leave (two planes meeting along a box edge).
   Exit exit_point(const State& x, const State& rate, double h, const bool (&along_edge)[4],
                   const double (&speed)[4]) const {
-    Exit e;
-    e.fraction = kInfinity;
+    // A bound the step runs nearly along (the curve touches that edge) is a poor place to end:
+    // the corrector onto it is ill-conditioned. The first bound the same step crosses steeply
+    // is taken instead where there is one (a cylinder's seam where the curve also touches a
+    // plane's edge).
+    Exit e, steep;
+    e.fraction = steep.fraction = kInfinity;
     for (int k = 0; k < 4; ++k) {
       const double d = h * rate[k];
       if (d == 0.0 || along_edge[k]) continue;
+      if (x[k] + d <= s_.high()[k] && x[k] + d >= s_.low()[k]) continue;
       const double bound = d > 0.0 ? s_.high()[k] : s_.low()[k];
       const double fr = std::max(0.0, (bound - x[k]) / d);
-      if (x[k] + d > s_.high()[k] || x[k] + d < s_.low()[k]) {
-        if (fr < e.fraction) e = {k, bound, fr};
-      }
+      if (fr < e.fraction) e = {k, bound, fr};
+      if (std::abs(d) * speed[k] >= kShallowExit * h && fr < steep.fraction) steep = {k, bound, fr};
     }
-    // A bound the step runs nearly along (the curve touches that edge) is a poor place to end:
-    // the corrector onto it is ill-conditioned. Another bound the same step crosses steeply
-    // is taken instead (a cylinder's seam where the curve also touches a plane's edge).
-    const auto steep = [&](int k) {
-      return std::abs(h * rate[k]) * speed[k] >= kShallowExit * h;
-    };
-    if (e.fraction != kInfinity && !steep(e.index)) {
-      for (int k = 0; k < 4; ++k) {
-        const double d = h * rate[k];
-        if (k == e.index || d == 0.0 || along_edge[k] || !steep(k)) continue;
-        if (x[k] + d > s_.high()[k] || x[k] + d < s_.low()[k]) {
-          const double bound = d > 0.0 ? s_.high()[k] : s_.low()[k];
-          e = {k, bound, std::max(0.0, (bound - x[k]) / d)};
-          break;
-        }
-      }
-    }
+    if (steep.fraction != kInfinity) e = steep;
     if (e.fraction == kInfinity) e.fraction = 1.0;
     // A parameter already on its bound and moving out: the step leaves at once.
     if (e.fraction * h * std::abs(rate[e.index]) <= 1e-14 * (s_.high()[e.index] - s_.low()[e.index])) e.fraction = 0.0;
