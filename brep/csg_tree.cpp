@@ -9,21 +9,32 @@ namespace brep {
 
 namespace {
 
-// Whether loop `inner` lies inside loop `outer`: +1 inside, -1 outside, judged by sample
-// points of `inner` clear of `outer` (loops may touch at points). Throws when samples fall on
-// both sides: the loops cross.
-int side(const TrimLoop& outer, const TrimLoop& inner, int outer_index, int inner_index, double tol) {
+// What nesting asks of each loop, computed once per loop rather than once per pair.
+struct NestingView {
+  geom::Box2 box;
+  std::vector<geom::BezierPolygon2> pieces;
+  std::vector<geom::Vec2> samples;  // spread along the loop, at most kMaxSamples
+};
+
+NestingView nesting_view(const TrimLoop& loop) {
   constexpr int kSamplesPerPiece = 5;
   // Loops that do not cross lie wholly on one side: a few dozen samples spread along the inner
   // loop decide, and catch crossings all the same where they are not tiny.
   constexpr std::size_t kMaxSamples = 64;
-  bool in = false, out = false;
-  const std::vector<geom::NurbsCurve2> pieces = outer.bezier_pieces();
-  const std::vector<geom::Vec2> samples = inner.sample_points(kSamplesPerPiece);
+  NestingView view{loop.bounds(), loop.bezier_pieces(), {}};
+  const std::vector<geom::Vec2> samples = loop.sample_points(kSamplesPerPiece);
   const std::size_t stride = std::max<std::size_t>(1, samples.size() / kMaxSamples);
-  for (std::size_t k = 0; k < samples.size(); k += stride) {
-    const geom::Vec2& p = samples[k];
-    const auto w = TrimLoop::winding_number(pieces, p, tol);
+  for (std::size_t k = 0; k < samples.size(); k += stride) view.samples.push_back(samples[k]);
+  return view;
+}
+
+// Whether loop `inner` lies inside loop `outer`: +1 inside, -1 outside, judged by sample
+// points of `inner` clear of `outer` (loops may touch at points). Throws when samples fall on
+// both sides: the loops cross.
+int side(const NestingView& outer, const NestingView& inner, int outer_index, int inner_index, double tol) {
+  bool in = false, out = false;
+  for (const geom::Vec2& p : inner.samples) {
+    const auto w = outer.box.contains(p, tol) ? TrimLoop::winding_number(outer.pieces, p, tol) : std::optional<int>(0);
     if (!w) continue;
     (*w != 0 ? in : out) = true;
     if (in && out) {
@@ -44,16 +55,21 @@ std::vector<CsgNode> CsgTree2D::nest(std::vector<TrimLoop> loops, double tol) {
   const int n = static_cast<int>(loops.size());
   // inside[i][j]: loop i lies inside loop j.
   std::vector<std::vector<bool>> inside(static_cast<std::size_t>(n), std::vector<bool>(static_cast<std::size_t>(n), false));
+  std::vector<NestingView> views;
   for (int i = 0; i < n; ++i) {
     if (loops[static_cast<std::size_t>(i)].size() == 0) {
       throw Error(ErrorCode::kInvalidArgument, fmt::format("trim loop {} has no segments", i));
     }
+    views.push_back(nesting_view(loops[static_cast<std::size_t>(i)]));
+  }
+  for (int i = 0; i < n; ++i) {
     for (int j = 0; j < n; ++j) {
       if (i == j) continue;
+      const NestingView& outer = views[static_cast<std::size_t>(j)];
+      const NestingView& inner = views[static_cast<std::size_t>(i)];
       // Boxes that do not overlap cannot nest.
-      if (!loops[static_cast<std::size_t>(j)].bounds().overlaps(loops[static_cast<std::size_t>(i)].bounds(), tol)) continue;
-      inside[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] =
-          side(loops[static_cast<std::size_t>(j)], loops[static_cast<std::size_t>(i)], j, i, tol) > 0;
+      if (!outer.box.overlaps(inner.box, tol)) continue;
+      inside[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] = side(outer, inner, j, i, tol) > 0;
     }
   }
   std::vector<CsgNode> nodes(static_cast<std::size_t>(n));

@@ -59,7 +59,7 @@ class RegionClassifier {
  private:
   struct Loop {
     geom::Box2 box;
-    std::vector<geom::NurbsCurve2> pieces;
+    std::vector<geom::BezierPolygon2> pieces;
   };
   std::vector<Loop> loops_;
 };

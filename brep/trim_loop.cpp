@@ -28,27 +28,28 @@ double TrimLoop::closure_gap() const {
 }
 
 double TrimLoop::signed_area() const {
-  // A = 1/2 (u dv - v du) along the loop, integrated piece by piece.
+  // A = 1/2 (u dv - v du) along the loop, integrated knot span by knot span (the integrand is
+  // smooth within a span) on the curves themselves: no Bezier extraction.
   double area = 0.0;
   for (const TrimSegment& s : segments_) {
-    for (const auto& piece : geom::bezier_segments(s.curve)) {
-      Vec2 d[2];
-      if (!piece.is_rational() && piece.degree() <= 16) {
-        // u v' - v u' of a polynomial piece has degree 2p - 1: p Gauss points are exact.
-        const geom::QuadratureRule rule = geom::gauss_legendre(std::max(1, piece.degree()));
-        const double a = piece.first_param(), len = piece.last_param() - a;
-        for (std::size_t k = 0; k < rule.nodes.size(); ++k) {
-          piece.derivatives(a + len * rule.nodes[k], 1, d);
-          area += rule.weights[k] * len * 0.5 * (d[0].x() * d[1].y() - d[0].y() * d[1].x());
-        }
+    const geom::NurbsCurve2& c = s.curve;
+    Vec2 d[2];
+    auto integrand = [&](double t) {
+      c.derivatives(t, 1, d);
+      return 0.5 * (d[0].x() * d[1].y() - d[0].y() * d[1].x());
+    };
+    const bool exact = !c.is_rational() && c.degree() <= 16;
+    // u v' - v u' of a polynomial span has degree 2p - 1: p Gauss points are exact.
+    const geom::QuadratureRule rule = geom::gauss_legendre(std::max(1, exact ? c.degree() : 1));
+    const std::vector<double>& knots = c.knots();
+    for (std::size_t k = static_cast<std::size_t>(c.degree()); k + 1 < knots.size() - static_cast<std::size_t>(c.degree()); ++k) {
+      const double a = knots[k], len = knots[k + 1] - a;
+      if (!(len > 0.0)) continue;
+      if (!exact) {
+        area += geom::integrate(integrand, a, knots[k + 1]);
         continue;
       }
-      area += geom::integrate(
-          [&](double t) {
-            piece.derivatives(t, 1, d);
-            return 0.5 * (d[0].x() * d[1].y() - d[0].y() * d[1].x());
-          },
-          piece.first_param(), piece.last_param());
+      for (std::size_t q = 0; q < rule.nodes.size(); ++q) area += rule.weights[q] * len * integrand(a + len * rule.nodes[q]);
     }
   }
   return area;
@@ -68,23 +69,44 @@ geom::Box2 TrimLoop::bounds() const {
 
 namespace {
 
-// Signed angle from a to b in (-pi, pi].
-double angle_between(const Vec2& a, const Vec2& b) {
-  return std::atan2(a.x() * b.y() - a.y() * b.x(), a.dot(b));
+// The signed crossing of the ray from p towards +x by the segment a -> b (Sunday's rule: the
+// winding number of a closed polygon is the sum over its edges, with no trigonometry).
+int ray_crossing(const Vec2& a, const Vec2& b, const Vec2& p) {
+  const double left = (b.x() - a.x()) * (p.y() - a.y()) - (p.x() - a.x()) * (b.y() - a.y());
+  if (a.y() <= p.y()) return b.y() > p.y() && left > 0.0 ? 1 : 0;
+  return b.y() <= p.y() && left < 0.0 ? -1 : 0;
 }
 
-// Adds the angle the Bezier piece sweeps around p; false when p is within tol of it.
-bool sweep(const geom::NurbsCurve2& piece, const Vec2& p, double tol, int depth, double& angle) {
-  const geom::Box2 box = geom::control_box(piece);
-  if (!box.contains(p, tol)) {
-    // The piece lies in a convex set clear of p: it sweeps less than a half turn.
-    angle += angle_between(piece.evaluate(piece.first_param()) - p, piece.evaluate(piece.last_param()) - p);
+// The polygon of chords, walked one vertex at a time and closed back to its first vertex.
+struct ChordWalk {
+  explicit ChordWalk(const Vec2& point) : p(point) {}
+  const Vec2& p;
+  bool started = false;
+  Vec2 first = Vec2::Zero(), last = Vec2::Zero();
+  int winding = 0;
+  void to(const Vec2& q) {
+    if (started) {
+      winding += ray_crossing(last, q, p);
+    } else {
+      first = q;
+      started = true;
+    }
+    last = q;
+  }
+  int closed() const { return started ? winding + ray_crossing(last, first, p) : 0; }
+};
+
+// Walks the piece's chords past p; false when p is within tol of it.
+bool sweep(const geom::BezierPolygon2& piece, const Vec2& p, double tol, int depth, ChordWalk& walk) {
+  if (!piece.box().contains(p, tol)) {
+    walk.to(piece.start());
+    walk.to(piece.end());
     return true;
   }
   constexpr int kMaxDepth = 60;  // halvings: far below any tolerance of a double-precision domain
-  if (box.diagonal() <= tol || depth >= kMaxDepth) return false;
-  const auto [left, right] = geom::split(piece, 0.5 * (piece.first_param() + piece.last_param()));
-  return sweep(left, p, tol, depth + 1, angle) && sweep(right, p, tol, depth + 1, angle);
+  if (piece.box().diagonal() <= tol || depth >= kMaxDepth) return false;
+  const auto [left, right] = piece.halves();
+  return sweep(left, p, tol, depth + 1, walk) && sweep(right, p, tol, depth + 1, walk);
 }
 
 }  // namespace
@@ -95,21 +117,21 @@ std::optional<int> TrimLoop::winding_number(const Vec2& p, double tol) const {
   return winding_number(bezier_pieces(), p, tol);
 }
 
-std::vector<geom::NurbsCurve2> TrimLoop::bezier_pieces() const {
-  std::vector<geom::NurbsCurve2> out;
+std::vector<geom::BezierPolygon2> TrimLoop::bezier_pieces() const {
+  std::vector<geom::BezierPolygon2> out;
   for (const TrimSegment& s : segments_) {
-    for (auto& bez : geom::bezier_segments(s.curve)) out.push_back(std::move(bez));
+    for (auto& bez : geom::bezier_polygons(s.curve)) out.push_back(std::move(bez));
   }
   return out;
 }
 
-std::optional<int> TrimLoop::winding_number(std::span<const geom::NurbsCurve2> pieces, const Vec2& p, double tol) {
-  double angle = 0.0;
-  for (const geom::NurbsCurve2& bez : pieces) {
-    if (!sweep(bez, p, tol, 0, angle)) return std::nullopt;
+std::optional<int> TrimLoop::winding_number(std::span<const geom::BezierPolygon2> pieces, const Vec2& p, double tol) {
+  // A loop whose ends do not quite meet is closed by the chords across its gaps.
+  ChordWalk walk(p);
+  for (const geom::BezierPolygon2& bez : pieces) {
+    if (!sweep(bez, p, tol, 0, walk)) return std::nullopt;
   }
-  // A loop whose ends do not quite meet still winds a whole number of times up to its gap.
-  return static_cast<int>(std::lround(angle / (2.0 * std::numbers::pi)));
+  return walk.closed();
 }
 
 double TrimLoop::distance(const Vec2& p) const {
@@ -123,13 +145,8 @@ double TrimLoop::distance(const Vec2& p) const {
 
 std::vector<Vec2> TrimLoop::sample_points(int per_piece) const {
   std::vector<Vec2> out;
-  for (const TrimSegment& s : segments_) {
-    for (const auto& bez : geom::bezier_segments(s.curve)) {
-      for (int i = 0; i < per_piece; ++i) {
-        const double t = bez.first_param() + (bez.last_param() - bez.first_param()) * (i + 0.5) / per_piece;
-        out.push_back(bez.evaluate(t));
-      }
-    }
+  for (const geom::BezierPolygon2& bez : bezier_pieces()) {
+    for (int i = 0; i < per_piece; ++i) out.push_back(bez.evaluate(bez.first + (bez.last - bez.first) * (i + 0.5) / per_piece));
   }
   return out;
 }

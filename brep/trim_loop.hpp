@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "brep/trim_segment.hpp"
+#include "geom/bezier_polygon.hpp"
 #include "geom/bounding_box.hpp"
 
 namespace brep {
@@ -32,12 +33,14 @@ class TrimLoop {
   geom::Box2 bounds() const;
 
   // How many times the loop winds around p (counter-clockwise positive), or nullopt when p
-  // lies within `tol` of the loop, where no answer is stable. Exact: Bezier pieces whose box
-  // keeps clear of p contribute the angle between their ends; the others are subdivided.
+  // lies within `tol` of the loop, where no answer is stable. Exact: a Bezier piece whose box
+  // keeps clear of p winds around it as its chord does (the box is convex), so the answer is
+  // that of a polygon of chords; pieces whose box holds p are subdivided.
   std::optional<int> winding_number(const geom::Vec2& p, double tol) const;
   // The same over the loop's Bezier pieces, for many points against one loop.
-  std::vector<geom::NurbsCurve2> bezier_pieces() const;
-  static std::optional<int> winding_number(std::span<const geom::NurbsCurve2> pieces, const geom::Vec2& p, double tol);
+  std::vector<geom::BezierPolygon2> bezier_pieces() const;
+  static std::optional<int> winding_number(std::span<const geom::BezierPolygon2> pieces, const geom::Vec2& p,
+                                           double tol);
   // Distance from p to the loop.
   double distance(const geom::Vec2& p) const;
   // A few points on the loop, spread along every Bezier piece (for nesting and crossing tests).

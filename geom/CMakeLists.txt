@@ -3,6 +3,7 @@ brep_add_library(brep_geom geom
     adaptive_quadrature.cpp
     arc_length.cpp
     bezier_patch.cpp
+    bezier_polygon.cpp
     bounds.cpp
     circle.cpp
     clamping.cpp

@@ -25,24 +25,10 @@ bool worse(double next, double now) {
 
 // ---- curves -------------------------------------------------------------------------------
 
-template <int Dim>
-struct CurvePiece {
-  using HPoint = typename NurbsCurve<Dim>::HPoint;
-  std::vector<HPoint> points;  // Bezier polygon, homogeneous
-  double a, b;                 // its parameter interval on the curve
-};
-
-template <int Dim>
-Box<Dim> piece_box(const CurvePiece<Dim>& piece) {
-  Box<Dim> box;
-  for (const auto& h : piece.points) box.extend(h.template head<Dim>() / h[Dim]);
-  return box;
-}
-
 // Cosine of the widest angle between legs of the control polygon: near 1 when the piece is
 // nearly straight, where the distance to any point has at most one interior minimum.
 template <int Dim>
-double polygon_straightness(const CurvePiece<Dim>& piece) {
+double polygon_straightness(const BezierPolygon<Dim>& piece) {
   using Point = typename NurbsCurve<Dim>::Point;
   std::vector<Point> legs;
   for (std::size_t i = 0; i + 1 < piece.points.size(); ++i) {
@@ -164,26 +150,21 @@ std::vector<CurveProjection<Dim>> local_minima(const NurbsCurve<Dim>& c, const t
   constexpr double kStraight = 0.7;  // legs within ~45 degrees of each other
   std::vector<CurveProjection<Dim>> found;
   double best = std::numeric_limits<double>::infinity();
-  std::vector<std::pair<CurvePiece<Dim>, int>> stack;
-  for (const auto& seg : bezier_segments(c)) {
-    stack.push_back({CurvePiece<Dim>{seg.homogeneous_points(), seg.first_param(), seg.last_param()}, 0});
-  }
+  std::vector<std::pair<BezierPolygon<Dim>, int>> stack;
+  for (auto& piece : bezier_polygons(c)) stack.push_back({std::move(piece), 0});
   std::reverse(stack.begin(), stack.end());
   while (!stack.empty()) {
     auto [piece, depth] = std::move(stack.back());
     stack.pop_back();
-    const double lower = std::sqrt(piece_box(piece).squared_distance(p));
+    const double lower = std::sqrt(piece.box().squared_distance(p));
     if (lower > best + step_tol) continue;
     if (depth < options.max_depth && polygon_straightness(piece) < kStraight) {
-      const int deg = static_cast<int>(piece.points.size()) - 1;
-      CurvePiece<Dim> left{piece.points, piece.a, 0.5 * (piece.a + piece.b)};
-      CurvePiece<Dim> right{piece.points, left.b, piece.b};
-      detail::de_casteljau_split(piece.points.data(), 1, deg, 0.5, left.points.data(), right.points.data());
+      auto [left, right] = piece.halves();
       stack.push_back({std::move(right), depth + 1});
       stack.push_back({std::move(left), depth + 1});
       continue;
     }
-    for (double start : {piece.a, 0.5 * (piece.a + piece.b), piece.b}) {
+    for (double start : {piece.first, 0.5 * (piece.first + piece.last), piece.last}) {
       const auto r = newton_curve(c, p, start, step_tol, options.max_newton_iterations);
       best = std::min(best, r.distance);
       found.push_back(r);

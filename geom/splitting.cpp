@@ -107,6 +107,16 @@ std::vector<NurbsCurve<Dim>> bezier_segments(const NurbsCurve<Dim>& c) {
   return out;
 }
 
+template <int Dim>
+std::vector<BezierPolygon<Dim>> bezier_polygons(const NurbsCurve<Dim>& c) {
+  std::vector<BezierPolygon<Dim>> out;
+  for (auto& seg : detail::bezier_segments(detail::as_spline(c))) {
+    if (!c.is_rational()) keep_polynomial(seg.points, Dim);
+    out.push_back({std::move(seg.points), seg.knots.front(), seg.knots.back()});
+  }
+  return out;
+}
+
 std::vector<BezierPatch> bezier_patches(const NurbsSurface& s) {
   // Strips along u, then each strip cut along v.
   std::vector<BezierPatch> out;
@@ -138,5 +148,7 @@ template NurbsCurve<2> segment(const NurbsCurve<2>&, double, double);
 template NurbsCurve<3> segment(const NurbsCurve<3>&, double, double);
 template std::vector<NurbsCurve<2>> bezier_segments(const NurbsCurve<2>&);
 template std::vector<NurbsCurve<3>> bezier_segments(const NurbsCurve<3>&);
+template std::vector<BezierPolygon<2>> bezier_polygons(const NurbsCurve<2>&);
+template std::vector<BezierPolygon<3>> bezier_polygons(const NurbsCurve<3>&);
 
 }  // namespace brep::geom

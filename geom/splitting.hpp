@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "geom/bezier_patch.hpp"
+#include "geom/bezier_polygon.hpp"
 #include "geom/nurbs_curve.hpp"
 #include "geom/nurbs_surface.hpp"
 
@@ -29,6 +30,11 @@ NurbsSurface segment(const NurbsSurface& s, Direction d, double a, double b);
 // [a]*(p+1) + [b]*(p+1) on its own knot span [a, b].
 template <int Dim>
 std::vector<NurbsCurve<Dim>> bezier_segments(const NurbsCurve<Dim>& c);
+
+// The same pieces as bare control polygons (bezier_polygon.hpp), for searches that
+// subdivide them: no knot vectors, no validation.
+template <int Dim>
+std::vector<BezierPolygon<Dim>> bezier_polygons(const NurbsCurve<Dim>& c);
 
 // The rational Bezier patches of the surface, u-major order (patch (i, j) at i * spans_v + j).
 std::vector<BezierPatch> bezier_patches(const NurbsSurface& s);
