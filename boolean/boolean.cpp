@@ -152,6 +152,9 @@ std::optional<geom::Vec2> face_point(const TrimmedPatch& patch, const Cycle& cyc
     if (!cycle.is_cut[static_cast<std::size_t>(k)]) order.push_back(k);
   }
   const bool ccw = cycle.loop.counter_clockwise();
+  const RegionClassifier region(patch.region);
+  const std::vector<geom::BezierPolygon2> cycle_pieces = cycle.loop.bezier_pieces();
+  const geom::Box2 cycle_box = cycle.loop.bounds();
   // A curve's control box holds it: a point that far from the box is that far from the curve.
   std::vector<geom::Box2> boxes;
   for (const geom::NurbsCurve2& c : curves) boxes.push_back(geom::control_box(c));
@@ -173,11 +176,12 @@ std::optional<geom::Vec2> face_point(const TrimmedPatch& patch, const Cycle& cyc
       const geom::Vec2 left(-d.y() / d.norm(), d.x() / d.norm());
       for (double delta = from; delta > 2.0 * ptol && delta > best_delta; delta *= ratio) {
         const geom::Vec2 q = p + delta * left;
-        if (patch.region.classify(q, ptol) != Containment::kIn) continue;
+        if (region.classify(q, ptol) != Containment::kIn) continue;
         // On the cycle's left, not across a thin part of its face (a lens near a pole is far
         // thinner in one parameter than the other): inside a counter-clockwise cycle, outside a
         // clockwise one.
-        const std::optional<int> winding = cycle.loop.winding_number(q, ptol);
+        const std::optional<int> winding =
+            cycle_box.contains(q, ptol) ? TrimLoop::winding_number(cycle_pieces, q, ptol) : std::optional<int>(0);
         if (!winding || (*winding != 0) != ccw) continue;
         const bool clear = std::all_of(curves.begin(), curves.end(), [&](const geom::NurbsCurve2& other) {
           const std::size_t at = static_cast<std::size_t>(&other - curves.data());

@@ -7,7 +7,7 @@
 #include "geom/adaptive_quadrature.hpp"
 #include "geom/bounds.hpp"
 #include "geom/closest_point.hpp"
-#include "geom/gauss_legendre.hpp"
+#include "geom/detail/binomial.hpp"
 #include "geom/reparametrization.hpp"
 #include "geom/splitting.hpp"
 
@@ -27,30 +27,52 @@ double TrimLoop::closure_gap() const {
   return worst;
 }
 
+namespace {
+
+// 1/2 of the integral of u v' - v u' along a polynomial Bezier piece, in closed form: with
+// C' = p sum_k dP_k B_k^(p-1) and the integral of B_i^p B_k^(p-1) over [0, 1] equal to
+// C(p, i) C(p-1, k) / (2p C(2p-1, i+k)), it is 1/4 sum_ik P_i x dP_k C(p,i) C(p-1,k) / C(2p-1,i+k).
+double polynomial_piece_area(const geom::BezierPolygon2& piece) {
+  const int p = piece.degree();
+  double sum = 0.0;
+  for (int i = 0; i <= p; ++i) {
+    const Vec2 pi = piece.points[static_cast<std::size_t>(i)].head<2>();
+    for (int k = 0; k < p; ++k) {
+      const Vec2 dk = piece.points[static_cast<std::size_t>(k + 1)].head<2>() - piece.points[static_cast<std::size_t>(k)].head<2>();
+      sum += (pi.x() * dk.y() - pi.y() * dk.x()) * geom::detail::binomial(p, i) * geom::detail::binomial(p - 1, k) /
+             geom::detail::binomial(2 * p - 1, i + k);
+    }
+  }
+  return 0.25 * sum;
+}
+
+// The same for a rational curve, adaptively span by span (the integrand is smooth within one).
+double rational_curve_area(const geom::NurbsCurve2& c) {
+  Vec2 d[2];
+  const auto integrand = [&](double t) {
+    c.derivatives(t, 1, d);
+    return 0.5 * (d[0].x() * d[1].y() - d[0].y() * d[1].x());
+  };
+  const std::vector<double>& knots = c.knots();
+  const std::size_t p = static_cast<std::size_t>(c.degree()), n = static_cast<std::size_t>(c.size());
+  double area = 0.0;
+  for (std::size_t k = p; k < n; ++k) {
+    if (knots[k + 1] > knots[k]) area += geom::integrate(integrand, knots[k], knots[k + 1]);
+  }
+  return area;
+}
+
+}  // namespace
+
 double TrimLoop::signed_area() const {
-  // A = 1/2 (u dv - v du) along the loop, integrated knot span by knot span (the integrand is
-  // smooth within a span) on the curves themselves: no Bezier extraction.
+  // A = 1/2 (u dv - v du) along the loop (Green's theorem).
   double area = 0.0;
   for (const TrimSegment& s : segments_) {
-    const geom::NurbsCurve2& c = s.curve;
-    Vec2 d[2];
-    auto integrand = [&](double t) {
-      c.derivatives(t, 1, d);
-      return 0.5 * (d[0].x() * d[1].y() - d[0].y() * d[1].x());
-    };
-    const bool exact = !c.is_rational() && c.degree() <= 16;
-    // u v' - v u' of a polynomial span has degree 2p - 1: p Gauss points are exact.
-    const geom::QuadratureRule rule = geom::gauss_legendre(std::max(1, exact ? c.degree() : 1));
-    const std::vector<double>& knots = c.knots();
-    for (std::size_t k = static_cast<std::size_t>(c.degree()); k + 1 < knots.size() - static_cast<std::size_t>(c.degree()); ++k) {
-      const double a = knots[k], len = knots[k + 1] - a;
-      if (!(len > 0.0)) continue;
-      if (!exact) {
-        area += geom::integrate(integrand, a, knots[k + 1]);
-        continue;
-      }
-      for (std::size_t q = 0; q < rule.nodes.size(); ++q) area += rule.weights[q] * len * integrand(a + len * rule.nodes[q]);
+    if (s.curve.is_rational()) {
+      area += rational_curve_area(s.curve);
+      continue;
     }
+    for (const geom::BezierPolygon2& piece : geom::bezier_polygons(s.curve)) area += polynomial_piece_area(piece);
   }
   return area;
 }

@@ -84,6 +84,12 @@ std::pair<Piece, Piece> split(const Piece& p) {
 
 double width(const Cone& c) { return c.valid ? c.angle : 4.0; }
 
+std::vector<Piece> pieces_of(const NurbsCurve2& c) {
+  std::vector<Piece> out;
+  for (BezierPolygon2& b : bezier_polygons(c)) out.push_back(make_piece(std::move(b.points), b.first, b.last, 0));
+  return out;
+}
+
 class Search {
  public:
   Search(const NurbsCurve2& a, const NurbsCurve2& b, const CurveIntersectionOptions& o) : a_(a), b_(b), o_(o) {
@@ -96,11 +102,10 @@ class Search {
 
   CurveIntersections run() {
     std::vector<std::pair<Piece, Piece>> stack;
-    const std::vector<NurbsCurve2> sa = bezier_segments(a_), sb = bezier_segments(b_);
-    for (const NurbsCurve2& x : sa) {
-      for (const NurbsCurve2& y : sb) {
-        stack.emplace_back(make_piece(x.homogeneous_points(), x.first_param(), x.last_param(), 0),
-                           make_piece(y.homogeneous_points(), y.first_param(), y.last_param(), 0));
+    const std::vector<Piece> sa = pieces_of(a_), sb = pieces_of(b_);
+    for (const Piece& x : sa) {
+      for (const Piece& y : sb) {
+        if (x.box.overlaps(y.box, o_.tolerance)) stack.emplace_back(x, y);
       }
     }
     int examined = 0;

@@ -110,10 +110,12 @@ std::vector<NurbsCurve<Dim>> bezier_segments(const NurbsCurve<Dim>& c) {
 template <int Dim>
 std::vector<BezierPolygon<Dim>> bezier_polygons(const NurbsCurve<Dim>& c) {
   std::vector<BezierPolygon<Dim>> out;
-  for (auto& seg : detail::bezier_segments(detail::as_spline(c))) {
-    if (!c.is_rational()) keep_polynomial(seg.points, Dim);
-    out.push_back({std::move(seg.points), seg.knots.front(), seg.knots.back()});
-  }
+  out.reserve(c.knots().size());
+  detail::for_each_bezier_segment(c.degree(), c.knots(), c.homogeneous_points(),
+                                  [&](double a, double b, const std::vector<typename NurbsCurve<Dim>::HPoint>& q) {
+                                    out.push_back({q, a, b});
+                                    if (!c.is_rational()) keep_polynomial(out.back().points, Dim);
+                                  });
   return out;
 }
 

@@ -106,16 +106,13 @@ std::pair<Spline<P>, Spline<P>> split(Spline<P> s, double u) {
   return {std::move(left), std::move(right)};
 }
 
-// The Bezier segments of a clamped spline, in order, each with knots [a]*(p+1) + [b]*(p+1).
-template <class P>
-std::vector<Spline<P>> bezier_segments(Spline<P> s) {
-  // The NURBS Book, A5.6: each span's missing knots inserted locally, O(n p^2) in all (inserting
-  // them one by one into the whole curve would be O(n^2 p)).
-  const int p = s.degree;
-  const auto& U = s.knots;
-  const auto& pw = s.points;
+// Calls f(a, b, points) for each Bezier segment of the clamped spline (degree p, knots U,
+// points pw), in order: its nonempty knot span [a, b] and its p + 1 points. The NURBS Book,
+// A5.6: each span's missing knots inserted locally, O(n p^2) in all (inserting them one by one
+// into the whole curve would be O(n^2 p)).
+template <class P, class F>
+void for_each_bezier_segment(int p, const std::vector<double>& U, const std::vector<P>& pw, F&& f) {
   const int m = static_cast<int>(U.size()) - 1;
-  std::vector<Spline<P>> out;
   std::vector<P> q(pw.begin(), pw.begin() + (p + 1)), next(static_cast<std::size_t>(p + 1), pw[0]);
   std::vector<double> alphas(static_cast<std::size_t>(p + 1));
   int a = p, b = p + 1;
@@ -139,13 +136,7 @@ std::vector<Spline<P>> bezier_segments(Spline<P> s) {
         if (b < m) next[static_cast<std::size_t>(save)] = q[static_cast<std::size_t>(p)];
       }
     }
-    if (hi > lo) {
-      Spline<P> seg{p, {}, {}};
-      seg.knots.insert(seg.knots.end(), static_cast<std::size_t>(p + 1), lo);
-      seg.knots.insert(seg.knots.end(), static_cast<std::size_t>(p + 1), hi);
-      seg.points = q;
-      out.push_back(std::move(seg));
-    }
+    if (hi > lo) f(lo, hi, q);
     if (b < m) {
       // A knot of multiplicity p + 1 inside the domain (the curve is cut there) leaves nothing
       // of the last segment to carry over (found by fuzz/nurbs_fuzz).
@@ -155,6 +146,19 @@ std::vector<Spline<P>> bezier_segments(Spline<P> s) {
       ++b;
     }
   }
+}
+
+// The Bezier segments of a clamped spline, in order, each with knots [a]*(p+1) + [b]*(p+1).
+template <class P>
+std::vector<Spline<P>> bezier_segments(const Spline<P>& s) {
+  const int p = s.degree;
+  std::vector<Spline<P>> out;
+  for_each_bezier_segment(p, s.knots, s.points, [&](double lo, double hi, const std::vector<P>& q) {
+    Spline<P> seg{p, {}, q};
+    seg.knots.insert(seg.knots.end(), static_cast<std::size_t>(p + 1), lo);
+    seg.knots.insert(seg.knots.end(), static_cast<std::size_t>(p + 1), hi);
+    out.push_back(std::move(seg));
+  });
   return out;
 }
 
