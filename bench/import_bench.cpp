@@ -1,6 +1,7 @@
 // Import time of OCCT's sample files: OCCT's own read + transfer against the engine's whole
 // import (the same read + transfer, then conversion to trimmed-NURBS patches with linked
-// edges), single-threaded, median of several runs. The ratio is the conversion's overhead.
+// edges), single-threaded and on all cores, median of several runs. The ratio is the
+// conversion's overhead.
 //   import_bench [--repeats R] FILE...
 
 #include <cstdlib>
@@ -27,14 +28,22 @@ int main(int argc, char** argv) {
     fmt::print(stderr, "usage: import_bench [--repeats R] FILE...\n");
     return 2;
   }
-  fmt::print("{:<44} {:>12} {:>12} {:>10}\n", "file", "OCCT ms", "engine ms", "overhead");
+  fmt::print("{:<36} {:>9} {:>16} {:>9} {:>16} {:>9}\n", "file", "OCCT ms", "engine 1 thread", "overhead",
+             "engine all cores", "overhead");
   for (const std::string& f : files) {
-    const auto c = bench::compare(
-        f.substr(f.find_last_of('/') + 1), 1,
-        [&] { io::shape_to_model(io::read_shape(f), f, {}, nullptr); },
+    io::ImportOptions one;
+    one.threads = 1;
+    const io::ImportOptions all;
+    const auto c1 = bench::compare(
+        f.substr(f.find_last_of('/') + 1), 1, [&] { io::shape_to_model(io::read_shape(f), f, one, nullptr); },
         [&] { io::read_shape(f); }, repeats);
-    fmt::print("{:<44} {:>12.1f} {:>12.1f} {:>9.0f}%\n", c.name, c.occt_ns / 1e6, c.engine_ns / 1e6,
-               100.0 * (c.engine_ns / c.occt_ns - 1.0));
+    const auto c2 = bench::compare(
+        c1.name, 1, [&] { io::shape_to_model(io::read_shape(f), f, all, nullptr); }, [&] { io::read_shape(f); },
+        repeats);
+    // Each overhead against the OCCT runs that alternated with it.
+    fmt::print("{:<36} {:>9.1f} {:>16.1f} {:>8.0f}% {:>16.1f} {:>8.0f}%\n", c1.name, c1.occt_ns / 1e6,
+               c1.engine_ns / 1e6, 100.0 * (c1.engine_ns / c1.occt_ns - 1.0), c2.engine_ns / 1e6,
+               100.0 * (c2.engine_ns / c2.occt_ns - 1.0));
   }
   return 0;
 }

@@ -4,7 +4,7 @@
 brep_add_library(brep_io io
   SOURCES elementary_surface.cpp length_unit.cpp model_to_shape.cpp occt_geometry.cpp oracle.cpp read_shape.cpp shape_to_model.cpp write_shape.cpp
   DEPS brep::core
-  PRIVATE_DEPS fmt::fmt)
+  PRIVATE_DEPS TBB::tbb fmt::fmt)
 set(BREP_OCCT_LIBS TKernel TKMath TKG2d TKG3d TKGeomBase TKBRep TKGeomAlgo TKTopAlgo TKShHealing TKXSBase
     TKSTEP TKIGES TKBO TKPrim TKBool TKMesh CACHE INTERNAL "OCCT libraries the engine uses")
 brep_use_occt(brep_io ${BREP_OCCT_LIBS})

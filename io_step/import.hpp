@@ -16,6 +16,7 @@ namespace brep::io {
 struct ImportOptions {
   double tolerance = Tolerance{}.linear;  // at least; the file's own edge tolerances may raise it
   bool skip_bad_faces = false;            // import the rest when a face cannot be converted
+  int threads = 0;                        // faces converted in parallel; 0: all cores
 };
 
 struct ImportReport {

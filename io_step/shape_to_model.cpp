@@ -34,6 +34,8 @@
 #include <TopoDS_Face.hxx>
 #include <TopoDS_Wire.hxx>
 #include <fmt/format.h>
+#include <tbb/global_control.h>
+#include <tbb/parallel_for.h>
 
 #include "base/error.hpp"
 #include "geom/reparametrization.hpp"
@@ -228,7 +230,6 @@ struct FaceGeometry {
 // the face.
 FaceGeometry face_geometry(const TopoDS_Face& face, const TopTools_IndexedMapOfShape& edges, double trusted,
                            bool own_conversion) {
-  store_plane_pcurves(face);
   if (own_conversion && !keeps_parametrisation(face)) {
     std::vector<TrimLoop> loops = wire_loops(face, {}, edges, trusted);
     geom::Box2 box = loops.front().bounds();
@@ -318,23 +319,43 @@ Solid shell_to_solid(const TopoDS_Shape& shell, int& face_number, const std::str
   TopExp::MapShapes(shell, TopAbs_EDGE, edges);
   std::vector<Edge> table;
   for (int i = 1; i <= edges.Extent(); ++i) table.push_back(edge_entry(TopoDS::Edge(edges(i))));
-  std::vector<TrimmedPatch> patches;
-  for (TopExp_Explorer f(shell, TopAbs_FACE); f.More(); f.Next(), ++face_number) {
-    const TopoDS_Face& face = TopoDS::Face(f.Current());
+  std::vector<TopoDS_Face> faces;
+  for (TopExp_Explorer f(shell, TopAbs_FACE); f.More(); f.Next()) faces.push_back(TopoDS::Face(f.Current()));
+  // The only writes to the shape, done before the faces are converted in parallel: an edge is
+  // shared by two faces, and OCCT's shapes are safe to read from several threads, not to change.
+  for (const TopoDS_Face& face : faces) store_plane_pcurves(TopoDS::Face(face.Oriented(TopAbs_FORWARD)));
+  std::vector<std::optional<TrimmedPatch>> converted(faces.size());
+  std::vector<std::optional<Error>> failures(faces.size());
+  const auto convert = [&](std::size_t k) {
+    const TopoDS_Face& face = faces[k];
+    const int number = face_number + static_cast<int>(k);
     try {
-      patches.push_back(face_to_patch(face, edges, options.tolerance, trusted));
+      converted[k] = face_to_patch(face, edges, options.tolerance, trusted);
     } catch (const Error& e) {
-      const std::string what = fmt::format("{}: face {} ({}): {}", source, face_number,
-                                           surface_type_name(BRep_Tool::Surface(face)), e.what());
-      if (!options.skip_bad_faces) throw Error(e.code(), what);
-      if (report) report->skipped_faces.push_back(what);
+      failures[k] = Error(e.code(), fmt::format("{}: face {} ({}): {}", source, number,
+                                                surface_type_name(BRep_Tool::Surface(face)), e.what()));
     } catch (const Standard_Failure& e) {
-      const std::string what = fmt::format("{}: face {} ({}): OCCT: {}", source, face_number,
-                                           surface_type_name(BRep_Tool::Surface(face)), e.GetMessageString());
-      if (!options.skip_bad_faces) throw Error(ErrorCode::kUnsupported, what);
-      if (report) report->skipped_faces.push_back(what);
+      failures[k] = Error(ErrorCode::kUnsupported, fmt::format("{}: face {} ({}): OCCT: {}", source, number,
+                                                               surface_type_name(BRep_Tool::Surface(face)),
+                                                               e.GetMessageString()));
     }
+  };
+  {
+    std::optional<tbb::global_control> limit;
+    if (options.threads > 0) limit.emplace(tbb::global_control::max_allowed_parallelism, options.threads);
+    tbb::parallel_for(std::size_t{0}, faces.size(), convert);
   }
+  // Reported in face order, whatever order the threads finished in.
+  std::vector<TrimmedPatch> patches;
+  for (std::size_t k = 0; k < faces.size(); ++k) {
+    if (converted[k]) {
+      patches.push_back(std::move(*converted[k]));
+      continue;
+    }
+    if (!options.skip_bad_faces) throw *failures[k];
+    if (report) report->skipped_faces.push_back(failures[k]->what());
+  }
+  face_number += static_cast<int>(faces.size());
   return Solid(std::move(patches), std::move(table));
 }
 

@@ -3,11 +3,20 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
+#include <BRepBuilderAPI_MakeFace.hxx>
+#include <BRepPrimAPI_MakeBox.hxx>
+#include <BRepTools.hxx>
+#include <BRep_Builder.hxx>
+#include <TopExp_Explorer.hxx>
+#include <TopoDS_Compound.hxx>
+#include <gp_Pln.hxx>
 #include <gtest/gtest.h>
 
 #include "base/error.hpp"
 #include "brep/mass_properties.hpp"
+#include "brep/text_format.hpp"
 #include "brep/validity.hpp"
 #include "io_step/import.hpp"
 #include "io_step/oracle.hpp"
@@ -52,6 +61,25 @@ TEST_P(SampleImport, VolumesAreasAndFaceCountsAgreeWithOcctAndSolidsAreValid) {
 INSTANTIATE_TEST_SUITE_P(OcctSamples, SampleImport, ::testing::ValuesIn(test::sample_files()),
                          [](const auto& param_info) { return test::test_name(param_info.param); });
 
+// Faces are converted in parallel: the model must not depend on how many threads did it (nor
+// on the order they finished in). Compared through the text format, which writes every
+// control point, knot, weight and EdgeId with all its digits.
+TEST(SampleImport, ThreadCountDoesNotChangeTheModel) {
+  for (const std::string name : {"occ/Bottom.brep", "step/screw.step", "iges/bearing.iges"}) {
+    const std::string path = test::kSampleData + name;
+    std::string text[2];
+    for (int threads : {1, 2}) {
+      io::ImportOptions options;
+      options.threads = threads;
+      std::ostringstream out;
+      write_text(out, io::import_model(path, options));
+      text[threads - 1] = out.str();
+    }
+    EXPECT_GT(text[0].size(), 1000u) << name;
+    EXPECT_TRUE(text[0] == text[1]) << name << ": the model imported on two threads differs from one thread's";
+  }
+}
+
 TEST(SampleImport, TheSamplesAreThere) { EXPECT_GE(test::sample_files().size(), 20u) << "install occt-misc (scripts/setup.sh)"; }
 
 void expect_import_error(const std::string& path, const std::string& fragment) {
@@ -95,6 +123,43 @@ TEST(ImportErrors, AStepFileWithoutShapes) {
   std::ofstream(path) << "ISO-10303-21;\nHEADER;\nFILE_DESCRIPTION((''),'2;1');\nFILE_NAME('','',(''),(''),'','','');\n"
                          "FILE_SCHEMA(('AUTOMOTIVE_DESIGN'));\nENDSEC;\nDATA;\nENDSEC;\nEND-ISO-10303-21;\n";
   expect_import_error(path, "no shape");
+}
+
+// A face that cannot be converted (an unbounded plane) among good ones: an error naming
+// the file, the face and its type; with skip_bad_faces, the others imported and the face
+// reported, in face order whatever the thread count.
+TEST(ImportErrors, ABadFaceIsNamedOrSkippedOnRequest) {
+  const std::string path = ::testing::TempDir() + "/box_and_plane.brep";
+  {
+    TopoDS_Compound shape;
+    BRep_Builder builder;
+    builder.MakeCompound(shape);
+    TopExp_Explorer f(BRepPrimAPI_MakeBox(1.0, 2.0, 3.0).Shape(), TopAbs_FACE);
+    for (int k = 0; k < 3; ++k, f.Next()) builder.Add(shape, f.Current());
+    builder.Add(shape, BRepBuilderAPI_MakeFace(gp_Pln(gp_Pnt(0, 0, 5), gp_Dir(0, 0, 1))).Face());
+    for (; f.More(); f.Next()) builder.Add(shape, f.Current());
+    ASSERT_TRUE(BRepTools::Write(shape, path.c_str()));
+  }
+  for (int threads : {1, 2}) {
+    io::ImportOptions options;
+    options.threads = threads;
+    try {
+      io::import_model(path, options);
+      ADD_FAILURE() << "no error for the unbounded face";
+    } catch (const Error& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find(path), std::string::npos) << what;
+      EXPECT_NE(what.find("face 3 (plane)"), std::string::npos) << what;
+      EXPECT_NE(what.find("infinite surface"), std::string::npos) << what;
+    }
+    options.skip_bad_faces = true;
+    io::ImportReport report;
+    const Model model = io::import_model(path, options, &report);
+    ASSERT_EQ(model.open_shells.size(), 1u);
+    EXPECT_EQ(model.open_shells[0].patches().size(), 6u);
+    ASSERT_EQ(report.skipped_faces.size(), 1u);
+    EXPECT_NE(report.skipped_faces[0].find("face 3 (plane)"), std::string::npos) << report.skipped_faces[0];
+  }
 }
 
 }  // namespace
