@@ -67,23 +67,11 @@ const char* surface_type_name(const Handle(Geom_Surface)& s) {
 // The face's surface as a B-spline restricted to the face's parameter range, in the
 // parametrisation its pcurves use; `period_u`, `period_v` get the periods of periodic
 // directions (0 otherwise), so that loops can be moved into the domain by whole periods.
-// A plane's range is the box of `loops` (its pcurves, already read): OCCT's UVBounds would
-// look every pcurve up again, composing locations each time (a tenth of a .brep's import).
-geom::NurbsSurface face_surface(const TopoDS_Face& face, const std::vector<TrimLoop>& loops, double& period_u,
-                                double& period_v) {
+geom::NurbsSurface face_surface(const TopoDS_Face& face, double& period_u, double& period_v) {
   const Handle(Geom_Surface) surface = BRep_Tool::Surface(face);
   if (surface.IsNull()) throw Error(ErrorCode::kUnsupported, "the face has no surface");
   Standard_Real u0, u1, v0, v1;
-  if (GeomAdaptor_Surface(surface).GetType() == GeomAbs_Plane && !loops.empty()) {
-    geom::Box2 box;
-    for (const TrimLoop& loop : loops) box.extend(loop.bounds());
-    u0 = box.min.x();
-    u1 = box.max.x();
-    v0 = box.min.y();
-    v1 = box.max.y();
-  } else {
-    BRepTools::UVBounds(face, u0, u1, v0, v1);
-  }
+  BRepTools::UVBounds(face, u0, u1, v0, v1);
   Handle(Geom_BSplineSurface) bs = Handle(Geom_BSplineSurface)::DownCast(surface->Copy());
   if (bs.IsNull()) {
     bs = GeomConvert::SurfaceToBSplineSurface(new Geom_RectangularTrimmedSurface(surface, u0, u1, v0, v1));
@@ -253,10 +241,9 @@ FaceGeometry face_geometry(const TopoDS_Face& face, const TopTools_IndexedMapOfS
   }
   const NurbsFace converted = nurbs_face(face);
   double period_u = 0.0, period_v = 0.0;
-  std::vector<TrimLoop> loops = wire_loops(converted.face, converted.original_edge, edges, 0.0);
-  geom::NurbsSurface surface = face_surface(converted.face, loops, period_u, period_v);
-  return {std::move(surface), std::move(loops), geom::CoordinateMap::identity(), geom::CoordinateMap::identity(),
-          period_u, period_v};
+  geom::NurbsSurface surface = face_surface(converted.face, period_u, period_v);
+  return {std::move(surface), wire_loops(converted.face, converted.original_edge, edges, 0.0),
+          geom::CoordinateMap::identity(), geom::CoordinateMap::identity(), period_u, period_v};
 }
 
 // How close a pcurve carried to the patch's parameters stays to the exact one, as a fraction

@@ -125,7 +125,7 @@ TEST(ImportErrors, AStepFileWithoutShapes) {
   expect_import_error(path, "no shape");
 }
 
-// A face that cannot be converted (an unbounded plane: no wire) among good ones: an error naming
+// A face that cannot be converted (an unbounded plane) among good ones: an error naming
 // the file, the face and its type; with skip_bad_faces, the others imported and the face
 // reported, in face order whatever the thread count.
 TEST(ImportErrors, ABadFaceIsNamedOrSkippedOnRequest) {
@@ -150,7 +150,7 @@ TEST(ImportErrors, ABadFaceIsNamedOrSkippedOnRequest) {
       const std::string what = e.what();
       EXPECT_NE(what.find(path), std::string::npos) << what;
       EXPECT_NE(what.find("face 3 (plane)"), std::string::npos) << what;
-      EXPECT_NE(what.find("has no wire"), std::string::npos) << what;
+      EXPECT_NE(what.find("infinite surface"), std::string::npos) << what;
     }
     options.skip_bad_faces = true;
     io::ImportReport report;
