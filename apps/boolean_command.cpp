@@ -1,6 +1,7 @@
 // brep boolean OP A B -o OUT: union, intersection or difference of two models' solids.
 
 #include <chrono>
+#include <cmath>
 #include <ostream>
 
 #include <fmt/format.h>
@@ -19,7 +20,7 @@ namespace brep::cli {
 namespace {
 
 constexpr const char* kHelp = R"(usage: brep boolean union|intersection|difference A B -o OUT [--json] [--fuzzy T] [--threads N]
-                    [--time-limit SEC] [--memory-limit MIB] [--schema ap214|ap242]
+                    [--tolerance-growth G] [--time-limit SEC] [--memory-limit MIB] [--schema ap214|ap242]
 
 The Boolean of the solids of A and B (formats: {}; a model with several solids stands for
 their union), written to OUT in A's length unit. Prints the result's summary (solids, patches, volume, area, validity) and
@@ -28,10 +29,13 @@ reported.
   --fuzzy T     faces and edges closer than T (model units) are one: near-coincident faces
                 merge; the operation and the result's validity use T as the tolerance when it
                 exceeds the models' own [0]
+  --tolerance-growth G  where the result is not valid at the tolerance (faces just a tolerance
+                apart), run again at twice it, up to G times it; the result's tolerance is
+                reported; 1 never grows it [4]
   --threads N   surface pairs in parallel; 0 for all cores [0]
   --time-limit SEC  give up with an error after SEC seconds; 0 for no limit [0]
   --memory-limit MIB  give up with an error when the heap has grown by MIB mebibytes; 0 for no limit [0]
-  --json        the summary as JSON, with "op", "milliseconds" and the SSI statistics
+  --json        the summary as JSON, with "op", "milliseconds", "tolerance" and the SSI statistics
   --schema      the STEP schema of OUT [ap214]
 )";
 
@@ -52,7 +56,7 @@ const Model& only_solids(const Model& m, const std::string& path) {
 }  // namespace
 
 int boolean_command(Args args, std::ostream& out, std::ostream& err) {
-  const Arguments a(args, {"-o", "--threads", "--schema", "--time-limit", "--memory-limit", "--fuzzy"},
+  const Arguments a(args, {"-o", "--threads", "--schema", "--time-limit", "--memory-limit", "--fuzzy", "--tolerance-growth"},
                     {"--help", "--json"});
   if (a.flag("--help")) {
     out << fmt::format(kHelp, model_formats());
@@ -73,6 +77,10 @@ int boolean_command(Args args, std::ostream& out, std::ostream& err) {
   options.time_limit = a.number("--time-limit", 0.0);
   if (!(options.time_limit >= 0.0)) throw UsageError("option '--time-limit' must not be negative");
   options.memory_limit = a.mebibytes("--memory-limit", 0);
+  options.max_tolerance_growth = a.number("--tolerance-growth", options.max_tolerance_growth);
+  if (!(options.max_tolerance_growth >= 1.0) || !std::isfinite(options.max_tolerance_growth)) {
+    throw UsageError("option '--tolerance-growth' must be a number of at least 1");
+  }
   boolean::BooleanStats stats;
   const auto start = std::chrono::steady_clock::now();
   Model result = boolean::combine(op, only_solids(ma, a.positional()[1]), only_solids(mb, a.positional()[2]), options,
@@ -80,12 +88,14 @@ int boolean_command(Args args, std::ostream& out, std::ostream& err) {
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   result.length_unit = ma.length_unit;
   if (!result.solids.empty()) save_model(*output, result, save);
-  const ModelSummary summary = summarize(result, Tolerance{options.tolerance});
+  const ModelSummary summary = summarize(result, Tolerance{result.tolerance});
+  const bool grown = result.tolerance > options.tolerance;
   if (a.flag("--json")) {
     JsonWriter j(out);
     j.begin_object();
     j.key("op").value(boolean::to_string(op));
     j.key("milliseconds").value(ms);
+    j.key("tolerance").value(result.tolerance);
     j.key("patch_pairs").value(stats.patch_pairs).key("branches").value(stats.branches).key("cuts").value(stats.cuts);
     j.key("empty").value(result.solids.empty());
     j.key("volume").value(summary.volume).key("area").value(summary.area);
@@ -95,6 +105,10 @@ int boolean_command(Args args, std::ostream& out, std::ostream& err) {
   } else {
     out << fmt::format("{} of {} and {}: {:.1f} ms, {} patch pairs, {} intersection curves\n", boolean::to_string(op),
                        a.positional()[1], a.positional()[2], ms, stats.patch_pairs, stats.cuts);
+    if (grown) {
+      out << fmt::format("note: no valid result at the tolerance {:.3g}; made at {:.3g} (--tolerance-growth)\n",
+                         options.tolerance, result.tolerance);
+    }
     if (result.solids.empty()) {
       out << "the result is empty: nothing written\n";
     } else {

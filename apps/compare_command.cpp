@@ -73,7 +73,7 @@ int compare_command(Args args, std::ostream& out, std::ostream& err) {
   // OCCT on the same solids: the engine's united operands, converted.
   const Solid ua = boolean::unite(ma, options), ub = boolean::unite(mb, options);
   const double theirs_ms = milliseconds([&] { theirs = io::oracle_boolean(occt_op, ua, ub, options.tolerance); });
-  const ModelSummary s_ours = summarize(ours, Tolerance{options.tolerance});
+  const ModelSummary s_ours = summarize(ours, Tolerance{ours.tolerance});
   const ModelSummary s_theirs = summarize(theirs, Tolerance{options.tolerance});
   const io::OracleCheck occt_view = ours.solids.empty() ? io::OracleCheck{true, 0, 0, {}, {}} : io::oracle_check(ours);
   const bool ours_valid = s_ours.valid() && occt_view.valid && occt_view.free_edges == 0;

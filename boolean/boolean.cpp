@@ -368,6 +368,12 @@ std::string_view to_string(Operation op) {
 
 namespace {
 
+// A result whose pieces did not meet within the tolerance: the operation at a larger one may
+// still make a valid solid (see BooleanOptions::max_tolerance_growth).
+struct InvalidResult : Error {
+  explicit InvalidResult(const std::string& why) : Error(ErrorCode::kNotConverged, why) {}
+};
+
 // A result with an edge that only one face uses is open there: the pieces did not meet (a
 // sliver the cuts missed, a cut a tolerance off its twin). A clear error, not a wrong solid.
 void require_closed(const Model& result) {
@@ -376,9 +382,8 @@ void require_closed(const Model& result) {
       const Edge& edge = solid.edges()[e];
       if (edge.degenerate || edge.uses.size() != 1) continue;
       const SegmentUse& u = edge.uses.front();
-      throw Error(ErrorCode::kNotConverged,
-                  fmt::format("boolean: the result is open: its edge {} (patch {} loop {} segment {}) has no twin",
-                              e, u.patch, u.loop, u.segment));
+      throw InvalidResult(fmt::format("boolean: the result is open: its edge {} (patch {} loop {} segment {}) has no twin",
+                                      e, u.patch, u.loop, u.segment));
     }
   }
 }
@@ -388,7 +393,7 @@ void require_closed(const Model& result) {
 // where it shows, cheaply: consecutive segments' ends, and each twin's middle on the other.
 void require_joined(const Model& result, double tol) {
   const auto fail = [](const std::string& what) {
-    throw Error(ErrorCode::kNotConverged, "boolean: the result is not valid: " + what);
+    throw InvalidResult("boolean: the result is not valid: " + what);
   };
   const auto at = [](const TrimmedPatch& p, const geom::Vec2& uv) { return p.surface.evaluate(uv.x(), uv.y()); };
   for (const Solid& solid : result.solids) {
@@ -420,16 +425,12 @@ void require_joined(const Model& result, double tol) {
   }
 }
 
-// One Boolean of two solids within the budget of the whole operation (a model's solids are
-// united first, all on one budget).
-Model combine_within(Operation op, const Solid& first, const Solid& second, const BooleanOptions& options,
-                     const Budget& budget, BooleanStats* stats) {
-  require_closed(first, "A");
-  require_closed(second, "B");
+// One Boolean of two closed solids at the tolerance `tol`.
+Model combine_at(Operation op, const Solid& first, const Solid& second, double tol, const BooleanOptions& options,
+                 const Budget& budget, BooleanStats* stats) {
   const bool swap = op != Operation::kDifference && fingerprint(second) < fingerprint(first);
   const Solid& a = swap ? second : first;
   const Solid& b = swap ? first : second;
-  const double tol = options.tolerance;
   std::vector<geom::Box3> boxes_a, boxes_b;
   for (const TrimmedPatch& p : a.patches()) boxes_a.push_back(geom::tight_box(p.surface));
   for (const TrimmedPatch& p : b.patches()) boxes_b.push_back(geom::tight_box(p.surface));
@@ -469,6 +470,7 @@ Model combine_within(Operation op, const Solid& first, const Solid& second, cons
       (c.along_b ? sb.along[j] : sb.cuts[j]).push_back(c.on_b);
     }
   }
+  s.tolerance = tol;
   if (stats) *stats = s;
   drop_repeated(a, sa, tol);
   drop_repeated(b, sb, tol);
@@ -494,12 +496,40 @@ Model combine_within(Operation op, const Solid& first, const Solid& second, cons
   return result;
 }
 
+// Each retry doubles the tolerance.
+constexpr double kToleranceGrowth = 2.0;
+
+// One Boolean of two solids within the budget of the whole operation (a model's solids are
+// united first, all on one budget), at the given tolerance or, where its result is not valid,
+// at a grown one.
+Model combine_within(Operation op, const Solid& first, const Solid& second, const BooleanOptions& options,
+                     const Budget& budget, BooleanStats* stats) {
+  require_closed(first, "A");
+  require_closed(second, "B");
+  if (!(options.tolerance > 0.0) || !(options.max_tolerance_growth >= 1.0) || !std::isfinite(options.max_tolerance_growth)) {
+    throw Error(ErrorCode::kInvalidArgument,
+                fmt::format("boolean: the tolerance ({}) must be positive and its growth ({}) finite and at least 1",
+                            options.tolerance, options.max_tolerance_growth));
+  }
+  for (double tol = options.tolerance;; tol *= kToleranceGrowth) {
+    try {
+      return combine_at(op, first, second, tol, options, budget, stats);
+    } catch (const InvalidResult& e) {
+      if (tol * kToleranceGrowth > options.tolerance * options.max_tolerance_growth * (1.0 + 1e-12)) {
+        if (tol == options.tolerance) throw;
+        throw Error(e.code(), fmt::format("{} (at {:.3g}, after {:.3g} gave no valid result either)", e.what(), tol,
+                                          options.tolerance));
+      }
+    }
+  }
+}
+
 Solid unite_within(const Model& m, const BooleanOptions& options, const Budget& budget) {
   if (m.solids.empty()) throw Error(ErrorCode::kInvalidArgument, "boolean: the model has no closed solid");
   Solid acc = m.solids.front();
   for (std::size_t k = 1; k < m.solids.size(); ++k) {
     Model u = combine_within(Operation::kUnion, acc, m.solids[k], options, budget, nullptr);
-    acc = merge_shells(u.solids, kVertexReach * options.tolerance);  // not empty: neither operand is
+    acc = merge_shells(u.solids, kVertexReach * u.tolerance);  // not empty: neither operand is
   }
   return acc;
 }

@@ -21,6 +21,10 @@ std::string_view to_string(Operation op);
 
 struct BooleanOptions {
   double tolerance = 1e-7;  // linear: linking edges, classification's "on" band
+  // Faces just a tolerance apart are on the fence: their pieces may come out a tolerance off
+  // their twins, an invalid result. Then the operation runs again at twice the tolerance, up
+  // to this many times the given one (1: never); the result's Model::tolerance says which held.
+  double max_tolerance_growth = 4.0;
   int threads = 0;          // surface pairs in parallel; 0: all cores
   // Seconds the operation may take before it gives up with a brep::Error; 0: no limit.
   double time_limit = 0.0;
@@ -33,6 +37,7 @@ struct BooleanStats {
   int patch_pairs = 0;  // pairs of patches whose boxes overlap
   int branches = 0;     // SSI branches over all pairs
   int cuts = 0;         // pieces of branches inside both trimmed regions
+  double tolerance = 0.0;  // the tolerance the result was made at (see max_tolerance_growth)
 };
 
 // A op B for closed solids. The result may be empty (no solid) or hold several shells in one

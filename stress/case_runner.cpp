@@ -82,7 +82,7 @@ Engine run_engine(Operation op, const Solid& a, const Solid& b, double tol, cons
   e.report.volume = volume(e.result);
   e.report.solids = static_cast<int>(e.result.solids.size());
   for (const Solid& s : e.result.solids) {
-    const std::vector<Defect> defects = check(s, Tolerance{tol});
+    const std::vector<Defect> defects = check(s, Tolerance{e.result.tolerance});
     e.report.defects += static_cast<int>(defects.size());
     if (!defects.empty() && e.report.error.empty()) e.report.error = defects.front().message;
   }
@@ -213,7 +213,7 @@ CaseReport run_case(const StressCase& c, const RunOptions& options) {
       running_volume = vb;
     } else {
       try {
-        running = boolean::as_one_solid(carried.result, {.tolerance = c.tolerance});
+        running = boolean::as_one_solid(carried.result, {.tolerance = carried.result.tolerance});
       } catch (const Error& e) {
         degrade(r, Verdict::kError, fmt::format("step {}: the result's solids cannot be joined: {}", k + 1, e.what()));
         break;

@@ -254,6 +254,27 @@ TEST(Cli, BooleanFuzzyMergesNearCoincidentFaces) {
   EXPECT_EQ(run_cli("boolean union " + pair + " --fuzzy nan").exit_code, 2);
 }
 
+// Boxes overlapping by exactly the tolerance (1e-7): no valid union at it, one at twice it,
+// which the CLI says; --tolerance-growth 1 makes that an error, and bad values are refused.
+TEST(Cli, BooleanGrowsTheToleranceForFacesOneToleranceApart) {
+  ASSERT_EQ(run_cli("make box -o " + temp("grow_a.btx")).exit_code, 0);
+  ASSERT_EQ(run_cli("make box --size 1,0.5,0.75 --center 0.9999999,0.2,0.1 -o " + temp("grow_b.btx")).exit_code, 0);
+  const std::string pair = temp("grow_a.btx") + " " + temp("grow_b.btx") + " -o " + temp("grow_u.btx");
+  const CliRun grown = run_cli("boolean union " + pair);
+  ASSERT_EQ(grown.exit_code, 0) << grown.output;
+  EXPECT_NE(grown.output.find("made at 2e-07"), std::string::npos) << grown.output;
+  EXPECT_NE(grown.output.find("valid: yes"), std::string::npos) << grown.output;
+  // 1 + 0.375 less the overlap 1e-7 x 0.5 x 0.75, within the grown tolerance times the area.
+  EXPECT_NEAR(printed_volume(grown.output), 1.375 - 3.75e-8, 2e-7 * 8.5) << grown.output;
+  const CliRun json = run_cli("boolean union " + pair + " --json");
+  EXPECT_NE(json.output.find("\"tolerance\":1.9999999999999999e-07"), std::string::npos) << json.output;
+  const CliRun strict = run_cli("boolean union " + pair + " --tolerance-growth 1");
+  EXPECT_EQ(strict.exit_code, 1) << strict.output;
+  EXPECT_NE(strict.output.find("the result is not valid"), std::string::npos) << strict.output;
+  EXPECT_EQ(run_cli("boolean union " + pair + " --tolerance-growth 0.5").exit_code, 2);
+  EXPECT_EQ(run_cli("boolean union " + pair + " --tolerance-growth inf").exit_code, 2);
+}
+
 TEST(Cli, MeshWritesAClosedMeshOfABooleanResult) {
   ASSERT_EQ(run_cli("make box --size 2,2,2 -o " + temp("mesh_box.btx")).exit_code, 0);
   ASSERT_EQ(run_cli("make cylinder --radius 0.5 --height 4 --center 1,1,-1 -o " + temp("mesh_drill.btx")).exit_code, 0);

@@ -18,6 +18,8 @@
 #include <gtest/gtest.h>
 
 #include "base/error.hpp"
+#include "boolean/boolean.hpp"
+#include "brep/validity.hpp"
 #include "stress/closed_forms.hpp"
 #include "stress/isolated_run.hpp"
 #include "stress/stress_run.hpp"
@@ -270,13 +272,6 @@ TEST(StressRegressions, ATangentLineAndAnInnerContactNeedTheSharpenedFoot) {
   expect_passes(2, 45, "a sphere touching the inside of a sphere at a point");
 }
 
-// Faces exactly the tolerance apart: the union came out open (a cut a tolerance off its
-// twin). Until that is handled, an open result is a clear error, not a wrong solid.
-TEST(StressRegressions, BoxesAToleranceApartEndInAClearError) {
-  expect_verdict(2, 93, "boxes side by side apart by 1x the tolerance", Verdict::kError,
-                 "the result is open: its edge");
-}
-
 // Overlaps of ten and twenty tolerances: the short cut across the overlap was no longer than
 // the vertex reach (then ten tolerances) and closed on itself, and no face point fitted in the
 // sliver. Ends within three tolerances are one vertex now, and slivers a few parametric
@@ -294,11 +289,33 @@ TEST(StressRegressions, CutEndsNearAConesApexMeet) {
   expect_passes(2, 76, "ten Booleans of primitives of every kind");
 }
 
-// Boxes overlapping by exactly the tolerance: the result's twins are a tolerance apart (at the
-// limit of its validity). A clear error, not a solid that fails its own check.
-TEST(StressRegressions, BoxesOverlappingByOneToleranceEndInAClearError) {
-  expect_verdict(2, 82, "boxes side by side overlapping by 1x the tolerance", Verdict::kError,
-                 "the result is not valid");
+// Faces exactly one tolerance apart (boxes with top faces, or sides, overlapping or apart by
+// 1x): at the tolerance the result's twins came out a tolerance apart, at the limit of its
+// validity. The operation runs again at twice the tolerance, where they are one (valid,
+// volumes within 1e-6 of the closed forms); without that growth it is a clear error.
+TEST(StressRegressions, FacesOneToleranceApartMakeAResultAtTwiceTheTolerance) {
+  expect_passes(2, 71, "boxes with top faces 1x the tolerance apart");
+  expect_passes(2, 82, "boxes side by side overlapping by 1x the tolerance");
+  expect_passes(2, 93, "boxes side by side apart by 1x the tolerance");
+  const StressCase c = generate_case(2, 82);
+  const Solid a = make_solid(c.first, Tolerance{c.tolerance}), b = make_solid(c.steps[0].tool, Tolerance{c.tolerance});
+  boolean::BooleanOptions options;
+  options.tolerance = c.tolerance;
+  boolean::BooleanStats stats;
+  const Model grown = boolean::combine(boolean::Operation::kUnion, a, b, options, &stats);
+  EXPECT_EQ(grown.tolerance, 2.0 * c.tolerance);
+  EXPECT_EQ(stats.tolerance, grown.tolerance);
+  ASSERT_EQ(grown.solids.size(), 1u);
+  EXPECT_TRUE(check(grown.solids[0], Tolerance{grown.tolerance}).empty());
+  options.max_tolerance_growth = 1.0;
+  try {
+    boolean::combine(boolean::Operation::kUnion, a, b, options);
+    ADD_FAILURE() << "a valid union at the tolerance itself";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("the result is not valid"), std::string::npos) << e.what();
+  }
+  options.max_tolerance_growth = 0.5;
+  EXPECT_THROW(boolean::combine(boolean::Operation::kUnion, a, b, options), Error);
 }
 
 // Coaxial cylinders of one radius: each cap's circle on the other's wall came out of SSI in
