@@ -84,6 +84,31 @@ std::pair<Piece, Piece> split(const Piece& p) {
 
 double width(const Cone& c) { return c.valid ? c.angle : 4.0; }
 
+// Whether q's control polygon lies more than `tol` to one side of the band that holds p (its
+// chord's line, widened to reach all of p's control points): then no point of q is within tol
+// of p. Boxes cannot tell nearly parallel curves a few tolerances apart (coaxial circles): the
+// band can once the pieces are flat, long before they are as small as the gap.
+bool fat_line_apart(const Piece& p, const Piece& q, double tol) {
+  const Vec2 a = p.h.front().head<2>() / p.h.front()[2];
+  const Vec2 d = p.h.back().head<2>() / p.h.back()[2] - a;
+  const double length = d.norm();
+  if (!(length > 0.0)) return false;
+  const Vec2 n(-d.y() / length, d.x() / length);
+  double lo = 0.0, hi = 0.0;
+  for (const HPoint& h : p.h) {
+    const double s = n.dot(Vec2(h.head<2>() / h[2]) - a);
+    lo = std::min(lo, s);
+    hi = std::max(hi, s);
+  }
+  bool above = true, below = true;
+  for (const HPoint& h : q.h) {
+    const double s = n.dot(Vec2(h.head<2>() / h[2]) - a);
+    above = above && s > hi + tol;
+    below = below && s < lo - tol;
+  }
+  return above || below;
+}
+
 std::vector<Piece> pieces_of(const NurbsCurve2& c) {
   std::vector<Piece> out;
   for (BezierPolygon2& b : bezier_polygons(c)) out.push_back(make_piece(std::move(b.points), b.first, b.last, 0));
@@ -118,6 +143,7 @@ class Search {
                                 o_.max_pairs, p.t0, q.t0));
       }
       if (!p.box.overlaps(q.box, o_.tolerance)) continue;
+      if (fat_line_apart(p, q, o_.tolerance) || fat_line_apart(q, p, o_.tolerance)) continue;
       if (separated_as_lines(p.cone, q.cone)) {
         // At most one crossing: Newton, else split until it converges or the pieces are tiny.
         if (newton_crossing(p, q)) continue;

@@ -67,6 +67,23 @@ TEST(CurveIntersection, CirclesMeetInTwoPointsOrTouch) {
   EXPECT_LE((t.crossings[0].point - Vec2(2, 0)).norm(), 1e-6);
 }
 
+// Concentric circles ten tolerances apart: boxes overlap down to pieces as small as the gap
+// (millions of pairs); the pieces' fat lines part them once they are flat (some ten thousand).
+// Nothing in common; at a tenth of the tolerance apart, one overlap of the whole circle.
+TEST(CurveIntersection, ConcentricCirclesAFewTolerancesApartDoNotMeet) {
+  CurveIntersectionOptions o;
+  o.tolerance = 1e-7;
+  o.max_pairs = 100000;  // boxes alone would need millions
+  const NurbsCurve2 inner = circle2(Vec2(0.5, -0.25), 1.0);
+  const CurveIntersections apart = intersect(inner, circle2(Vec2(0.5, -0.25), 1.0 + 1e-6), o);
+  EXPECT_TRUE(apart.crossings.empty());
+  EXPECT_TRUE(apart.overlaps.empty());
+  const CurveIntersections near = intersect(inner, circle2(Vec2(0.5, -0.25), 1.0 + 1e-8), o);
+  EXPECT_TRUE(near.crossings.empty());
+  ASSERT_EQ(near.overlaps.size(), 1u);
+  EXPECT_NEAR(near.overlaps[0].ta1 - near.overlaps[0].ta0, inner.last_param() - inner.first_param(), 1e-9);
+}
+
 TEST(CurveIntersection, ArcOfTheSameCircleIsAnOverlap) {
   const NurbsCurve2 whole = circle2(Vec2(0, 0), 1.0);
   const NurbsCurve2 arc = reparametrized(circle_arc<2>(Vec2(0, 0), Vec2::UnitX(), Vec2::UnitY(), 1.0, 0.5, 2.0), 10, 20);
