@@ -187,6 +187,8 @@ PatchCuts cut_curves(const TrimmedPatch& a, const TrimmedPatch& b, double tol, c
   PatchCuts out;
   ssi::SsiOptions options;
   options.budget = budget;
+  // Surfaces closer than the tolerance everywhere are one face (concentric spheres 1e-8 apart).
+  options.coincidence_distance = tol;
   // Planes meet planes a tolerance short of their edges (near-coincident boxes); curved
   // surfaces keep their domains (a widened plane would graze them past its corners).
   // Parallel planes are left alone: their coincident regions must stay on the faces.

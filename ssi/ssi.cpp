@@ -350,9 +350,46 @@ bool same_surface(const geom::NurbsSurface& a, const geom::NurbsSurface& b, doub
   return true;
 }
 
+// Samples per knot span and direction for within_everywhere.
+constexpr int kCoincidenceGrid = 5;
+
+// Every sample of `from` (a kCoincidenceGrid square on each knot span) within `distance` of `to`.
+bool samples_within(const geom::NurbsSurface& from, const geom::NurbsSurface& to, double distance) {
+  const auto spans = [](const std::vector<double>& knots, int degree, int count) {
+    std::vector<double> breaks{knots[static_cast<std::size_t>(degree)]};
+    for (int k = degree + 1; k <= count; ++k) {
+      if (knots[static_cast<std::size_t>(k)] > breaks.back()) breaks.push_back(knots[static_cast<std::size_t>(k)]);
+    }
+    return breaks;
+  };
+  const std::vector<double> bu = spans(from.knots_u(), from.degree_u(), from.count_u());
+  const std::vector<double> bv = spans(from.knots_v(), from.degree_v(), from.count_v());
+  for (std::size_t i = 0; i + 1 < bu.size(); ++i) {
+    for (std::size_t j = 0; j + 1 < bv.size(); ++j) {
+      for (int si = 0; si < kCoincidenceGrid; ++si) {
+        for (int sj = 0; sj < kCoincidenceGrid; ++sj) {
+          const double u = bu[i] + (bu[i + 1] - bu[i]) * si / (kCoincidenceGrid - 1);
+          const double v = bv[j] + (bv[j + 1] - bv[j]) * sj / (kCoincidenceGrid - 1);
+          if (geom::closest_point(to, from.evaluate(u, v)).distance > distance) return false;
+        }
+      }
+    }
+  }
+  return true;
+}
+
+// Surfaces with different nets that are one surface within `distance` (see
+// SsiOptions::coincidence_distance). The first sample decides most pairs (boxes cannot: a
+// sphere's control box turns with its net).
+bool within_everywhere(const geom::NurbsSurface& a, const geom::NurbsSurface& b, double distance) {
+  return distance > 0.0 && samples_within(a, b, distance) && samples_within(b, a, distance);
+}
+
 CoincidentRegion whole_domains(const geom::NurbsSurface& a, const geom::NurbsSurface& b) {
   CoincidentRegion r;
-  r.same_orientation = true;
+  const double u = 0.5 * (a.first_u() + a.last_u()), v = 0.5 * (a.first_v() + a.last_v());
+  const geom::SurfaceProjection foot = geom::closest_point(b, a.evaluate(u, v));
+  r.same_orientation = a.normal(u, v).dot(b.normal(foot.u, foot.v)) >= 0.0;
   r.rectangles_a.emplace_back(Vec2(a.first_u(), a.first_v()), Vec2(a.last_u(), a.last_v()));
   r.rectangles_b.emplace_back(Vec2(b.first_u(), b.first_v()), Vec2(b.last_u(), b.last_v()));
   return r;
@@ -364,7 +401,8 @@ SsiResult intersect(const geom::NurbsSurface& a, const geom::NurbsSurface& b, co
   const SurfacePair s(a, b, options);
   SsiResult result;
   result.model_size = s.size();
-  if (same_surface(a, b, s.point_tolerance())) {
+  if (same_surface(a, b, s.point_tolerance()) ||
+      within_everywhere(a, b, options.coincidence_distance)) {
     result.regions.push_back(whole_domains(a, b));
     return result;
   }

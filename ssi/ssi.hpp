@@ -43,6 +43,11 @@ struct SsiOptions {
   int max_halvings = 40;     // step halvings before a marching error
   int max_refinements = 8;   // rounds of point insertion while fitting
   Budget budget;             // the caller's time and memory budget, checked by the pair search and marching
+  // Surfaces within this distance of each other (model units, not a fraction of L) at a grid
+  // of points on every knot span of both are one surface, coincident over both domains, though
+  // their nets differ (concentric spheres a tenth of the Boolean's tolerance apart). 0: only
+  // surfaces with the same net are.
+  double coincidence_distance = 0.0;
 };
 
 enum PointFlag : std::uint8_t {

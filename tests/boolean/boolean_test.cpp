@@ -240,6 +240,22 @@ TEST(Boolean, NearCoincidentFacesATenthOfTheToleranceApart) {
   check_stacked(-1e-8, area_times_tolerance);
 }
 
+// Concentric spheres a tenth of the tolerance apart, their nets turned apart (their poles and
+// seams elsewhere): one surface to the Boolean, though no control point agrees. SSI had marched
+// along the coincidence until the time ran out. The union is the larger ball, the intersection
+// the smaller, either difference empty, all within the area times the tolerance.
+TEST(Boolean, ConcentricSpheresATenthOfTheToleranceApart) {
+  const double r = 1.1, gap = 1e-8, tol = 1e-7;
+  const Solid a = make_sphere(r, Placement{Vec3(0.2, -0.1, 0.3), Vec3(0.6, 0.0, 0.8), Vec3(0.0, 1.0, 0.0)});
+  const Solid b = make_sphere(r + gap, Placement{Vec3(0.2, -0.1, 0.3)});
+  const double band = 4.0 * kPi * r * r * tol;
+  const auto [u, i, d] = combine_valid(a, b);
+  EXPECT_NEAR(volume(u), 4.0 / 3.0 * kPi * std::pow(r + gap, 3), band);
+  EXPECT_NEAR(volume(i), 4.0 / 3.0 * kPi * std::pow(r, 3), band);
+  EXPECT_NEAR(volume(d), 0.0, band);
+  EXPECT_NEAR(volume(combine(Operation::kDifference, b, a)), 0.0, band);
+}
+
 // Faces ten tolerances apart merge when asked (the operation's tolerance raised to the fuzzy
 // value): the union of boxes a hair apart is one solid.
 TEST(Boolean, AFuzzyToleranceMergesNearCoincidentFaces) {

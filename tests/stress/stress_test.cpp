@@ -272,6 +272,12 @@ TEST(StressRegressions, ATangentLineAndAnInnerContactNeedTheSharpenedFoot) {
   expect_passes(2, 45, "a sphere touching the inside of a sphere at a point");
 }
 
+// Concentric spheres 1e-8 apart: SSI marched along the coincidence until the time ran out.
+// Surfaces within the tolerance of each other everywhere are one now (Boolean.ConcentricSpheres...).
+TEST(StressRegressions, ConcentricSpheresATenthOfTheToleranceApart) {
+  expect_passes(2, 49, "concentric spheres, radii 0.1x the tolerance apart");
+}
+
 // Overlaps of ten and twenty tolerances: the short cut across the overlap was no longer than
 // the vertex reach (then ten tolerances) and closed on itself, and no face point fitted in the
 // sliver. Ends within three tolerances are one vertex now, and slivers a few parametric
