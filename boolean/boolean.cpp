@@ -506,17 +506,21 @@ Model combine_within(Operation op, const Solid& first, const Solid& second, cons
                      const Budget& budget, BooleanStats* stats) {
   require_closed(first, "A");
   require_closed(second, "B");
-  if (!(options.tolerance > 0.0) || !(options.max_tolerance_growth >= 1.0) || !std::isfinite(options.max_tolerance_growth)) {
+  if (!(options.tolerance > 0.0) || !std::isfinite(options.tolerance) || !(options.max_tolerance_growth >= 1.0) ||
+      !std::isfinite(options.max_tolerance_growth)) {
     throw Error(ErrorCode::kInvalidArgument,
-                fmt::format("boolean: the tolerance ({}) must be positive and its growth ({}) finite and at least 1",
+                fmt::format("boolean: the tolerance ({}) must be positive and finite, and its growth ({}) finite and "
+                            "at least 1",
                             options.tolerance, options.max_tolerance_growth));
   }
-  for (double tol = options.tolerance;; tol *= kToleranceGrowth) {
+  // Growth by powers of two (exact): at most log2(max_tolerance_growth) retries.
+  for (double growth = 1.0;; growth *= kToleranceGrowth) {
+    const double tol = growth * options.tolerance;
     try {
       return combine_at(op, first, second, tol, options, budget, stats);
     } catch (const InvalidResult& e) {
-      if (tol * kToleranceGrowth > options.tolerance * options.max_tolerance_growth * (1.0 + 1e-12)) {
-        if (tol == options.tolerance) throw;
+      if (growth * kToleranceGrowth > options.max_tolerance_growth) {
+        if (growth == 1.0) throw;
         throw Error(e.code(), fmt::format("{} (at {:.3g}, after {:.3g} gave no valid result either)", e.what(), tol,
                                           options.tolerance));
       }
