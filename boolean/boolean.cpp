@@ -161,6 +161,23 @@ std::optional<geom::Vec2> face_point(const TrimmedPatch& patch, const Cycle& cyc
   // A point a hair from a curve may be classified from the wrong side where the solids touch
   // (next to a tangent line the other surface is within the tolerance): the first point clear
   // by a good margin is taken, else the clearest one found.
+  const auto clear_of = [&](const geom::Vec2& q, double radius) {
+    for (std::size_t at = 0; at < curves.size(); ++at) {
+      if (boxes[at].squared_distance(q) < radius * radius && geom::closest_point(curves[at], q).distance < radius) {
+        return false;
+      }
+    }
+    return true;
+  };
+  // No curve crosses the way from the segment to p + delta * left (the face there is this
+  // cycle's, not one nested in it a hair inside: a hole 10 tolerances in from a trim): the discs
+  // of radius t / 2 around the points t = delta / 2, delta / 4, ... from the segment cover it.
+  const auto reached = [&](const geom::Vec2& p, const geom::Vec2& left, double delta) {
+    for (double t = 0.5 * delta; t > ptol; t *= 0.5) {
+      if (!clear_of(p + t * left, 0.5 * t)) return false;
+    }
+    return true;
+  };
   const double good = kClearFacePoint * domain.diagonal();
   std::optional<geom::Vec2> best;
   double best_delta = 0.0;
@@ -183,12 +200,7 @@ std::optional<geom::Vec2> face_point(const TrimmedPatch& patch, const Cycle& cyc
         const std::optional<int> winding =
             cycle_box.contains(q, ptol) ? TrimLoop::winding_number(cycle_pieces, q, ptol) : std::optional<int>(0);
         if (!winding || (*winding != 0) != ccw) continue;
-        const bool clear = std::all_of(curves.begin(), curves.end(), [&](const geom::NurbsCurve2& other) {
-          const std::size_t at = static_cast<std::size_t>(&other - curves.data());
-          return boxes[at].squared_distance(q) >= 0.25 * delta * delta ||
-                 geom::closest_point(other, q).distance >= 0.5 * delta;
-        });
-        if (!clear) continue;
+        if (!clear_of(q, 0.5 * delta) || !reached(p, left, delta)) continue;
         if (delta >= good) return q;
         best = q;
         best_delta = delta;
@@ -452,6 +464,13 @@ Model combine_at(Operation op, const Solid& first, const Solid& second, double t
         throw Error(e.code(), fmt::format("boolean: patch {} of A with patch {} of B: {}", i, j, e.what()));
       }
     });
+  }
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    if (found[k].ambiguous_offset > 0.0) {
+      throw InvalidResult(fmt::format("boolean: patch {} of A and patch {} of B are parallel {:.3g} apart, between "
+                                      "the tolerance ({:.3g}) and {} times it: neither one face nor two",
+                                      pairs[k].first, pairs[k].second, found[k].ambiguous_offset, tol, kOffsetReach));
+    }
   }
   Side sa{a, std::vector<std::vector<geom::NurbsCurve2>>(a.patches().size()),
           std::vector<std::vector<geom::NurbsCurve2>>(a.patches().size()),

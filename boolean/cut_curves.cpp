@@ -189,6 +189,9 @@ PatchCuts cut_curves(const TrimmedPatch& a, const TrimmedPatch& b, double tol, c
   options.budget = budget;
   // Surfaces closer than the tolerance everywhere are one face (concentric spheres 1e-8 apart).
   options.coincidence_distance = tol;
+  // Parallel surfaces farther apart than this are two faces: clear of the vertex reach, so the
+  // edges on them stay apart too.
+  options.apart_distance = kOffsetReach * tol;
   // Planes meet planes a tolerance short of their edges (near-coincident boxes); curved
   // surfaces keep their domains (a widened plane would graze them past its corners).
   // Parallel planes are left alone: their coincident regions must stay on the faces.
@@ -201,6 +204,7 @@ PatchCuts cut_curves(const TrimmedPatch& a, const TrimmedPatch& b, double tol, c
                     normal(a.surface).cross(normal(b.surface)).norm() > kParallelSine;
   if (wide) r = ssi::intersect(widened(a.surface, kWidening * tol), widened(b.surface, kWidening * tol), options);
   out.branches = static_cast<int>(r.branches.size());
+  out.ambiguous_offset = r.ambiguous_offset;
   for (const ssi::SsiBranch& br : r.branches) {
     require_fitted(br, kVertexReach * tol);
     const double t0 = br.curve.first_param(), t1 = br.curve.last_param();
@@ -252,6 +256,9 @@ PatchCuts cut_curves(const TrimmedPatch& a, const TrimmedPatch& b, double tol, c
       // Outside either region, or along trims of both (an edge on an edge): no new edge.
       if (in_a == Containment::kOut || in_b == Containment::kOut) continue;
       if (in_a == Containment::kOn && in_b == Containment::kOn) continue;
+      // Along a trim for no more than the vertex reach: a curve touching the trim from outside
+      // (a circle grazing a cap's rim where two cylinders touch), one vertex, not an edge.
+      if ((in_a == Containment::kOn || in_b == Containment::kOn) && s1 - s0 <= kVertexReach * tol) continue;
       CutCurve c{loop ? br.curve : geom::segment(br.curve, s0, s1), std::move(*on_a), std::move(*on_b), loop};
       c.along_a = in_a == Containment::kOn;
       c.along_b = in_b == Containment::kOn;

@@ -24,10 +24,16 @@ struct CutCurve {
 struct PatchCuts {
   std::vector<CutCurve> cuts;
   int branches = 0;  // SSI branches before cutting
+  // Where the surfaces are parallel at a distance between the tolerance and kOffsetReach of
+  // it: that distance (neither one face nor two at this tolerance); else 0.
+  double ambiguous_offset = 0.0;
 };
 
 // Ends of cut curves and trims within this many linear tolerances are one vertex.
 inline constexpr double kVertexReach = 3.0;
+// Parallel surfaces more than this many linear tolerances apart are two faces, nearer than one
+// they are one; in between the Boolean needs a larger tolerance.
+inline constexpr double kOffsetReach = 4.0;
 
 // `tol`: linear tolerance (model units).
 PatchCuts cut_curves(const TrimmedPatch& a, const TrimmedPatch& b, double tol, const Budget& budget = {});

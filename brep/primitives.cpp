@@ -125,7 +125,12 @@ namespace {
 // outward normal is n = a x b; the trim circle starts at the point of the lateral surface's
 // seam so that the edges link.
 TrimmedPatch disk(const Vec3& c, const Vec3& a, const Vec3& b, const Vec3& x, double r, const Tolerance& tol) {
-  geom::NurbsSurface s = plane(c, a, b, -r, r, -r, r);
+  // The plane reaches past the rim: a circle a hair wider (the cap of a coaxial cylinder a
+  // tenth of a tolerance larger) stays inside its domain instead of grazing the square's edges,
+  // where the intersection would leave the domain for a short arc and the cut fall apart.
+  constexpr double kPlaneMargin = 1.25;
+  const double h = kPlaneMargin * r;
+  geom::NurbsSurface s = plane(c, a, b, -h, h, -h, h);
   // uv of the point c + r x: (r x.a, r x.b); start the circle at that angle.
   const double start = std::atan2(x.dot(b), x.dot(a));
   std::vector<TrimSegment> segments;

@@ -8,6 +8,7 @@
 #include "ssi/contact.hpp"
 #include "ssi/edge_crossings.hpp"
 #include "ssi/march.hpp"
+#include "ssi/offset_surfaces.hpp"
 #include "ssi/pair_search.hpp"
 #include "ssi/tangent_curve.hpp"
 
@@ -350,48 +351,32 @@ bool same_surface(const geom::NurbsSurface& a, const geom::NurbsSurface& b, doub
   return true;
 }
 
-// Samples per knot span and direction for within_everywhere.
-constexpr int kCoincidenceGrid = 5;
-
-// Every sample of `from` (a kCoincidenceGrid square on each knot span) within `distance` of `to`.
-bool samples_within(const geom::NurbsSurface& from, const geom::NurbsSurface& to, double distance) {
-  const auto spans = [](const std::vector<double>& knots, int degree, int count) {
-    std::vector<double> breaks{knots[static_cast<std::size_t>(degree)]};
-    for (int k = degree + 1; k <= count; ++k) {
-      if (knots[static_cast<std::size_t>(k)] > breaks.back()) breaks.push_back(knots[static_cast<std::size_t>(k)]);
-    }
-    return breaks;
-  };
-  const std::vector<double> bu = spans(from.knots_u(), from.degree_u(), from.count_u());
-  const std::vector<double> bv = spans(from.knots_v(), from.degree_v(), from.count_v());
-  for (std::size_t i = 0; i + 1 < bu.size(); ++i) {
-    for (std::size_t j = 0; j + 1 < bv.size(); ++j) {
-      for (int si = 0; si < kCoincidenceGrid; ++si) {
-        for (int sj = 0; sj < kCoincidenceGrid; ++sj) {
-          const double u = bu[i] + (bu[i + 1] - bu[i]) * si / (kCoincidenceGrid - 1);
-          const double v = bv[j] + (bv[j + 1] - bv[j]) * sj / (kCoincidenceGrid - 1);
-          if (geom::closest_point(to, from.evaluate(u, v)).distance > distance) return false;
-        }
-      }
-    }
-  }
-  return true;
+std::pair<Vec2, Vec2> whole_domain(const geom::NurbsSurface& s) {
+  return {Vec2(s.first_u(), s.first_v()), Vec2(s.last_u(), s.last_v())};
 }
 
-// Surfaces with different nets that are one surface within `distance` (see
-// SsiOptions::coincidence_distance). The first sample decides most pairs (boxes cannot: a
-// sphere's control box turns with its net).
-bool within_everywhere(const geom::NurbsSurface& a, const geom::NurbsSurface& b, double distance) {
-  return distance > 0.0 && samples_within(a, b, distance) && samples_within(b, a, distance);
+// The orientation where `on` lies on `other`, at the middle of its domain.
+bool same_orientation(const geom::NurbsSurface& on, const geom::NurbsSurface& other) {
+  const double u = 0.5 * (on.first_u() + on.last_u()), v = 0.5 * (on.first_v() + on.last_v());
+  const geom::SurfaceProjection foot = geom::closest_point(other, on.evaluate(u, v));
+  return on.normal(u, v).dot(other.normal(foot.u, foot.v)) >= 0.0;
 }
 
 CoincidentRegion whole_domains(const geom::NurbsSurface& a, const geom::NurbsSurface& b) {
   CoincidentRegion r;
-  const double u = 0.5 * (a.first_u() + a.last_u()), v = 0.5 * (a.first_v() + a.last_v());
-  const geom::SurfaceProjection foot = geom::closest_point(b, a.evaluate(u, v));
-  r.same_orientation = a.normal(u, v).dot(b.normal(foot.u, foot.v)) >= 0.0;
-  r.rectangles_a.emplace_back(Vec2(a.first_u(), a.first_v()), Vec2(a.last_u(), a.last_v()));
-  r.rectangles_b.emplace_back(Vec2(b.first_u(), b.first_v()), Vec2(b.last_u(), b.last_v()));
+  r.same_orientation = same_orientation(a, b);
+  r.rectangles_a.push_back(whole_domain(a));
+  r.rectangles_b.push_back(whole_domain(b));
+  return r;
+}
+
+// One surface (or both) lying wholly on the other: its whole domain, and where its feet fell.
+CoincidentRegion covered_domains(const geom::NurbsSurface& a, const geom::NurbsSurface& b, const OffsetPair& o) {
+  if (o.a_on_b && o.b_on_a) return whole_domains(a, b);
+  CoincidentRegion r;
+  r.same_orientation = o.a_on_b ? same_orientation(a, b) : same_orientation(b, a);
+  r.rectangles_a.push_back(o.a_on_b ? whole_domain(a) : std::pair{o.feet_on_a.min, o.feet_on_a.max});
+  r.rectangles_b.push_back(o.b_on_a ? whole_domain(b) : std::pair{o.feet_on_b.min, o.feet_on_b.max});
   return r;
 }
 
@@ -401,10 +386,17 @@ SsiResult intersect(const geom::NurbsSurface& a, const geom::NurbsSurface& b, co
   const SurfacePair s(a, b, options);
   SsiResult result;
   result.model_size = s.size();
-  if (same_surface(a, b, s.point_tolerance()) ||
-      within_everywhere(a, b, options.coincidence_distance)) {
+  if (same_surface(a, b, s.point_tolerance())) {
     result.regions.push_back(whole_domains(a, b));
     return result;
+  }
+  const OffsetPair offset = classify_offset(a, b, options.coincidence_distance,
+                                            std::max(options.apart_distance, options.coincidence_distance), s.size());
+  switch (offset.kind) {
+    case OffsetKind::kGeneral: break;
+    case OffsetKind::kCoincident: result.regions.push_back(covered_domains(a, b, offset)); return result;
+    case OffsetKind::kApart: return result;
+    case OffsetKind::kAmbiguous: result.ambiguous_offset = offset.distance; return result;
   }
   PieceTree ta(a), tb(b);
   const PairSearch pairs = search_pairs(s, ta, tb);

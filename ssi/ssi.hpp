@@ -48,6 +48,11 @@ struct SsiOptions {
   // their nets differ (concentric spheres a tenth of the Boolean's tolerance apart). 0: only
   // surfaces with the same net are.
   double coincidence_distance = 0.0;
+  // Surfaces at a nearly constant distance beyond this (model units) where one faces the other
+  // do not meet (coaxial cylinders ten tolerances apart, whose walls the search would subdivide
+  // to the tolerance all over). Between coincidence_distance and this the pair is neither:
+  // SsiResult::ambiguous_offset says so and the caller decides. 0: only coincidence is tested.
+  double apart_distance = 0.0;
 };
 
 enum PointFlag : std::uint8_t {
@@ -119,6 +124,9 @@ struct SsiResult {
   std::vector<CoincidentRegion> regions;
   SsiStats stats;
   double model_size = 0.0;  // L
+  // Where the surfaces lie at a nearly constant distance between coincidence_distance and
+  // apart_distance: that distance (no branches are searched for). 0 otherwise.
+  double ambiguous_offset = 0.0;
 };
 
 // Throws brep::Error naming the place (parameters on both surfaces) when a bound runs out.

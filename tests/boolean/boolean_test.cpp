@@ -256,6 +256,52 @@ TEST(Boolean, ConcentricSpheresATenthOfTheToleranceApart) {
   EXPECT_NEAR(volume(combine(Operation::kDifference, b, a)), 0.0, band);
 }
 
+// Coaxial cylinders, a short one over the middle of a long one, their radii 10x and 0.1x the
+// tolerance apart. Ten: the walls are two faces that never meet (SSI had subdivided both to the
+// tolerance, 18 s, and the union's cap ring, ten tolerances wide, took its face point from the
+// hole inside it). A tenth: the short wall lies on the long one (its caps' circles a hair
+// wider than the long wall, once grazing the edges of the cap's square). Volumes within the
+// tolerance band of the closed forms; A - B is the long cylinder's two ends either way.
+TEST(Boolean, CoaxialCylindersTenAndATenthOfTheToleranceApart) {
+  const double r = 0.6, tol = 1e-7;
+  const Placement axis{Vec3(0.1, 0.2, 0.3), Vec3(0.6, 0.0, 0.8), Vec3(0.0, 1.0, 0.0)};
+  const Solid a = make_cylinder(r, 2.0, axis);
+  for (const double gap : {10 * tol, 0.1 * tol}) {
+    SCOPED_TRACE(fmt::format("radii {} apart", gap));
+    const Solid b = make_cylinder(r + gap, 1.0, Placement{axis.origin + 0.5 * axis.axis, axis.axis, axis.ref_direction});
+    const double shell = kPi * ((r + gap) * (r + gap) - r * r);
+    const double band = 2 * kPi * r * 3.0 * tol;
+    const auto [u, i, d] = combine_valid(a, b);
+    EXPECT_NEAR(volume(u), 2 * kPi * r * r + shell, band);
+    EXPECT_NEAR(volume(i), kPi * r * r, band);
+    EXPECT_NEAR(volume(d), kPi * r * r, band);
+    EXPECT_NEAR(volume(combine(Operation::kDifference, b, a)), shell, band);
+  }
+}
+
+// Concentric spheres exactly one tolerance apart are neither one surface nor two at that
+// tolerance (SSI had marched along them until the time ran out): the operation runs at twice
+// it, where they are one.
+TEST(Boolean, ConcentricSpheresOneToleranceApartAreOneAtTwiceIt) {
+  const double r = 0.9, tol = 1e-7;
+  const Solid a = make_sphere(r, Placement{Vec3(0.2, -0.1, 0.3), Vec3(0.6, 0.0, 0.8), Vec3(0.0, 1.0, 0.0)});
+  const Solid b = make_sphere(r + tol, Placement{Vec3(0.2, -0.1, 0.3)});
+  BooleanStats stats;
+  const Model u = combine(Operation::kUnion, a, b, {}, &stats);
+  expect_valid(u);
+  EXPECT_EQ(u.tolerance, 2 * tol);
+  EXPECT_EQ(stats.tolerance, 2 * tol);
+  EXPECT_NEAR(volume(u), 4.0 / 3.0 * kPi * std::pow(r + tol, 3), 4 * kPi * r * r * 2 * tol);
+  BooleanOptions strict;
+  strict.max_tolerance_growth = 1.0;
+  try {
+    combine(Operation::kUnion, a, b, strict);
+    ADD_FAILURE() << "no error without tolerance growth";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("neither one face nor two"), std::string::npos) << e.what();
+  }
+}
+
 // Faces ten tolerances apart merge when asked (the operation's tolerance raised to the fuzzy
 // value): the union of boxes a hair apart is one solid.
 TEST(Boolean, AFuzzyToleranceMergesNearCoincidentFaces) {

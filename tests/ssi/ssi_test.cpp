@@ -330,5 +330,59 @@ TEST(SsiTest, TinyLoopIsFound) {
   EXPECT_NEAR(loop_lengths(r)[0], 2 * std::numbers::pi * radius, 0.05 * 2 * std::numbers::pi * radius);
 }
 
+// Coaxial cylinder walls a short one inside a long one: the distance between them is the same
+// everywhere they face, so sampling tells coincidence, offset and the band between apart (the
+// search would subdivide both walls down to the tolerance: 18 s for ten tolerances).
+TEST(SsiTest, CoaxialWallsAreCoincidentApartOrAmbiguousByTheirDistance) {
+  const double r = 0.6, tol = 1e-7;
+  const auto outer = [&](double gap) { return cylinder_surface(Vec3(0.1, 0.2, 0.3), Vec3(0.6, 0.0, 0.8), r + gap, 0.5, 1.5); };
+  const auto inner = cylinder_surface(Vec3(0.1, 0.2, 0.3), Vec3(0.6, 0.0, 0.8), r, 0.0, 2.0);
+  ssi::SsiOptions options;
+  options.coincidence_distance = tol;
+  options.apart_distance = 4 * tol;
+  // Ten tolerances apart: no intersection, found at once.
+  ssi::SsiResult far = ssi::intersect(inner, outer(10 * tol), options);
+  EXPECT_TRUE(far.branches.empty());
+  EXPECT_TRUE(far.regions.empty());
+  EXPECT_EQ(far.ambiguous_offset, 0.0);
+  EXPECT_LT(far.stats.pairs, 10);
+  // A tenth of a tolerance: the short wall lies on the long one; its feet cover the long one's
+  // middle (z from 0.5 to 1.5 of 0 to 2: v from 0.25 to 0.75), all the way round.
+  ssi::SsiResult on = ssi::intersect(inner, outer(0.1 * tol), options);
+  EXPECT_TRUE(on.branches.empty());
+  ASSERT_EQ(on.regions.size(), 1u);
+  EXPECT_TRUE(on.regions[0].same_orientation);
+  ASSERT_EQ(on.regions[0].rectangles_a.size(), 1u);
+  const auto [lo, hi] = on.regions[0].rectangles_a[0];
+  EXPECT_NEAR(lo[1], 0.25, 1e-6);
+  EXPECT_NEAR(hi[1], 0.75, 1e-6);
+  EXPECT_NEAR(hi[0] - lo[0], 2 * std::numbers::pi, 1e-6);
+  // Two tolerances: neither; the caller decides.
+  ssi::SsiResult between = ssi::intersect(inner, outer(2 * tol), options);
+  EXPECT_TRUE(between.branches.empty());
+  EXPECT_NEAR(between.ambiguous_offset, 2 * tol, 1e-3 * tol);
+  // Without an apart distance there is no band: two tolerances are apart.
+  ssi::SsiOptions no_band;
+  no_band.coincidence_distance = tol;
+  const ssi::SsiResult apart = ssi::intersect(inner, outer(2 * tol), no_band);
+  EXPECT_EQ(apart.ambiguous_offset, 0.0);
+  EXPECT_TRUE(apart.branches.empty());
+}
+
+// Surfaces that cross, or face each other at distances that vary, are left to the search.
+TEST(SsiTest, SurfacesThatAreNoOffsetsAreSearched) {
+  ssi::SsiOptions options;
+  options.coincidence_distance = 1e-7;
+  options.apart_distance = 4e-7;
+  // Walls of a tilted copy: near each other, at distances that vary along the axis.
+  const auto a = cylinder_surface(Vec3::Zero(), Vec3::UnitZ(), 1.0, 0.0, 1.0);
+  const auto b = cylinder_surface(Vec3(0, 0, 0), Vec3(0.05, 0, 1).normalized(), 1.001, 0.0, 1.0);
+  const ssi::SsiResult r = ssi::intersect(a, b, options);
+  EXPECT_EQ(r.ambiguous_offset, 0.0);
+  EXPECT_TRUE(r.regions.empty());
+  EXPECT_FALSE(r.branches.empty());  // the tilted wall crosses the upright one
+  expect_valid(a, b, r, options);
+}
+
 }  // namespace
 }  // namespace brep::test

@@ -278,6 +278,14 @@ TEST(StressRegressions, ConcentricSpheresATenthOfTheToleranceApart) {
   expect_passes(2, 49, "concentric spheres, radii 0.1x the tolerance apart");
 }
 
+// Coaxial cylinders a tenth of a tolerance apart and concentric spheres one tolerance apart:
+// SSI had run out of time along the near-coincidence (Boolean.CoaxialCylindersTenAndATenth...,
+// Boolean.ConcentricSpheresOneToleranceApart...).
+TEST(StressRegressions, NearCoincidentCurvedFacesEndInTime) {
+  expect_passes(1, 5, "coaxial cylinders, radii 0.1x the tolerance apart");
+  expect_passes(1, 16, "concentric spheres, radii 1x the tolerance apart");
+}
+
 // Overlaps of ten and twenty tolerances: the short cut across the overlap was no longer than
 // the vertex reach (then ten tolerances) and closed on itself, and no face point fitted in the
 // sliver. Ends within three tolerances are one vertex now, and slivers a few parametric
