@@ -108,12 +108,28 @@ void consume_seeds(const SurfacePair& s, const std::vector<SsiPoint>& points, co
   }
 }
 
+// The states of a branch with each seam point on its neighbour's side of the seam, and each
+// pole point's free parameter (anything there) taken from its neighbour along the branch: the
+// pcurves then run on smoothly instead of jumping across the domain (a box face through a
+// sphere's seam meridian and both its poles: points on the seam came out on either side).
+std::vector<State> consistent_states(const SurfacePair& s, std::vector<State> x) {
+  if (x.size() < 2) return x;
+  for (std::size_t k = 1; k < x.size(); ++k) x[k] = s.copy_near(x[k], x[k - 1]);
+  for (std::size_t k = 0; k < x.size(); ++k) {
+    const State& from = x[k == 0 ? 1 : k - 1];
+    for (int slot = 0; slot < 4; ++slot) {
+      if (s.on_pole(x[k], slot) && !s.on_pole(from, slot)) x[k][slot ^ 1] = from[slot ^ 1];
+    }
+  }
+  return x;
+}
+
 SsiBranch make_branch(const SurfacePair& s, const Trace& trace) {
   SsiBranch b;
   b.closed = trace.closed;
   b.start = trace.start;
   b.end = trace.end;
-  for (const State& x : trace.states) b.points.push_back(s.point(x));
+  for (const State& x : consistent_states(s, trace.states)) b.points.push_back(s.point(x));
   return b;
 }
 

@@ -46,10 +46,14 @@ SurfacePair::SurfacePair(const geom::NurbsSurface& a, const geom::NurbsSurface& 
   }
 }
 
+bool SurfacePair::on_pole(const State& x, int k) const {
+  const double eps = 1e-12 * (high_[k] - low_[k]);
+  return (degenerate_[k][0] && x[k] <= low_[k] + eps) || (degenerate_[k][1] && x[k] >= high_[k] - eps);
+}
+
 bool SurfacePair::on_pole(const State& x) const {
   for (int k = 0; k < 4; ++k) {
-    const double eps = 1e-12 * (high_[k] - low_[k]);
-    if ((degenerate_[k][0] && x[k] <= low_[k] + eps) || (degenerate_[k][1] && x[k] >= high_[k] - eps)) return true;
+    if (on_pole(x, k)) return true;
   }
   return false;
 }

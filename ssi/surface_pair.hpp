@@ -50,8 +50,10 @@ class SurfacePair {
   double period(int k) const { return period_[k]; }
   // The edge where slot k is at its low (high) bound collapses to a point (a pole).
   bool degenerate(int k, bool high) const { return degenerate_[k][high ? 1 : 0]; }
-  // Whether x lies on a pole of either surface.
+  // Whether x lies on a pole of either surface; on_pole(x, k): on the pole where slot k is at
+  // its bound (the other parameter of that surface, slot k ^ 1, is then anything).
   bool on_pole(const State& x) const;
+  bool on_pole(const State& x, int k) const;
   State clamped(const State& x) const;
   // B's foot point of p from local_foot's `foot`, searched on from there, and from the seam's
   // other copy too (local_foot stops on a seam that p lies just across), the nearer one.

@@ -384,5 +384,31 @@ TEST(SsiTest, SurfacesThatAreNoOffsetsAreSearched) {
   expect_valid(a, b, r, options);
 }
 
+// A plane through a sphere's axis and its seam meets it in two meridians, the seam and the one
+// opposite, pole to pole. Seam points came out on either copy of the seam and pole points with
+// any longitude: the pcurves jumped across the domain and the fit strayed 0.05. Each meridian's
+// pcurve is one longitude now, and both fit.
+TEST(SsiTest, APlaneThroughASpheresSeamAndPolesGivesTwoMeridians) {
+  const Vec3 axis = Vec3(0.2, -0.3, 1.0).normalized();
+  const Vec3 x_axis = Vec3(1.0, 0.0, -0.2).normalized();
+  const Vec3 seam = (x_axis - x_axis.dot(axis) * axis).normalized();
+  const auto sphere = geom::sphere_surface(Vec3(0.1, 0.2, 0.3), 0.6, axis, x_axis);
+  const auto plane = plane_surface(Vec3(0.1, 0.2, 0.3) - 1.0 * seam - 1.0 * axis, 2.0 * seam, 2.0 * axis);
+  const ssi::SsiResult r = ssi::intersect(sphere, plane);
+  expect_valid(sphere, plane, r);
+  ASSERT_EQ(r.branches.size(), 2u);
+  std::vector<double> longitudes;
+  for (const ssi::SsiBranch& b : r.branches) {
+    EXPECT_TRUE(b.fit_converged);
+    const double u = b.points[b.points.size() / 2].uv_a[0];
+    for (const ssi::SsiPoint& p : b.points) EXPECT_NEAR(p.uv_a[0], u, 1e-6);
+    longitudes.push_back(u);
+  }
+  std::sort(longitudes.begin(), longitudes.end());
+  // The seam (0 or 2 pi) and pi.
+  EXPECT_NEAR(std::min(longitudes[0], std::abs(longitudes[1] - 2 * std::numbers::pi)), 0.0, 1e-6);
+  EXPECT_TRUE(std::abs(longitudes[0] - std::numbers::pi) < 1e-6 || std::abs(longitudes[1] - std::numbers::pi) < 1e-6);
+}
+
 }  // namespace
 }  // namespace brep::test

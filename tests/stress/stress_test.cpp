@@ -286,6 +286,14 @@ TEST(StressRegressions, NearCoincidentCurvedFacesEndInTime) {
   expect_passes(1, 16, "concentric spheres, radii 1x the tolerance apart");
 }
 
+// A box face through a sphere's seam meridian and both poles: the branch's seam points came out
+// on either copy of the seam and its pole points at any longitude, and the fit strayed
+// (SsiTest.APlaneThroughASpheresSeamAndPolesGivesTwoMeridians).
+TEST(StressRegressions, ABoxFaceThroughASpheresSeamAndPoles) {
+  expect_passes(1, 19, "a box face through a sphere's seam and poles");
+  expect_passes(2, 41, "a box face through a sphere's seam and poles");
+}
+
 // Overlaps of ten and twenty tolerances: the short cut across the overlap was no longer than
 // the vertex reach (then ten tolerances) and closed on itself, and no face point fitted in the
 // sliver. Ends within three tolerances are one vertex now, and slivers a few parametric
