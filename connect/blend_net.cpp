@@ -47,4 +47,23 @@ geom::NurbsSurface BlendNet::surface() const {
   return geom::NurbsSurface(3, 3, ku, knots_v(), columns() + 1, rows(), p);
 }
 
+void move_onto_curves(BlendNet& net, const geom::NurbsCurve3& c0, const geom::NurbsCurve3& c1) {
+  for (const geom::NurbsCurve3* c : {&c0, &c1}) {
+    if (c->degree() != 3 || c->size() != net.columns() + 1) {
+      throw Error(ErrorCode::kInvalidArgument,
+                  fmt::format("blend net: a curve of degree {} with {} control points for {} blends", c->degree(),
+                              c->size(), net.pieces()));
+    }
+  }
+  const int last = net.rows() - 1;
+  for (int column = 0; column < net.columns(); ++column) {
+    const geom::Vec3 d0 = c0.control_point(column) - net.at(column, 0);
+    const geom::Vec3 d1 = c1.control_point(column) - net.at(column, last);
+    net.at(column, 0) += d0;
+    net.at(column, 1) += d0;
+    net.at(column, last) += d1;
+    net.at(column, last - 1) += d1;
+  }
+}
+
 }  // namespace brep::connect

@@ -6,9 +6,15 @@
 
 #include <vector>
 
+#include "geom/nurbs_curve.hpp"
 #include "geom/nurbs_surface.hpp"
 
 namespace brep::connect {
+
+// Blends per segment of the connection curves: one per third, so that the seed's G1 points (the
+// images of a segment's boundary control points, at thirds) are the blends' corners, and the
+// curves trued up to the faces there (curve_fit_to_face) have a cubic piece per blend.
+constexpr int kBlendsPerSegment = 3;
 
 class BlendNet {
  public:
@@ -36,5 +42,10 @@ class BlendNet {
   int spans_v_ = 0;
   std::vector<geom::Vec3> points_;
 };
+
+// The net's outer rows moved onto new curves (Bezier pieces with triple knots, one per blend,
+// as curve_fit_to_face makes them), the rows next to them moved with them so that every cross
+// tangent stays what it was. Throws brep::Error when a curve's pieces do not match the net's.
+void move_onto_curves(BlendNet& net, const geom::NurbsCurve3& c0, const geom::NurbsCurve3& c1);
 
 }  // namespace brep::connect

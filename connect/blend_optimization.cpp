@@ -10,6 +10,11 @@ namespace {
 
 using geom::Vec3;
 
+// The spring on the rows next to the curves, relative to the energy's mean diagonal: strong
+// enough to keep G1 between the corners near the interpolated tangents, weak enough that the
+// constraints stay well conditioned (1e3 costs a factor 10 in the G1 and C1 residuals).
+constexpr double kCrossTangentHold = 100.0;
+
 // Unknown k = column * inner + (row - 1), inner = rows - 2.
 struct Unknowns {
   int columns = 0, rows = 0;
@@ -20,6 +25,14 @@ struct Unknowns {
 };
 
 }  // namespace
+
+std::vector<double> g1_constraint_parameters(int segments) {
+  std::vector<double> t;
+  for (int i = 0; i < segments; ++i) {
+    for (int k = 0; k < 3; ++k) t.push_back(i + k / 3.0);
+  }
+  return t;
+}
 
 double shape_energy(const BlendNet& net, const EnergyWeights& weights) {
   const Eigen::SparseMatrix<double> a =
@@ -88,6 +101,21 @@ OptimizedBlends optimize_blends(const BlendNet& initial, const ConnectionCurves&
     a = s_part + g_part;
     f += g_part * x0;
   }
+  {
+    // The rows next to the curves held to the start's (the faces' cross tangents, interpolated
+    // through four points per blend) by a spring kCrossTangentHold times the energy's mean
+    // diagonal: G1 is exact only at the blends' corners, and the energy alone bends the cross
+    // tangent away between them (0.08 degrees on the example, 0.0006 with the spring).
+    const double mu = kCrossTangentHold * a.diagonal().sum() / static_cast<double>(a.rows());
+    std::vector<Eigen::Triplet<double>> t;
+    for (int c = 0; c < x.columns; ++c) {
+      for (int l : {1, x.inner()}) t.emplace_back(x.of(c, l), x.of(c, l), mu);
+    }
+    Eigen::SparseMatrix<double> d(x.count(), x.count());
+    d.setFromTriplets(t.begin(), t.end());
+    a += d;
+    f += d * x0;
+  }
 
   // Constraints, with a name for each.
   std::vector<Eigen::Triplet<double>> b;
@@ -107,37 +135,26 @@ OptimizedBlends optimize_blends(const BlendNet& initial, const ConnectionCurves&
     }
   }
   // G1 where the seed puts it: at the images of the boundary control points of every segment's
-  // blend, u = 0, 1/3, 2/3 of segment i (its end is the next one's start). Segment i is blends
-  // 2i and 2i + 1, so 1/3 falls at 2/3 of blend 2i and 2/3 at 1/3 of blend 2i + 1.
-  for (int i = 0; i < curves.segments; ++i) {
-    for (int k = 0; k < 3; ++k) {
-      const int piece = 2 * i + (k == 2 ? 1 : 0);
-      const double u = k == 0 ? 0.0 : (k == 1 ? 2.0 / 3.0 : 1.0 / 3.0);
-      const std::array<double, 4> bernstein{(1 - u) * (1 - u) * (1 - u), 3 * u * (1 - u) * (1 - u), 3 * u * u * (1 - u), u * u * u};
-      const double at = i + k / 3.0;
-      for (int side = 0; side < 2; ++side) {
-        const int row = side == 0 ? 1 : rows - 2, edge = side == 0 ? 0 : rows - 1;
-        const Vec3 v = outward_derivative(bases[static_cast<std::size_t>(side)], curves.base[static_cast<std::size_t>(side)], at);
-        std::vector<std::pair<int, double>> terms;
-        Vec3 boundary = Vec3::Zero();
-        for (int col = 0; col < 4; ++col) {
-          if (bernstein[static_cast<std::size_t>(col)] == 0.0) continue;
-          terms.emplace_back(x.of(3 * piece + col, row), bernstein[static_cast<std::size_t>(col)]);
-          boundary += bernstein[static_cast<std::size_t>(col)] * initial.at(3 * piece + col, edge);
-        }
-        const double w = side == 0 ? tension.w1 : tension.w2;
-        add(std::move(terms), boundary + w / across * v,
-            fmt::format("G1 to face {} at segment {} + {}/3", side, i, k));
-      }
+  // blend, u = 0, 1/3, 2/3 of segment i (its end is the next one's start): the first column of
+  // each of its three blends.
+  const std::vector<double> g1_at = g1_constraint_parameters(curves.segments);
+  for (std::size_t k = 0; k < g1_at.size(); ++k) {
+    const int column = 3 * static_cast<int>(k);
+    for (int side = 0; side < 2; ++side) {
+      const int row = side == 0 ? 1 : rows - 2, edge = side == 0 ? 0 : rows - 1;
+      const Vec3 v = outward_derivative(bases[static_cast<std::size_t>(side)], curves.base[static_cast<std::size_t>(side)], g1_at[k]);
+      const double w = side == 0 ? tension.w1 : tension.w2;
+      add({{x.of(column, row), 1.0}}, initial.at(column, edge) + w / across * v,
+          fmt::format("G1 to face {} at t = {:.4g}", side, g1_at[k]));
     }
   }
   Eigen::SparseMatrix<double> bm(static_cast<Eigen::Index>(rhs.size()), x.count());
   bm.setFromTriplets(b.begin(), b.end());
   Eigen::MatrixXd bv(static_cast<Eigen::Index>(rhs.size()), 3);
   for (std::size_t r = 0; r < rhs.size(); ++r) bv.row(static_cast<Eigen::Index>(r)) = rhs[r].transpose();
-  // Per segment and outer inner row: 6 unknowns against 3 G1 and 2 C1 rows (the blends were
-  // halved for this); independent for any curves, so the dense rank test is skipped and the
-  // residual check below stands guard.
+  // Per segment and outer inner row: 9 unknowns against 3 G1 and 3 C1 rows (three blends per
+  // segment); independent for any curves, so the dense rank test is skipped and the residual
+  // check below stands guard.
   const ConstrainedSolution s =
       constrained_quadratic_minimum(a, f, bm, bv, {.dependence = 0.0, .residual = 1e-9},
                                     [&](int r) { return names[static_cast<std::size_t>(r)]; });

@@ -5,11 +5,13 @@
 // inner rows. Constraints: interior C1 across every blend boundary, row by row (eq. 13), and
 // exterior G1 at every blend boundary on both curves (eq. 18-19: the cross derivative equals
 // w1 V0, respectively -w2 V1, the base surface's derivative away from its trimmed region),
-// at the images of each segment's boundary control points, u = 0, 1/3, 2/3 of every segment
-// (the halving of every blend gives the unknowns to meet them and C1 at once). The net that
-// meets them with the least thin-plate energy of its displacement from the initial blends.
+// at the images of each segment's boundary control points, u = 0, 1/3, 2/3 of every segment:
+// the first columns of its three blends (kBlendsPerSegment), which gives the unknowns to meet
+// them and C1 at once. The net that meets them with the least thin-plate energy of its
+// displacement from the initial blends.
 
 #include <array>
+#include <vector>
 
 #include "connect/blend_net.hpp"
 #include "connect/connection_curves.hpp"
@@ -32,6 +34,11 @@ struct OptimizedBlends {
   int constraints = 0;
   double residual = 0.0;   // max constraint residual
 };
+
+// The curve parameters of the exterior G1 constraints: i, i + 1/3, i + 2/3 of every segment i
+// (the images of its blend's boundary control points). The deformation holds the curves'
+// tangents exactly there too, so that G1 is exact at them.
+std::vector<double> g1_constraint_parameters(int segments);
 
 // `initial` from initial_blends on the same curves and bases. Throws brep::Error when the
 // constraints cannot be met.

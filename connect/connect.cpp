@@ -8,6 +8,7 @@
 
 #include "base/error.hpp"
 #include "brep/validity.hpp"
+#include "connect/curve_fit_to_face.hpp"
 #include "geom/arc_length.hpp"
 #include "geom/line_segment.hpp"
 #include "geom/reparametrization.hpp"
@@ -75,6 +76,11 @@ Connection connect_faces(const BaseFace& a, const BaseFace& b, const ConnectOpti
   BlendNet net = options.method == BlendMethod::kHermite
                      ? hermite_blends(curves, surfaces, options.tension, options.spans_v)
                      : initial_blends(curves, surfaces, options.tension, options.spans_v);
+  // The curves trued up to the deformed faces at the G1 points, and the blends moved onto them.
+  for (std::size_t k = 0; k < 2; ++k) {
+    curves.base[k].curve = curve_fit_to_face(curves.base[k], surfaces[k], curves.segments);
+  }
+  move_onto_curves(net, curves.base[0].curve, curves.base[1].curve);
   double displacement = 0.0;
   int unknowns = 0, constraints = 0;
   if (options.method == BlendMethod::kOptimized) {

@@ -22,8 +22,8 @@ std::array<Vec3, 4> bezier_of(const geom::NurbsCurve3& c, int i) {
   return {b.control_point(0), b.control_point(1), b.control_point(2), b.control_point(3)};
 }
 
-// The 4 x 4 Bezier patch of segment i, split at u = 1/2 and refined across, into pieces 2i and
-// 2i + 1 of the net.
+// The 4 x 4 Bezier patch of segment i, split into thirds along u and refined across, into pieces
+// 3i, 3i + 1, 3i + 2 of the net.
 void store(BlendNet& net, int i, const Patch& q) {
   std::vector<Vec3> points;
   for (int c = 0; c < 4; ++c) {
@@ -32,12 +32,17 @@ void store(BlendNet& net, int i, const Patch& q) {
   const NurbsSurface patch(3, 3, {0, 0, 0, 0, 1, 1, 1, 1}, {0, 0, 0, 0, 1, 1, 1, 1}, 4, 4, points);
   std::vector<double> across;
   for (int s = 1; s < net.spans_v(); ++s) across.push_back(static_cast<double>(s) / net.spans_v());
-  const auto halves = geom::split(patch, geom::Direction::kU, 0.5);
-  for (int h = 0; h < 2; ++h) {
-    NurbsSurface piece = h == 0 ? halves.first : halves.second;
+  NurbsSurface rest = patch;
+  for (int h = 0; h < kBlendsPerSegment; ++h) {
+    NurbsSurface piece = rest;
+    if (h + 1 < kBlendsPerSegment) {
+      auto [first, second] = geom::split(rest, geom::Direction::kU, static_cast<double>(h + 1) / kBlendsPerSegment);
+      piece = std::move(first);
+      rest = std::move(second);
+    }
     if (!across.empty()) piece = geom::refine_knots(piece, geom::Direction::kV, across);
     for (int c = 0; c < 4; ++c) {
-      for (int l = 0; l < net.rows(); ++l) net.at(3 * (2 * i + h) + c, l) = piece.control_point(c, l);
+      for (int l = 0; l < net.rows(); ++l) net.at(3 * (kBlendsPerSegment * i + h) + c, l) = piece.control_point(c, l);
     }
   }
 }
@@ -59,7 +64,7 @@ Vec3 outward_derivative(const NurbsSurface& s, const CurveOnBase& c, double t) {
 
 BlendNet initial_blends(const ConnectionCurves& curves, const std::array<NurbsSurface, 2>& bases,
                         const Tension& tension, int spans_v) {
-  BlendNet net(2 * curves.segments, spans_v);
+  BlendNet net(kBlendsPerSegment * curves.segments, spans_v);
   const CurveOnBase& c0 = curves.base[0];
   const CurveOnBase& c1 = curves.base[1];
   for (int i = 0; i < curves.segments; ++i) {
@@ -109,7 +114,7 @@ void set_boundary_tangents(BlendNet& net, const ConnectionCurves& curves, const 
       for (int r = 0; r < 4; ++r) {
         values[static_cast<std::size_t>(r)] =
             sign * outward_derivative(bases[static_cast<std::size_t>(side)], curves.base[static_cast<std::size_t>(side)],
-                                      0.5 * (piece + r / 3.0));
+                                      (piece + r / 3.0) / kBlendsPerSegment);
       }
       const std::array<Vec3, 4> d = cubic_through_thirds(values);
       const int edge = side == 0 ? 0 : net.rows() - 1, inner = side == 0 ? 1 : net.rows() - 2;
@@ -124,7 +129,7 @@ void set_boundary_tangents(BlendNet& net, const ConnectionCurves& curves, const 
 
 BlendNet hermite_blends(const ConnectionCurves& curves, const std::array<NurbsSurface, 2>& bases,
                         const Tension& tension, int spans_v) {
-  BlendNet net(2 * curves.segments, spans_v);
+  BlendNet net(kBlendsPerSegment * curves.segments, spans_v);
   const CurveOnBase& c0 = curves.base[0];
   const CurveOnBase& c1 = curves.base[1];
   for (int i = 0; i < curves.segments; ++i) {

@@ -1,8 +1,8 @@
 #pragma once
 // The initial blends (the smooth-connection seed, section 5) and Filip's Hermite blending
 // (eq. 8), the baseline the seed compares against. One bicubic blend per pair of aligned Bezier
-// segments B0_i, B1_i of the connection curves; each is stored as two halves along the curves
-// and refined across into `spans_v` spans (knot insertion, the shape unchanged), which is the
+// segments B0_i, B1_i of the connection curves; each is stored as three blends along the curves
+// (kBlendsPerSegment) and refined across into `spans_v` spans (knot insertion, the shape unchanged), which is the
 // subdivision the optimisation needs to have more unknowns than constraints.
 
 #include <array>

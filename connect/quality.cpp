@@ -14,9 +14,10 @@ namespace {
 using geom::Vec2;
 using geom::Vec3;
 
+// The angle between two lines (normals either way round). atan2 of the cross and dot
+// products, not acos of the cosine: acos cannot tell angles below 2e-8 rad (1.2e-6 degrees).
 double angle_degrees(const Vec3& a, const Vec3& b) {
-  const double c = std::min(1.0, std::abs(a.normalized().dot(b.normalized())));
-  return std::acos(c) * 180.0 / std::numbers::pi;
+  return std::atan2(a.cross(b).norm(), std::abs(a.dot(b))) * 180.0 / std::numbers::pi;
 }
 
 Vec3 normal_of(const geom::NurbsSurface& s, double u, double v) {
@@ -36,7 +37,7 @@ ConnectionQuality measure_connection(const BlendNet& net, const ConnectionCurves
     const geom::NurbsSurface piece = net.piece(i);
     for (int k = 0; k < samples; ++k) {
       const double u = static_cast<double>(k) / samples;
-      const double t = 0.5 * (i + u);  // blend i covers [i / 2, (i + 1) / 2] of the curves
+      const double t = (i + u) / kBlendsPerSegment;  // blend i's share of the curves
       for (int side = 0; side < 2; ++side) {
         const CurveOnBase& c = curves.base[static_cast<std::size_t>(side)];
         const Vec2 uv = c.domain_curve.evaluate(t);
@@ -61,16 +62,14 @@ ConnectionQuality measure_connection(const BlendNet& net, const ConnectionCurves
       q.interior_g1_degrees = std::max(q.interior_g1_degrees, angle_degrees(normal_of(piece, 1.0, v), normal_of(next, 0.0, v)));
     }
   }
-  // The G1 constraint points: u = 0, 1/3, 2/3 of every segment (blend_optimization.hpp).
-  for (int i = 0; i < curves.segments; ++i) {
-    for (int k = 0; k < 3; ++k) {
-      const geom::NurbsSurface piece = net.piece(2 * i + (k == 2 ? 1 : 0));
-      const double u = k == 0 ? 0.0 : (k == 1 ? 2.0 / 3.0 : 1.0 / 3.0);
-      for (int side = 0; side < 2; ++side) {
-        const Vec2 uv = curves.base[static_cast<std::size_t>(side)].domain_curve.evaluate(i + k / 3.0);
-        const double angle = angle_degrees(normal_of(piece, u, side), bases[static_cast<std::size_t>(side)].normal(uv.x(), uv.y()));
-        q.g1_constraint_degrees = std::max(q.g1_constraint_degrees, angle);
-      }
+  // The G1 constraint points: the blends' first columns (blend_optimization.hpp).
+  const std::vector<double> g1_at = g1_constraint_parameters(curves.segments);
+  for (std::size_t k = 0; k < g1_at.size(); ++k) {
+    const geom::NurbsSurface piece = net.piece(static_cast<int>(k));
+    for (int side = 0; side < 2; ++side) {
+      const Vec2 uv = curves.base[static_cast<std::size_t>(side)].domain_curve.evaluate(g1_at[k]);
+      const double angle = angle_degrees(normal_of(piece, 0.0, side), bases[static_cast<std::size_t>(side)].normal(uv.x(), uv.y()));
+      q.g1_constraint_degrees = std::max(q.g1_constraint_degrees, angle);
     }
   }
   q.g0_rms = std::sqrt(sum2 / std::max(count, 1));

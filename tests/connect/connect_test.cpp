@@ -13,6 +13,7 @@
 #include "connect/connect.hpp"
 #include "connect/connection_curves.hpp"
 #include "connect/constrained_minimum.hpp"
+#include "connect/curve_fit_to_face.hpp"
 #include "connect/thin_plate.hpp"
 #include "geom/bounding_box.hpp"
 
@@ -88,6 +89,41 @@ TEST(BaseDeformation, TheDeformedSurfaceHoldsTheConnectionCurve) {
     EXPECT_LE(d.gap, 1e-7) << "face " << k << " after " << d.refinements << " refinements";
     EXPECT_LE(d.displacement, 0.05) << "face " << k;
     EXPECT_GT(d.displacement, 0.0) << "face " << k;
+  }
+}
+
+TEST(CurveFitToFace, TheTruedCurveHoldsItsFaceAndLiesInItsTangentPlaneAtTheG1Points) {
+  const ConnectionCurves c = connection_curves(lower(), upper(), {.eps = 0.2});
+  for (int k = 0; k < 2; ++k) {
+    const CurveOnBase& b = c.base[static_cast<std::size_t>(k)];
+    const NurbsSurface s = deform_to_contain(k == 0 ? lower().surface : upper().surface, b.curve, b.domain_curve, {}).surface;
+    const geom::NurbsCurve3 fitted = curve_fit_to_face(b, s, c.segments);
+    ASSERT_EQ(fitted.size(), 3 * kBlendsPerSegment * c.segments + 1);
+    // Off the tangent plane: the deformed curve by about 1e-5 rad, the trued one by rounding.
+    auto off_plane = [&](const geom::NurbsCurve3& curve, double t) {
+      const Vec2 uv = b.domain_curve.evaluate(t);
+      const Vec3 d = curve.derivative(t, 1);
+      return std::abs(s.normal(uv.x(), uv.y()).normalized().dot(d.normalized()));
+    };
+    double deformed = 0.0, trued = 0.0, gap = 0.0;
+    for (double t : g1_constraint_parameters(c.segments)) {
+      deformed = std::max(deformed, off_plane(b.curve, t));
+      trued = std::max(trued, off_plane(fitted, t));
+    }
+    for (int j = 0; j <= 50 * c.segments; ++j) {
+      const double t = j / 50.0;
+      const Vec2 uv = b.domain_curve.evaluate(t);
+      gap = std::max(gap, (fitted.evaluate(t) - s.evaluate(uv.x(), uv.y())).norm());
+    }
+    EXPECT_GT(deformed, 1e-7) << "face " << k;
+    EXPECT_LE(trued, 1e-12) << "face " << k;
+    EXPECT_LE(gap, 1e-7) << "face " << k;
+    // C1 with equal spans at every joint: the blends built on it can meet C1 along it.
+    for (int j = 1; j < kBlendsPerSegment * c.segments; ++j) {
+      const Vec3 in = fitted.control_point(3 * j) - fitted.control_point(3 * j - 1);
+      const Vec3 out = fitted.control_point(3 * j + 1) - fitted.control_point(3 * j);
+      EXPECT_LE((in - out).norm(), 1e-12) << "joint " << j;
+    }
   }
 }
 
@@ -185,7 +221,7 @@ TEST(Connection, MeetsBothFacesG1AndIsC1Inside) {
   const ConnectionQuality& q = c.quality;
   EXPECT_LE(q.g0_max, 1e-7 * model_size());
   EXPECT_LE(q.g0_rms, q.g0_max);
-  EXPECT_LE(q.g1_constraint_degrees, 1e-3);  // the tangent planes of the deformed faces
+  EXPECT_LE(q.g1_constraint_degrees, 1e-6);  // the curves trued up to the deformed faces there
   EXPECT_LE(q.g1_max_degrees, 0.5);
   EXPECT_LE(q.interior_c1, 1e-9);
   EXPECT_LE(q.interior_g1_degrees, 1e-4);
@@ -225,7 +261,8 @@ TEST(Connection, TensionScalesTheCrossTangentsAndTheGuidelineWarns) {
   const Connection soft = connect_faces(lower(), upper(), o);
   o.tension = {1.0, 1.0};
   const Connection stiff = connect_faces(lower(), upper(), o);
-  const double rs = soft.surface.evaluate_d1(0.3, 0.0).dv.norm(), rt = stiff.surface.evaluate_d1(0.3, 0.0).dv.norm();
+  // At a G1 point (the start of blend 1) the cross tangent is w times the face's derivative.
+  const double rs = soft.surface.evaluate_d1(1.0, 0.0).dv.norm(), rt = stiff.surface.evaluate_d1(1.0, 0.0).dv.norm();
   EXPECT_NEAR(rt / rs, 10.0, 1e-6);
   // Faces a hair apart: w = 1 breaks w1 D0 + w2 D1 <= 3 Hs.
   BaseFace near = upper();
