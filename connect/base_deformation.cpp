@@ -10,6 +10,7 @@
 
 #include "base/error.hpp"
 #include "connect/rational_basis.hpp"
+#include "connect/unrolled_face.hpp"
 #include "geom/gauss_legendre.hpp"
 #include "geom/knot_insertion.hpp"
 #include "geom/knot_vector.hpp"
@@ -123,6 +124,26 @@ double largest_displacement(const NurbsSurface& original, const NurbsSurface& de
   return m;
 }
 
+// min 1/2 x^T K x - f^T x.
+Eigen::MatrixXd free_minimum(const Eigen::SparseMatrix<double>& k, const Eigen::MatrixXd& f) {
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(k);
+  if (solver.info() != Eigen::Success) {
+    throw Error(ErrorCode::kSingular, "deforming a base surface: the energy and curve conditions are singular");
+  }
+  Eigen::MatrixXd x = solver.solve(f);
+  if (!x.allFinite()) throw Error(ErrorCode::kSingular, "deforming a base surface: the solve failed");
+  return x;
+}
+
+// The same over the control points an unrolled surface can take and stay one closed face
+// (unrolled_map): x = M r + o, min over r.
+Eigen::MatrixXd unrolled_minimum(const NurbsSurface& s, const Eigen::SparseMatrix<double>& k, const Eigen::MatrixXd& f) {
+  const UnrolledMap m = unrolled_map(s);
+  const Eigen::SparseMatrix<double> mt = m.map.transpose();
+  const Eigen::SparseMatrix<double> reduced = mt * k * m.map;
+  return m.map * free_minimum(reduced, mt * (f - k * m.offset)) + m.offset;
+}
+
 }  // namespace
 
 DeformedBase deform_to_contain(const NurbsSurface& surface, const geom::NurbsCurve3& curve,
@@ -138,12 +159,8 @@ DeformedBase deform_to_contain(const NurbsSurface& surface, const geom::NurbsCur
     // fitted to rounding errors (a hard constraint would send their control points away).
     const double mu = kPenalty * a.diagonal().sum() / std::max(g.g.diagonal().sum(), 1e-300);
     const Eigen::SparseMatrix<double> k = a + mu * g.g;
-    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(k);
-    if (solver.info() != Eigen::Success) {
-      throw Error(ErrorCode::kSingular, "deforming a base surface: the energy and curve conditions are singular");
-    }
-    const Eigen::MatrixXd x = solver.solve(a * x0 + mu * g.moments);
-    if (!x.allFinite()) throw Error(ErrorCode::kSingular, "deforming a base surface: the solve failed");
+    const Eigen::MatrixXd f = a * x0 + mu * g.moments;
+    const Eigen::MatrixXd x = options.period_u > 0.0 ? unrolled_minimum(refined, k, f) : free_minimum(k, f);
     out.surface = with_points(refined, x);
     out.energy = thin_plate_energy(a, x - x0);
     out.refinements = round;
@@ -152,7 +169,9 @@ DeformedBase deform_to_contain(const NurbsSurface& surface, const geom::NurbsCur
     if (gap.largest <= options.tolerance || round >= options.max_refinements) break;
     const std::vector<double> ku(gap.refine_u.begin(), gap.refine_u.end());
     const std::vector<double> kv(gap.refine_v.begin(), gap.refine_v.end());
-    refined = geom::refine_knots(geom::refine_knots(refined, geom::Direction::kU, ku), geom::Direction::kV, kv);
+    refined = geom::refine_knots(
+        geom::refine_knots(refined, geom::Direction::kU, options.period_u > 0.0 ? twin_knots(refined, options.period_u, ku) : ku),
+        geom::Direction::kV, kv);
   }
   out.displacement = largest_displacement(surface, out.surface);
   return out;

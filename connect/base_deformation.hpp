@@ -20,6 +20,9 @@ struct DeformationOptions {
   double tolerance = 1e-7;   // the largest distance left between the curve and the surface
   int max_refinements = 8;   // rounds of knot insertion
   int samples_per_span = 24;  // points per unit of curve parameter, for measuring the gap
+  // > 0: the surface is unrolled (unrolled_face.hpp), two copies of a face closed in u each this
+  // long; they deform alike, stay C1 where they meet, and are refined alike.
+  double period_u = 0.0;
 };
 
 struct DeformedBase {

@@ -48,6 +48,15 @@ BaseFace base_face(const TrimmedPatch& patch, int loop, int per_piece, const std
   return out;
 }
 
+int winding(const BaseFace& face, double tol) {
+  if (face.polygon.size() < 2 || !(face.period_u > 0.0)) return 0;
+  const Vec2 d = face.polygon.back() - face.polygon.front();
+  for (int k : {1, -1}) {
+    if ((d - Vec2(k * face.period_u, 0.0)).norm() <= tol) return k;
+  }
+  return 0;
+}
+
 void check_polygon(const BaseFace& face, double tol, const std::string& what) {
   const std::vector<Vec2>& p = face.polygon;
   if (p.size() < 4) {
@@ -55,36 +64,41 @@ void check_polygon(const BaseFace& face, double tol, const std::string& what) {
                 fmt::format("{}: the trimming polygon has {} vertices; at least 3 and the first again at the end", what,
                             p.size()));
   }
-  if ((p.back() - p.front()).norm() > tol) {
+  const int around = winding(face, tol);
+  if (around == 0 && (p.back() - p.front()).norm() > tol) {
     throw Error(ErrorCode::kInvalidArgument,
-                fmt::format("{}: the trimming polygon is not closed: its last vertex is {:.3g} from its first", what,
-                            (p.back() - p.front()).norm()));
+                fmt::format("{}: the trimming polygon is not closed: its last vertex is {:.3g} from its first{}", what,
+                            (p.back() - p.front()).norm(),
+                            face.period_u > 0.0 ? " and not one period along the closed face either" : ""));
   }
   const std::size_t n = p.size() - 1;
   const geom::NurbsSurface& s = face.surface;
+  const bool closed_face = face.period_u > 0.0;
   double area = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
     const Vec2& v = p[i];
-    if (!v.allFinite() || v.x() < s.first_u() - tol || v.x() > s.last_u() + tol || v.y() < s.first_v() - tol ||
-        v.y() > s.last_v() + tol) {
+    const bool outside_u = !closed_face && (v.x() < s.first_u() - tol || v.x() > s.last_u() + tol);
+    if (!v.allFinite() || outside_u || v.y() < s.first_v() - tol || v.y() > s.last_v() + tol) {
       throw Error(ErrorCode::kInvalidArgument, fmt::format("{}: polygon vertex {} ({}, {}) lies outside the surface's domain",
                                                            what, i, v.x(), v.y()));
     }
-    if ((p[(i + 1) % n] - v).norm() <= tol) {
+    if ((p[i + 1] - v).norm() <= tol) {
       throw Error(ErrorCode::kInvalidArgument, fmt::format("{}: polygon vertices {} and {} coincide", what, i, (i + 1) % n));
     }
-    area += cross(v, p[(i + 1) % n]);
+    area += cross(v, p[i + 1]);
   }
   for (std::size_t i = 0; i < n; ++i) {
     for (std::size_t j = i + 2; j < n; ++j) {
       if (i == 0 && j == n - 1) continue;  // neighbours through the closing side
-      if (segments_meet(p[i], p[i + 1], p[j], p[(j + 1) % n], tol)) {
+      if (segments_meet(p[i], p[i + 1], p[j], p[j + 1], tol)) {
         throw Error(ErrorCode::kInvalidArgument,
                     fmt::format("{}: the trimming polygon crosses itself (sides {} and {})", what, i, j));
       }
     }
   }
-  if (std::abs(area) <= tol * tol) throw Error(ErrorCode::kInvalidArgument, fmt::format("{}: the trimming polygon encloses no area", what));
+  if (around == 0 && std::abs(area) <= tol * tol) {
+    throw Error(ErrorCode::kInvalidArgument, fmt::format("{}: the trimming polygon encloses no area", what));
+  }
 }
 
 }  // namespace brep::connect

@@ -14,17 +14,27 @@ namespace brep::connect {
 struct BaseFace {
   geom::NurbsSurface surface;
   bool reversed = false;              // the trimmed face's normal is -(Su x Sv)
-  // V_0, V_1, ..., V_l = V_0: the vertices in order, closed by repeating the first.
+  // V_0, V_1, ..., V_l = V_0: the vertices in order, closed by repeating the first. On a face
+  // closed in u (period_u > 0) the polygon may instead wind once around it: V_l = V_0 plus or
+  // minus (period_u, 0), its vertices' u taken continuously (unwrapped) from V_0's.
   std::vector<geom::Vec2> polygon;
+  // > 0: the surface closes on itself across its u ends (first and last columns of control
+  // points equal), and this is last_u - first_u.
+  double period_u = 0.0;
 };
+
+// How far the polygon's last vertex lies from its first along u, in periods: 0 for a polygon
+// closed in the domain, 1 or -1 for one that winds around a closed face.
+int winding(const BaseFace& face, double tol);
 
 // The face's loop `loop` as a polygon through `per_piece` points of every Bezier piece of its
 // segments. Throws brep::Error naming `what` and the loop when it does not exist.
 BaseFace base_face(const TrimmedPatch& patch, int loop, int per_piece, const std::string& what);
 
 // Throws brep::Error naming `what` when the polygon has fewer than 3 vertices, is not closed
-// (its last vertex more than `tol` from its first), has a vertex outside the domain or two
-// consecutive ones that coincide, encloses no area or crosses itself.
+// (its last vertex more than `tol` from its first, or from its first one period along on a
+// closed face), has a vertex outside the domain (in v only, on a closed face) or two
+// consecutive ones that coincide, encloses no area (a closed polygon) or crosses itself.
 void check_polygon(const BaseFace& face, double tol, const std::string& what);
 
 }  // namespace brep::connect

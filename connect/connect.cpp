@@ -3,14 +3,18 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include <fmt/format.h>
 
 #include "base/error.hpp"
 #include "brep/validity.hpp"
 #include "connect/curve_fit_to_face.hpp"
+#include "connect/unrolled_face.hpp"
 #include "geom/arc_length.hpp"
+#include "geom/coordinate_crossings.hpp"
 #include "geom/line_segment.hpp"
+#include "geom/splitting.hpp"
 #include "geom/reparametrization.hpp"
 
 namespace brep::connect {
@@ -51,6 +55,61 @@ std::string guideline(const ConnectionCurves& c, const std::array<geom::NurbsSur
                      w.w1, w.w2, w.w1 * d[0] + w.w2 * d[1], 3 * hs, 3 * hs / (d[0] + d[1]));
 }
 
+// On a face closed in u, the loop of the strip between a curve that runs once around it (on
+// the unrolled face, the kept side on its left) and the face's end on that side: the curve cut
+// where it crosses the seam and both pieces moved into the face's one period, the seam's two
+// sides and the end joining them. Running towards -u the kept side is below the curve (v
+// decreasing), towards +u above it.
+// Where the domain curve (on the unrolled face) crosses the seam between the copies, unless it
+// does so at an end; throws brep::Error when it crosses more than once.
+std::optional<double> seam_crossing(const geom::NurbsCurve2& d, const geom::NurbsSurface& face) {
+  const double t0 = d.first_param(), t1 = d.last_param();
+  const double end_slack = 1e-9 * (t1 - t0);
+  std::vector<double> inner;
+  for (double t : geom::coordinate_crossings(d, 0, face.last_u(), 1e-12 * (t1 - t0))) {
+    if (t > t0 + end_slack && t < t1 - end_slack) inner.push_back(t);
+  }
+  if (inner.size() > 1) {
+    throw Error(ErrorCode::kUnsupported,
+                fmt::format("connection shell: the curve crosses the closed face's seam {} times; once is supported",
+                            inner.size()));
+  }
+  return inner.empty() ? std::nullopt : std::optional<double>(inner.front());
+}
+
+TrimLoop strip_beside(const geom::NurbsCurve2& d, const geom::NurbsSurface& face, double tolerance) {
+  const double u0 = face.first_u(), u1 = face.last_u(), period = u1 - u0;
+  std::vector<geom::NurbsCurve2> path;
+  auto into_period = [&](geom::NurbsCurve2 piece) {
+    const Vec2 mid = piece.evaluate(0.5 * (piece.first_param() + piece.last_param()));
+    const double shift = -period * std::floor((mid.x() - u0) / period);
+    std::vector<Vec2> points = piece.control_points();
+    for (Vec2& p : points) p.x() += shift;
+    return geom::NurbsCurve2(piece.degree(), piece.knots(), std::move(points), piece.weights());
+  };
+  const std::optional<double> seam = seam_crossing(d, face);
+  if (!seam) {
+    path.push_back(into_period(d));
+  } else {
+    auto [before, after] = geom::split(d, *seam);
+    // The part after the seam starts on it; the part before ends where that one ends.
+    path.push_back(into_period(after));
+    path.push_back(into_period(before));
+  }
+  const Vec2 start = path.front().evaluate(path.front().first_param());
+  const Vec2 end = path.back().evaluate(path.back().last_param());
+  const bool towards_minus_u = start.x() > end.x();
+  const double far_v = towards_minus_u ? face.first_v() : face.last_v();
+  // From the path's end down (or up) its seam side, along the far end, back up the other side.
+  const Vec2 a(end.x(), far_v), b(start.x(), far_v);
+  std::vector<TrimSegment> segments;
+  for (geom::NurbsCurve2& p : path) segments.push_back({std::move(p), {}});
+  for (const auto& [from, to] : {std::pair{end, a}, std::pair{a, b}, std::pair{b, start}}) {
+    if ((to - from).norm() > tolerance) segments.push_back({geom::line_segment<2>(from, to), {}});
+  }
+  return TrimLoop(std::move(segments));
+}
+
 }  // namespace
 
 Connection connect_faces(const BaseFace& a, const BaseFace& b, const ConnectOptions& options) {
@@ -64,14 +123,20 @@ Connection connect_faces(const BaseFace& a, const BaseFace& b, const ConnectOpti
   }
   // A bad polygon gives a bad eps here; connection_curves checks the polygons before eps.
   const double eps = options.eps > 0.0 ? options.eps : std::min(polygon_length(a), polygon_length(b)) / 48;
-  ConnectionCurves curves = connection_curves(a, b, {.eps = eps});
+  // Faces closed in u are unrolled (two copies side by side) for loops that run around them.
+  const double closure = options.gap_tolerance;
+  const BaseFace ua = a.period_u > 0.0 ? unrolled_face(a, closure) : a;
+  const BaseFace ub = b.period_u > 0.0 ? unrolled_face(b, closure) : b;
+  ConnectionCurves curves = connection_curves(ua, ub, {.eps = eps});
   double size = 0.0;
   for (const auto& c : curves.base) {
     for (const Vec3& p : c.points) size = std::max(size, (p - curves.base[0].centroid).norm());
   }
-  const DeformationOptions deformation{.weights = options.weights, .tolerance = options.gap_tolerance * size};
-  std::array<DeformedBase, 2> bases{deform_to_contain(a.surface, curves.base[0].curve, curves.base[0].domain_curve, deformation),
-                                    deform_to_contain(b.surface, curves.base[1].curve, curves.base[1].domain_curve, deformation)};
+  auto deformed = [&](const BaseFace& f, const CurveOnBase& c) {
+    const DeformationOptions o{.weights = options.weights, .tolerance = options.gap_tolerance * size, .period_u = f.period_u};
+    return deform_to_contain(f.surface, c.curve, c.domain_curve, o);
+  };
+  std::array<DeformedBase, 2> bases{deformed(ua, curves.base[0]), deformed(ub, curves.base[1])};
   const std::array<geom::NurbsSurface, 2> surfaces{bases[0].surface, bases[1].surface};
   BlendNet net = options.method == BlendMethod::kHermite
                      ? hermite_blends(curves, surfaces, options.tension, options.spans_v)
@@ -92,6 +157,9 @@ Connection connect_faces(const BaseFace& a, const BaseFace& b, const ConnectOpti
   }
   const ConnectionQuality quality = measure_connection(net, curves, surfaces, options.weights);
   std::string warning = guideline(curves, surfaces, options.tension);
+  // A closed face deformed is the first copy of its unrolled surface.
+  if (a.period_u > 0.0) bases[0].surface = first_copy(bases[0].surface);
+  if (b.period_u > 0.0) bases[1].surface = first_copy(bases[1].surface);
   geom::NurbsSurface surface = net.surface();
   return Connection{.curves = std::move(curves),
                     .bases = std::move(bases),
@@ -116,31 +184,47 @@ Solid connection_shell(const Connection& c, const TrimmedPatch& a_patch, int a_l
       if (l != loop) loops.push_back(patch.region.loop(l));
     }
     const geom::NurbsCurve2 d = curve.reversed ? geom::reversed(curve.domain_curve) : curve.domain_curve;
-    loops.push_back(TrimLoop({TrimSegment{.curve = d, .edge = {}}}));
+    const geom::NurbsSurface& surface = c.bases[static_cast<std::size_t>(k)].surface;
+    loops.push_back(curve.drift == Vec2::Zero() ? TrimLoop({TrimSegment{.curve = d, .edge = {}}})
+                                                : strip_beside(d, surface, tolerance));
     return TrimmedPatch{.surface = c.bases[static_cast<std::size_t>(k)].surface,
                         .region = CsgTree2D::from_handedness(std::move(loops), 1e-9),
                         .reversed = patch.reversed};
   };
   patches.push_back(base(0, a_patch, a_loop));
   patches.push_back(base(1, b_patch, b_loop));
-  // The connection surface's rectangle: its u sides meet where the ring closes.
+  // The connection surface's rectangle: its u sides meet where the ring closes. Its sides along
+  // the curves are cut where a curve crosses a closed face's seam, as that face's loop is.
   const double m = c.net.pieces();
-  std::vector<TrimSegment> sides{{geom::line_segment<2>(Vec2(0, 0), Vec2(m, 0)), {}},
-                                 {geom::line_segment<2>(Vec2(m, 0), Vec2(m, 1)), {}},
-                                 {geom::line_segment<2>(Vec2(m, 1), Vec2(0, 1)), {}},
-                                 {geom::line_segment<2>(Vec2(0, 1), Vec2(0, 0)), {}}};
+  auto along = [&](int k, const Vec2& from, const Vec2& to, std::vector<TrimSegment>& out) {
+    const CurveOnBase& curve = c.curves.base[static_cast<std::size_t>(k)];
+    std::optional<double> seam;
+    if (curve.drift != Vec2::Zero()) seam = seam_crossing(curve.domain_curve, c.bases[static_cast<std::size_t>(k)].surface);
+    if (!seam) {
+      out.push_back({geom::line_segment<2>(from, to), {}});
+      return;
+    }
+    const Vec2 cut(kBlendsPerSegment * *seam, from.y());
+    out.push_back({geom::line_segment<2>(from, cut), {}});
+    out.push_back({geom::line_segment<2>(cut, to), {}});
+  };
+  std::vector<TrimSegment> sides;
+  along(0, Vec2(0, 0), Vec2(m, 0), sides);
+  sides.push_back({geom::line_segment<2>(Vec2(m, 0), Vec2(m, 1)), {}});
+  along(1, Vec2(m, 1), Vec2(0, 1), sides);
+  sides.push_back({geom::line_segment<2>(Vec2(0, 1), Vec2(0, 0)), {}});
   patches.push_back(TrimmedPatch{.surface = c.surface,
                                  .region = CsgTree2D::from_handedness({TrimLoop(std::move(sides))}, 1e-9),
                                  .reversed = false});
+  // The connection surface's own normal may run against the base faces': then it is flipped.
+  // Closed curves link either way round (and the check then finds the orientations
+  // inconsistent); curves cut at a seam link only the right way round.
   Solid shell = link_by_geometry(patches, tolerance);
-  // The connection surface's own normal may run against the base faces': then flip it.
-  for (const Defect& d : check(shell, Tolerance{tolerance})) {
-    if (d.kind == DefectKind::kInconsistentOrientation) {
-      patches.back().reversed = !patches.back().reversed;
-      return link_by_geometry(std::move(patches), tolerance);
-    }
-  }
-  return shell;
+  const std::vector<Defect> defects = check(shell, Tolerance{tolerance});
+  if (defects.empty()) return shell;
+  patches.back().reversed = !patches.back().reversed;
+  Solid flipped = link_by_geometry(std::move(patches), tolerance);
+  return check(flipped, Tolerance{tolerance}).size() < defects.size() ? flipped : shell;
 }
 
 }  // namespace brep::connect

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <functional>
 
+#include <Eigen/Eigenvalues>
 #include <fmt/format.h>
 
 #include "base/error.hpp"
@@ -19,6 +20,9 @@ using geom::NurbsCurve3;
 using geom::Vec2;
 using geom::Vec3;
 
+// How close a polygon's last vertex must come to its first (or to its first one period along).
+constexpr double kPolygonTolerance = 1e-12;
+
 [[noreturn]] void fail(const std::string& message) { throw Error(ErrorCode::kInvalidArgument, message); }
 
 // The first curves through a face's polygon (in the given order), before alignment.
@@ -27,19 +31,38 @@ struct FirstCurves {
   std::vector<Vec3> images;    // S(V_i)
   NurbsCurve3 curve;
   NurbsCurve2 domain_curve;
+  Vec2 drift = Vec2::Zero();   // domain_curve's end minus its start: a period on a loop around a closed face
   Vec3 centroid = Vec3::Zero();
   Vec3 normal = Vec3::Zero();  // not yet unit or turned
 };
 
-// Columns x y z u v interpolated at `params` (closed), as a 3D curve and its domain curve.
+// Columns x y z u v interpolated at `params` (closed), as a 3D curve and its domain curve. A
+// domain curve that ends `drift` from its start (once around a closed face) is the closed
+// interpolant of the points less the drift, linear in the parameter, plus that linear part,
+// which a clamped cubic holds exactly (control points at the Greville abscissae).
 std::pair<NurbsCurve3, NurbsCurve2> curve_pair(const std::vector<Vec3>& xyz, const std::vector<Vec2>& uv,
-                                               const std::vector<double>& params) {
+                                               const std::vector<double>& params, const Vec2& drift = Vec2::Zero()) {
+  const double t0 = params.front(), span = params.back() - params.front();
+  auto linear = [&](double t) -> Vec2 { return drift * ((t - t0) / span); };
   Eigen::MatrixXd values(static_cast<Eigen::Index>(xyz.size()), 5);
   for (std::size_t i = 0; i < xyz.size(); ++i) {
-    values.row(static_cast<Eigen::Index>(i)) << xyz[i].x(), xyz[i].y(), xyz[i].z(), uv[i].x(), uv[i].y();
+    const Vec2 d = uv[i] - linear(params[i]);
+    values.row(static_cast<Eigen::Index>(i)) << xyz[i].x(), xyz[i].y(), xyz[i].z(), d.x(), d.y();
   }
   const geom::InterpolatedColumns c = geom::interpolate_cubic_columns(values, true, params);
-  return {geom::curve_of_columns<3>(c, 0), geom::curve_of_columns<2>(c, 3)};
+  NurbsCurve2 domain = geom::curve_of_columns<2>(c, 3);
+  if (drift != Vec2::Zero()) {
+    std::vector<Vec2> points = domain.control_points();
+    const std::vector<double>& k = domain.knots();
+    const int p = domain.degree();
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      double greville = 0.0;
+      for (int j = 1; j <= p; ++j) greville += k[i + static_cast<std::size_t>(j)];
+      points[i] += linear(greville / p);
+    }
+    domain = NurbsCurve2(p, k, std::move(points));
+  }
+  return {geom::curve_of_columns<3>(c, 0), std::move(domain)};
 }
 
 FirstCurves first_curves(const BaseFace& face, bool reverse) {
@@ -47,7 +70,12 @@ FirstCurves first_curves(const BaseFace& face, bool reverse) {
                 .images = {},
                 .curve = NurbsCurve3(1, {0, 0, 1, 1}, {Vec3::Zero(), Vec3::UnitX()}),
                 .domain_curve = NurbsCurve2(1, {0, 0, 1, 1}, {Vec2::Zero(), Vec2::UnitX()})};
-  if (reverse) std::reverse(f.vertices.begin(), f.vertices.end());
+  // Reversed, V_l-1, ..., V_0 closes at V_l-1 - drift.
+  f.drift = Vec2(winding(face, kPolygonTolerance) * face.period_u, 0.0);
+  if (reverse) {
+    std::reverse(f.vertices.begin(), f.vertices.end());
+    f.drift = -f.drift;
+  }
   for (const Vec2& v : f.vertices) {
     f.images.push_back(face.surface.evaluate(v.x(), v.y()));
     const Vec3 n = face.surface.normal(v.x(), v.y());
@@ -57,8 +85,24 @@ FirstCurves first_curves(const BaseFace& face, bool reverse) {
   f.centroid /= static_cast<double>(f.images.size());
   f.normal /= static_cast<double>(f.images.size());
   const std::vector<double> params = geom::centripetal_parameters<3>(f.images, true);
-  std::tie(f.curve, f.domain_curve) = curve_pair(f.images, f.vertices, params);
+  std::tie(f.curve, f.domain_curve) = curve_pair(f.images, f.vertices, params, f.drift);
   return f;
+}
+
+// Below this length of the mean of the unit normals along a loop, they mostly cancel (a loop
+// around a cylinder: all of them radial) and say nothing about where the face looks.
+constexpr double kWeakMeanNormal = 0.25;
+
+// N_ctd (eq. 5), not yet unit or turned; where the normals cancel, the normal of the loop's
+// best-fitting plane instead (the least principal axis of its images): along the axis of a
+// cylinder whose end the loop runs around.
+Vec3 mean_normal(const FirstCurves& f) {
+  if (f.normal.norm() >= kWeakMeanNormal) return f.normal;
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+  for (const Vec3& p : f.images) covariance += (p - f.centroid) * (p - f.centroid).transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> e(covariance);
+  if (e.info() != Eigen::Success || e.eigenvalues()(1) <= 1e-12 * e.eigenvalues()(2)) return f.normal;  // a line
+  return e.eigenvectors().col(0);
 }
 
 // How the polygon's images turn about `axis` (positive counter-clockwise seen from its tip).
@@ -76,9 +120,17 @@ std::vector<double> plane_crossings(const NurbsCurve3& c, const Vec3& at, const 
   std::vector<Vec2> signed_distance;
   for (int i = 0; i < c.size(); ++i) signed_distance.emplace_back(n.dot(c.control_point(i) - at), 0.0);
   const NurbsCurve2 f(c.degree(), c.knots(), signed_distance);
-  std::vector<double> t = geom::coordinate_crossings(f, 0, 0.0, 1e-12 * (c.last_param() - c.first_param()));
+  const double span = c.last_param() - c.first_param();
+  std::vector<double> t = geom::coordinate_crossings(f, 0, 0.0, 1e-12 * span);
   // A closed curve crosses where it closes at most once.
-  if (t.size() >= 2 && t.back() - t.front() >= (c.last_param() - c.first_param()) * (1 - 1e-12)) t.pop_back();
+  if (t.size() >= 2 && t.back() - t.front() >= span * (1 - 1e-12)) t.pop_back();
+  // Where it closes on the plane, its two ends may lie a rounding error to either side of it
+  // (+4e-17 and -3e-17), and the crossing falls between the ends.
+  double reach = 0.0;
+  for (const Vec2& d : signed_distance) reach = std::max(reach, std::abs(d.x()));
+  const bool closes_on_plane = std::abs(signed_distance.front().x()) <= 1e-12 * reach;
+  const bool found = !t.empty() && (t.front() - c.first_param() <= 1e-12 * span || c.last_param() - t.back() <= 1e-12 * span);
+  if (closes_on_plane && !found) t.insert(t.begin(), c.first_param());
   return t;
 }
 
@@ -116,12 +168,33 @@ bool fine(const NurbsCurve3& c, double s, double e, double eps) {
   return true;
 }
 
+// The aligned points of a loop around a closed face moved by whole periods so that they start
+// in the face's first period: on the unrolled face (two periods) the whole loop then lies in
+// the domain, unless it winds back across the seam by more than the second period allows.
+void into_unrolled_domain(std::vector<Vec2>& uv, const BaseFace& face, int k) {
+  double lo = uv.front().x(), hi = lo;
+  for (const Vec2& p : uv) {
+    lo = std::min(lo, p.x());
+    hi = std::max(hi, p.x());
+  }
+  const double shift = -face.period_u * std::floor((lo - face.surface.first_u()) / face.period_u);
+  for (Vec2& p : uv) p.x() += shift;
+  if (hi + shift > face.surface.last_u()) {
+    fail(fmt::format("connection: face {}'s loop runs {:.4g} periods along the closed face; at most two fit", k,
+                     (hi - lo) / face.period_u));
+  }
+}
+
 }  // namespace
 
 ConnectionCurves connection_curves(const BaseFace& a, const BaseFace& b, const CurveOptions& options) {
-  const double ptol = 1e-12;
-  check_polygon(a, ptol, "face 0");
-  check_polygon(b, ptol, "face 1");
+  for (const BaseFace* f : {&a, &b}) {
+    if (f->period_u > 0.0 && f->surface.last_u() - f->surface.first_u() < 1.5 * f->period_u) {
+      fail("connection curves: a face closed in u must come unrolled (unrolled_face)");
+    }
+  }
+  check_polygon(a, kPolygonTolerance, "face 0");
+  check_polygon(b, kPolygonTolerance, "face 1");
   if (!(options.eps > 0.0) || !std::isfinite(options.eps)) fail(fmt::format("connection: eps {} must be positive", options.eps));
   FirstCurves f0 = first_curves(a, false);
   FirstCurves f1 = first_curves(b, false);
@@ -134,7 +207,7 @@ ConnectionCurves connection_curves(const BaseFace& a, const BaseFace& b, const C
     f1 = first_curves(b, true);
     reversed1 = true;
   }
-  Vec3 n0 = f0.normal, n1 = f1.normal;
+  Vec3 n0 = mean_normal(f0), n1 = mean_normal(f1);
   if (n0.norm() <= 1e-9 || n1.norm() <= 1e-9) {
     fail(fmt::format("connection: the faces cannot be connected: the mean normal along face {}'s loop vanishes",
                      n0.norm() <= 1e-9 ? 0 : 1));
@@ -194,26 +267,30 @@ ConnectionCurves connection_curves(const BaseFace& a, const BaseFace& b, const C
   const int n = static_cast<int>(t0.size());
   std::vector<double> uniform(static_cast<std::size_t>(n) + 1);
   for (int i = 0; i <= n; ++i) uniform[static_cast<std::size_t>(i)] = i;
-  auto aligned = [&](const FirstCurves& f, const std::vector<double>& t, bool reversed, const Vec3& normal) {
+  auto aligned = [&](const FirstCurves& f, const BaseFace& face, int k, const std::vector<double>& t, bool reversed,
+                     const Vec3& normal) {
     std::vector<Vec3> points;
     std::vector<Vec2> domain_points;
     const double first = f.curve.first_param(), period = f.curve.last_param() - first;
     for (double ti : t) {
-      double s = std::fmod(ti - first, period);
-      if (s < 0) s += period;
+      const double turns = std::floor((ti - first) / period);
+      const double s = ti - first - turns * period;
       points.push_back(f.curve.evaluate(first + s));
-      domain_points.push_back(f.domain_curve.evaluate(first + s));
+      // Past the curve's end, a loop around a closed face has gone one period along.
+      domain_points.push_back(f.domain_curve.evaluate(first + s) + turns * f.drift);
     }
-    auto [curve, domain] = curve_pair(points, domain_points, uniform);
+    if (face.period_u > 0.0) into_unrolled_domain(domain_points, face, k);
+    auto [curve, domain] = curve_pair(points, domain_points, uniform, f.drift);
     return CurveOnBase{.curve = std::move(curve),
                        .domain_curve = std::move(domain),
                        .points = std::move(points),
                        .domain_points = std::move(domain_points),
+                       .drift = f.drift,
                        .reversed = reversed,
                        .centroid = f.centroid,
                        .normal = normal};
   };
-  return ConnectionCurves{.base = {aligned(f0, t0, false, n0), aligned(f1, t1, reversed1, n1)},
+  return ConnectionCurves{.base = {aligned(f0, a, 0, t0, false, n0), aligned(f1, b, 1, t1, reversed1, n1)},
                           .centroid_line = centroid_line,
                           .segments = n};
 }

@@ -25,6 +25,9 @@ struct CurveOnBase {
   geom::NurbsCurve2 domain_curve;   // its parameters in S_k's domain, the same t
   std::vector<geom::Vec3> points;   // D^k_i, i = 0 .. N - 1
   std::vector<geom::Vec2> domain_points;
+  // domain_curve(N) - domain_curve(0): zero, or one period in u for a loop around a closed face
+  // (then the domain curve runs on the unrolled face, unrolled_face.hpp).
+  geom::Vec2 drift = geom::Vec2::Zero();
   // The curve runs against the polygon's order (so that both curves turn the same way about the
   // centroid line): the trimmed region is then on its right.
   bool reversed = false;

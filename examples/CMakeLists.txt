@@ -11,3 +11,8 @@ add_executable(connect_surfaces connect_surfaces.cpp)
 target_link_libraries(connect_surfaces PRIVATE brep::connect brep::render fmt::fmt)
 target_compile_options(connect_surfaces PRIVATE ${BREP_WARNINGS})
 brep_link_io(connect_surfaces)
+
+add_executable(connect_cylinders connect_cylinders.cpp)
+target_link_libraries(connect_cylinders PRIVATE brep::connect brep::render fmt::fmt)
+target_compile_options(connect_cylinders PRIVATE ${BREP_WARNINGS})
+brep_link_io(connect_cylinders)

@@ -19,8 +19,7 @@
 #include "brep/text_format.hpp"
 #include "brep/user_trimming.hpp"
 #include "connect/connect.hpp"
-#include "render/image.hpp"
-#include "render/render.hpp"
+#include "examples/zebra_picture.hpp"
 #if BREP_WITH_OCCT
 #include "io_step/export.hpp"
 #endif
@@ -69,17 +68,6 @@ void report(const std::string& name, const connect::Connection& c) {
              q.g1_constraint_degrees, q.g1_max_degrees, q.interior_c1, q.energy);
 }
 
-void picture(const Model& m, const std::string& path) {
-  render::RenderOptions o;
-  o.width = 800;
-  o.height = 640;
-  o.zebra = true;
-  o.zebra_stripes = 18;
-  o.lines = false;
-  o.samples = 4;
-  o.view = Vec3(-0.5, 0.9, -0.6).normalized();
-  render::write_png(path, render::render(m, o));
-}
 
 }  // namespace
 
@@ -122,7 +110,7 @@ int main(int argc, char** argv) {
         io::export_model(stem + ".step", m);
 #endif
       }
-      picture(m, stem + "_zebra.png");
+      examples::write_zebra_png(m, stem + "_zebra.png", Vec3(-0.5, 0.9, -0.6));
     }
     fmt::print("wrote {}/connect_method.btx{}, connect_method_zebra.png, connect_hermite_zebra.png\n", dir,
                BREP_WITH_OCCT ? ", connect_method.step" : "");

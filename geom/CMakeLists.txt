@@ -11,6 +11,7 @@ brep_add_library(brep_geom geom
     degree_elevation.cpp
     detail/collocation.cpp
     direction_cone.cpp
+    extrusion.cpp
     fitting.cpp
     gauss_legendre.cpp
     interpolation.cpp

@@ -96,6 +96,8 @@ if(BREP_BUILD_EXAMPLES)
                        PASS_REGULAR_EXPRESSION "trimmed shell: 7 faces, 28 edges \\(4 free, along the domain's sides\\), 0 other defects")
   add_test(NAME Examples.ConnectSurfaces COMMAND connect_surfaces ${CMAKE_CURRENT_BINARY_DIR}/examples_out)
   set_tests_properties(Examples.ConnectSurfaces PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "wrote .*connect_hermite_zebra.png")
+  add_test(NAME Examples.ConnectCylinders COMMAND connect_cylinders ${CMAKE_CURRENT_BINARY_DIR}/examples_out)
+  set_tests_properties(Examples.ConnectCylinders PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "wrote .*cylinders_w1")
 endif()
 
 # The fixed-seed stress run takes about two minutes alone.

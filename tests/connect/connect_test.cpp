@@ -16,6 +16,9 @@
 #include "connect/curve_fit_to_face.hpp"
 #include "connect/thin_plate.hpp"
 #include "geom/bounding_box.hpp"
+#include "geom/extrusion.hpp"
+#include "geom/interpolation.hpp"
+#include "geom/segment_distance.hpp"
 
 namespace brep::connect {
 namespace {
@@ -294,6 +297,130 @@ TEST(Connection, TheShellIsLinkedAndOpenOnlyAtTheFacesOuterLoops) {
     ++open;
   }
   EXPECT_EQ(open, 2);
+}
+
+
+// An elliptic cylinder of half-axes a and b about the axis `axis` through `base`, `height`
+// long, closed in u: the periodic cubic through 16 points of the ellipse (so nearly an
+// ellipse), extruded by a cubic over 4 spans in v (v over [0, 1]). Its normal points out.
+NurbsSurface elliptic_cylinder(double a, double b, double height, const Vec3& base, const Vec3& axis) {
+  const Vec3 z = axis.normalized();
+  const Vec3 x = z.cross(std::abs(z.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY()).cross(z).normalized();
+  const Vec3 y = z.cross(x);
+  std::vector<Vec3> ring;
+  for (int k = 0; k < 16; ++k) ring.push_back(base + a * std::cos(2 * kPi * k / 16) * x + b * std::sin(2 * kPi * k / 16) * y);
+  return geom::extrusion(geom::interpolate_cubic<3>(ring, true), height * z, 3, 4);
+}
+
+// A loop once around the cylinder at height h (a wobble of `wobble` in v), run so that the
+// kept part is below it (`below`) or above it.
+BaseFace around(const NurbsSurface& s, double h, double wobble, bool below) {
+  BaseFace f{.surface = s, .reversed = false, .polygon = {}, .period_u = s.last_u() - s.first_u()};
+  const int count = 40;
+  for (int k = 0; k <= count; ++k) {
+    const double turn = static_cast<double>(k) / count;
+    const double u = below ? s.last_u() - turn * f.period_u : s.first_u() + turn * f.period_u;
+    f.polygon.emplace_back(u, h + wobble * std::sin(4 * kPi * turn));
+  }
+  return f;
+}
+
+// Closed in u, C1 across the seam (the one-sided u derivatives agree), at v samples.
+void expect_closed_and_smooth(const NurbsSurface& s, const std::string& what) {
+  for (int k = 0; k <= 8; ++k) {
+    const double v = s.first_v() + (s.last_v() - s.first_v()) * k / 8;
+    const geom::SurfaceD1 start = s.evaluate_d1(s.first_u(), v), end = s.evaluate_d1(s.last_u(), v);
+    EXPECT_LE((start.point - end.point).norm(), 1e-12) << what << " at v = " << v;
+    EXPECT_LE((start.du - end.du).norm(), 1e-9 * start.du.norm()) << what << " at v = " << v;
+  }
+}
+
+// The deformed face (the first copy of the unrolled one) holds the curve wherever it runs.
+double gap_on_closed_face(const NurbsSurface& face, const CurveOnBase& c, int segments) {
+  const double period = face.last_u() - face.first_u();
+  double gap = 0.0;
+  for (int j = 0; j <= 20 * segments; ++j) {
+    const double t = j / 20.0;
+    Vec2 uv = c.domain_curve.evaluate(t);
+    uv.x() -= period * std::floor((uv.x() - face.first_u()) / period);
+    gap = std::max(gap, (face.evaluate(uv.x(), uv.y()) - c.curve.evaluate(t)).norm());
+  }
+  return gap;
+}
+
+TEST(Connection, AnEllipticCylindersEndToABentFace) {
+  // The seed's second case: an elliptic cylinder connected with a bent surface, w = 0.33.
+  const BaseFace cylinder = around(elliptic_cylinder(0.6, 0.4, 1.5, Vec3(0, 0.1, 0), Vec3::UnitZ()), 0.8, 0.03, true);
+  ConnectOptions o;
+  o.tension = {0.33, 0.33};
+  const Connection c = connect_faces(cylinder, upper(), o);
+  const ConnectionQuality& q = c.quality;
+  EXPECT_EQ(c.curves.base[0].drift.x(), -cylinder.period_u);
+  EXPECT_LE(q.g0_max, 1e-7 * model_size());
+  EXPECT_LE(q.g1_constraint_degrees, 1e-6);
+  EXPECT_LE(q.g1_max_degrees, 0.5);
+  EXPECT_LE(q.interior_c1, 1e-9);
+  EXPECT_TRUE(c.warning.empty()) << c.warning;
+  // The cylinder deformed is still closed and smooth across its seam, and holds its curve.
+  const NurbsSurface& deformed = c.bases[0].surface;
+  EXPECT_EQ(deformed.last_u() - deformed.first_u(), cylinder.period_u);
+  expect_closed_and_smooth(deformed, "the deformed cylinder");
+  EXPECT_GT(c.bases[0].displacement, 0.0);
+  EXPECT_LE(c.bases[0].displacement, 1e-3);
+  EXPECT_LE(gap_on_closed_face(deformed, c.curves.base[0], c.curves.segments), 2e-7 * model_size());
+  // The connection runs from the cylinder up to the sheet.
+  EXPECT_LT(c.surface.evaluate(0.0, 0.0).z(), 1.4);
+  EXPECT_GT(c.surface.evaluate(0.0, 1.0).z(), 2.5);
+  // The shell: the cylinder trimmed below its curve (across the seam), the connection, the
+  // sheet; linked, open only at the cylinder's bottom and the sheet's outer loop.
+  const NurbsSurface& w = cylinder.surface;
+  const std::vector<Vec2> whole{{w.first_u(), w.first_v()}, {w.last_u(), w.first_v()}, {w.last_u(), w.last_v()}, {w.first_u(), w.last_v()}};
+  const TrimmedPatch wall = trim_surface(w, {{closed_polygon(whole), TrimRole::kIsland}}, 1e-9);
+  const std::vector<Vec2> frame{{-1.9, -1.9}, {1.9, -1.9}, {1.9, 1.9}, {-1.9, 1.9}};
+  TrimmedPatch sheet_face =
+      trim_surface(upper().surface, {{closed_polygon(frame), TrimRole::kIsland}, {circle_curve(Vec2(0, 0.2), 0.7), TrimRole::kLake}}, 1e-9);
+  sheet_face.reversed = true;
+  const Connection linked = connect_faces(cylinder, base_face(sheet_face, 1, 8, "sheet"), o);
+  const Solid shell = connection_shell(linked, wall, 0, sheet_face, 1, 1e-6);
+  ASSERT_EQ(shell.patches().size(), 3u);
+  std::vector<std::string> open;
+  for (const Defect& d : check(shell, Tolerance{1e-6})) {
+    EXPECT_EQ(d.kind, DefectKind::kUnmatchedEdge) << d.message;
+    open.push_back(d.message);
+  }
+  EXPECT_EQ(open.size(), 2u) << ::testing::PrintToString(open);
+  // The kept part of the cylinder is below the curve (v = 0.8 +- 0.03), all the way round.
+  const TrimmedPatch& kept = shell.patches()[0];
+  EXPECT_EQ(kept.surface.last_u() - kept.surface.first_u(), cylinder.period_u);
+  for (int k = 0; k < 12; ++k) {
+    const double u = kept.surface.first_u() + cylinder.period_u * (k + 0.5) / 12;
+    EXPECT_EQ(kept.region.classify(Vec2(u, 0.7), 1e-9), Containment::kIn) << "u = " << u;
+    EXPECT_EQ(kept.region.classify(Vec2(u, 0.9), 1e-9), Containment::kOut) << "u = " << u;
+  }
+}
+
+TEST(Connection, TwoEllipticCylindersOfDifferentOrientationsAtTwoTensions) {
+  // The seed's third case: w = 0.1 and w = 1.0 (the larger, the fuller the connection).
+  const BaseFace lower_end = around(elliptic_cylinder(0.6, 0.4, 1.5, Vec3::Zero(), Vec3::UnitZ()), 0.85, 0.0, true);
+  const BaseFace upper_end = around(elliptic_cylinder(0.5, 0.35, 1.5, Vec3(0.3, 0, 3.0), Vec3(0.3, 0.2, 1.0)), 0.2, 0.0, false);
+  std::array<double, 2> bulge{};
+  for (int k = 0; k < 2; ++k) {
+    ConnectOptions o;
+    o.tension = k == 0 ? Tension{0.1, 0.1} : Tension{1.0, 1.0};
+    const Connection c = connect_faces(lower_end, upper_end, o);
+    EXPECT_LE(c.quality.g0_max, 1e-7 * model_size()) << "w " << o.tension.w1;
+    EXPECT_LE(c.quality.g1_constraint_degrees, 1e-6) << "w " << o.tension.w1;
+    EXPECT_LE(c.quality.g1_max_degrees, 0.5) << "w " << o.tension.w1;
+    EXPECT_LE(c.quality.interior_c1, 1e-9) << "w " << o.tension.w1;
+    for (const DeformedBase& b : c.bases) expect_closed_and_smooth(b.surface, "a deformed cylinder");
+    // How far the connection's middle strays from the straight line between its ends.
+    for (int i = 0; i < c.net.pieces(); ++i) {
+      const geom::NurbsSurface p = c.net.piece(i);
+      const Vec3 a = p.evaluate(0.5, 0.0), b = p.evaluate(0.5, 1.0), m = p.evaluate(0.5, 0.5);
+      bulge[static_cast<std::size_t>(k)] = std::max(bulge[static_cast<std::size_t>(k)], geom::distance_to_segment(m, a, b));
+    }
+  }
+  EXPECT_GT(bulge[1], bulge[0]);
 }
 
 }  // namespace

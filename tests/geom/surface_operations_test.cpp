@@ -2,7 +2,9 @@
 #include <gtest/gtest.h>
 
 #include "base/error.hpp"
+#include "geom/circle.hpp"
 #include "geom/clamping.hpp"
+#include "geom/extrusion.hpp"
 #include "geom/degree_elevation.hpp"
 #include "geom/knot_insertion.hpp"
 #include "geom/knot_vector.hpp"
@@ -123,6 +125,29 @@ TEST_P(SurfaceOperations, PeriodicInUBecomesClamped) {
 INSTANTIATE_TEST_SUITE_P(Degrees, SurfaceOperations,
                          ::testing::Values(std::pair{1, 1}, std::pair{2, 3}, std::pair{3, 3}, std::pair{5, 2},
                                            std::pair{4, 4}));
+
+TEST(Extrusion, ACircleExtrudedIsACylinderAtEveryDegreeAndSpanCountAcross) {
+  const NurbsCurve3 c = circle<3>(Vec3(1, 2, 3), Vec3::UnitX(), Vec3::UnitY(), 0.7);
+  const Vec3 d(0.0, 0.0, 2.5);
+  for (int degree = 1; degree <= 3; ++degree) {
+    for (int spans = 1; spans <= 4; spans += 3) {
+      const NurbsSurface s = extrusion(c, d, degree, spans);
+      EXPECT_EQ(s.degree_v(), degree);
+      EXPECT_EQ(s.count_v(), degree + spans);
+      for (int a = 0; a <= 12; ++a) {
+        for (int b = 0; b <= 6; ++b) {
+          const double u = c.first_param() + (c.last_param() - c.first_param()) * a / 12, v = b / 6.0;
+          const Vec3 p = s.evaluate(u, v);
+          EXPECT_NEAR((p - Vec3(1, 2, p.z())).norm(), 0.7, 1e-14) << degree << " " << spans;
+          EXPECT_NEAR(p.z(), 3 + 2.5 * v, 1e-14);
+          EXPECT_LE((p - c.evaluate(u) - v * d).norm(), 1e-14);
+        }
+      }
+    }
+  }
+  EXPECT_THROW(extrusion(c, Vec3::Zero()), Error);
+  EXPECT_THROW(extrusion(c, d, 0), Error);
+}
 
 }  // namespace
 }  // namespace brep::geom

@@ -1,0 +1,136 @@
+#include "connect/unrolled_face.hpp"
+
+#include <algorithm>
+
+#include <fmt/format.h>
+
+#include "base/error.hpp"
+
+namespace brep::connect {
+
+namespace {
+
+using geom::NurbsSurface;
+using geom::Vec4;
+
+// Columns of the first copy of an unrolled surface: the copies share the seam column.
+int copy_columns(const NurbsSurface& u) { return (u.count_u() + 1) / 2; }
+
+}  // namespace
+
+bool closed_in_u(const NurbsSurface& s, double tol) {
+  geom::Vec3 lo = s.control_point(0, 0), hi = lo;
+  for (int i = 0; i < s.count_u(); ++i) {
+    for (int j = 0; j < s.count_v(); ++j) {
+      lo = lo.cwiseMin(s.control_point(i, j));
+      hi = hi.cwiseMax(s.control_point(i, j));
+    }
+  }
+  const double reach = tol * (hi - lo).norm();
+  for (int j = 0; j < s.count_v(); ++j) {
+    if ((s.control_point(0, j) - s.control_point(s.count_u() - 1, j)).norm() > reach) return false;
+    if (std::abs(s.weight(0, j) - s.weight(s.count_u() - 1, j)) > 1e-12 * s.weight(0, j)) return false;
+  }
+  return true;
+}
+
+NurbsSurface unrolled(const NurbsSurface& s, double tol) {
+  if (!closed_in_u(s, tol)) {
+    throw Error(ErrorCode::kInvalidArgument, "connection: the face does not close on itself in u (its first and last "
+                                             "columns of control points differ), so no loop can run around it");
+  }
+  const int p = s.degree_u(), n = s.count_u();
+  const double period = s.last_u() - s.first_u();
+  const std::vector<double>& k = s.knots_u();
+  // First copy's knots without its last one, then the second copy's interior and end shifted.
+  std::vector<double> knots(k.begin(), k.end() - 1);
+  for (std::size_t i = static_cast<std::size_t>(p) + 1; i < k.size(); ++i) knots.push_back(k[i] + period);
+  std::vector<Vec4> points;
+  for (int copy = 0; copy < 2; ++copy) {
+    for (int i = copy == 0 ? 0 : 1; i < n; ++i) {
+      for (int j = 0; j < s.count_v(); ++j) points.push_back(s.homogeneous_point(i, j));
+    }
+  }
+  return NurbsSurface::from_homogeneous(p, s.degree_v(), std::move(knots), s.knots_v(), 2 * n - 1, s.count_v(),
+                                        std::move(points));
+}
+
+BaseFace unrolled_face(const BaseFace& face, double tol) {
+  const double range = face.surface.last_u() - face.surface.first_u();
+  if (std::abs(face.period_u - range) > 1e-12 * range) {
+    throw Error(ErrorCode::kInvalidArgument, fmt::format("connection: a face's period {} is not its u range {}",
+                                                         face.period_u, range));
+  }
+  BaseFace out = face;
+  out.surface = unrolled(face.surface, tol);
+  double lo = face.polygon.front().x();
+  for (const geom::Vec2& v : face.polygon) lo = std::min(lo, v.x());
+  const double shift = -range * std::floor((lo - face.surface.first_u()) / range);
+  for (geom::Vec2& v : out.polygon) v.x() += shift;
+  return out;
+}
+
+NurbsSurface first_copy(const NurbsSurface& u) {
+  const int n = copy_columns(u), p = u.degree_u();
+  // The first n + p knots and the seam's once more: the knot vector of n columns.
+  std::vector<double> knots(u.knots_u().begin(), u.knots_u().begin() + n + p);
+  knots.push_back(knots.back());
+  std::vector<Vec4> points(u.homogeneous_points().begin(), u.homogeneous_points().begin() + n * u.count_v());
+  return NurbsSurface::from_homogeneous(p, u.degree_v(), std::move(knots), u.knots_v(), n, u.count_v(), std::move(points));
+}
+
+std::vector<double> twin_knots(const NurbsSurface& u, double period, const std::vector<double>& knots) {
+  const double seam = u.first_u() + period;
+  // Each knot taken into the first copy, once: the second copy's twin of a first-copy knot k is
+  // k + period, and a knot asked for in both copies must not come back as two knots an ulp apart.
+  std::vector<double> first;
+  for (double k : knots) first.push_back(k < seam ? k : k - period);
+  std::sort(first.begin(), first.end());
+  std::vector<double> out;
+  for (double k : first) {
+    if (!out.empty() && k - out.back() <= 1e-12 * period) continue;
+    out.push_back(k);
+  }
+  const std::size_t n = out.size();
+  for (std::size_t i = 0; i < n; ++i) out.push_back(out[i] + period);
+  return out;
+}
+
+UnrolledMap unrolled_map(const NurbsSurface& u) {
+  const int n = copy_columns(u), m = u.count_v(), p = u.degree_u();
+  if (n < 4) throw Error(ErrorCode::kInvalidArgument, "connection: a closed face needs at least 4 columns of control points");
+  const int seam_column = n - 1;
+  // At the seam (a knot of multiplicity p) the derivative from the right is
+  // p / h_r (w_c+1 / w_c) (P_c+1 - P_c), from the left p / h_l (w_c-1 / w_c) (P_c - P_c-1):
+  // equal where P_c = a P_c+1 + b P_c-1 - e, a + b = 1, e = 0 for a face C1 there.
+  const std::vector<double>& k = u.knots_u();
+  const double seam = k[static_cast<std::size_t>(seam_column + 1)];
+  const double h_r = k[static_cast<std::size_t>(seam_column + p + 1)] - seam;
+  const double h_l = seam - k[static_cast<std::size_t>(seam_column)];
+  UnrolledMap out{.map = Eigen::SparseMatrix<double>(u.count_u() * m, (n - 2) * m),
+                  .offset = Eigen::MatrixXd::Zero(u.count_u() * m, 3)};
+  std::vector<Eigen::Triplet<double>> t;
+  auto free_index = [&](int column, int j) { return (column - 1) * m + j; };  // columns 1 .. n - 2
+  for (int i = 0; i < u.count_u(); ++i) {
+    const int physical = i < n ? i : i - seam_column;  // the first copy's column
+    for (int j = 0; j < m; ++j) {
+      const int row = i * m + j;
+      if (physical != 0 && physical != seam_column) {
+        t.emplace_back(row, free_index(physical, j), 1.0);
+        continue;
+      }
+      const double w = u.weight(seam_column, j);
+      const double a0 = u.weight(seam_column + 1, j) / w / h_r, b0 = u.weight(seam_column - 1, j) / w / h_l;
+      const double a = a0 / (a0 + b0), b = b0 / (a0 + b0);
+      t.emplace_back(row, free_index(1, j), a);
+      t.emplace_back(row, free_index(n - 2, j), b);
+      out.offset.row(row) = (u.control_point(seam_column, j) - a * u.control_point(seam_column + 1, j) -
+                             b * u.control_point(seam_column - 1, j))
+                                .transpose();
+    }
+  }
+  out.map.setFromTriplets(t.begin(), t.end());
+  return out;
+}
+
+}  // namespace brep::connect
