@@ -26,7 +26,9 @@ one trim loop of each: connection curves built on both faces and aligned, the fa
 (minimally) to hold them, bicubic blends with tension control joined C1 to each other and G1
 to both faces at points closer than eps, smoothed by thin-plate energy under those
 constraints. Writes the connection surface and the two deformed faces, trimmed at the curves,
-as one open shell to OUT (any model or mesh format by its extension).
+as one open shell to OUT (any model or mesh format by its extension). On a face closed on
+itself (a cylinder wall, whose loop runs along both ends and the seam) the connection runs once
+around it along the end that faces the other face, across the seam.
   --w1 W, --w2 W      tension at face A and at face B, in (0, 1] [0.5]
   --eps E             alignment distance along the curves [1/48 of the shorter loop]
   --weights a,b,c     thin-plate weights: bending, stretching, spring [1,0.1,0.01]
@@ -111,8 +113,14 @@ int connect_command(Args args, std::ostream& out, std::ostream& err) {
   const TrimmedPatch& fb = first_face(mb, pb);
   const int la = static_cast<int>(a.integer("--loop-a", default_loop(fa)));
   const int lb = static_cast<int>(a.integer("--loop-b", default_loop(fb)));
-  const connect::BaseFace ba = connect::base_face(fa, la, 8, pa);
-  const connect::BaseFace bb = connect::base_face(fb, lb, 8, pb);
+  // A face closed in u (a cylinder wall) offers both ends of its loop: the one facing the other
+  // face is taken.
+  auto candidates = [](const TrimmedPatch& f, int loop, const std::string& path) {
+    std::vector<connect::BaseFace> ends = connect::ends_around(f, loop, 8);
+    if (ends.empty()) ends.push_back(connect::base_face(f, loop, 8, path));
+    return ends;
+  };
+  const auto [ba, bb] = connect::facing(candidates(fa, la, pa), candidates(fb, lb, pb));
   const connect::Connection c = [&] {
     try {
       return connect::connect_faces(ba, bb, options);

@@ -1,10 +1,12 @@
 #include "connect/base_face.hpp"
 
 #include <cmath>
+#include <limits>
 
 #include <fmt/format.h>
 
 #include "base/error.hpp"
+#include "connect/unrolled_face.hpp"
 #include "geom/segment_distance.hpp"
 #include "geom/splitting.hpp"
 
@@ -13,6 +15,10 @@ namespace brep::connect {
 namespace {
 
 using geom::Vec2;
+
+// How closely a face's first and last columns must agree (relative to its net) for it to count
+// as closed in u.
+constexpr double kClosure = 1e-12;
 
 double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
 
@@ -55,6 +61,74 @@ int winding(const BaseFace& face, double tol) {
     if ((d - Vec2(k * face.period_u, 0.0)).norm() <= tol) return k;
   }
   return 0;
+}
+
+std::vector<BaseFace> ends_around(const TrimmedPatch& patch, int loop, int per_piece) {
+  const geom::NurbsSurface& s = patch.surface;
+  if (loop < 0 || loop >= patch.region.size() || !closed_in_u(s, kClosure)) return {};
+  // The loop as Bezier pieces: a polyline segment may hold a seam side among its sides.
+  std::vector<geom::NurbsCurve2> pieces;
+  for (const TrimSegment& seg : patch.region.loop(loop).segments()) {
+    for (geom::NurbsCurve2& p : geom::bezier_segments(seg.curve)) pieces.push_back(std::move(p));
+  }
+  const double tol = 1e-9 * (s.last_u() - s.first_u());
+  // A seam side: a piece that runs along u = first_u or u = last_u.
+  auto on_seam = [&](const geom::NurbsCurve2& piece) {
+    for (double u : {s.first_u(), s.last_u()}) {
+      bool along = true;
+      for (const Vec2& p : piece.control_points()) along &= std::abs(p.x() - u) <= tol;
+      if (along) return true;
+    }
+    return false;
+  };
+  std::vector<std::size_t> sides;
+  for (std::size_t i = 0; i < pieces.size(); ++i) {
+    if (on_seam(pieces[i])) sides.push_back(i);
+  }
+  if (sides.size() != 2) return {};
+  std::vector<BaseFace> ends;
+  for (int k = 0; k < 2; ++k) {
+    BaseFace end{.surface = s, .reversed = patch.reversed, .polygon = {}, .period_u = s.last_u() - s.first_u()};
+    const std::size_t from = sides[static_cast<std::size_t>(k)], to = sides[static_cast<std::size_t>(1 - k)];
+    for (std::size_t i = (from + 1) % pieces.size(); i != to; i = (i + 1) % pieces.size()) {
+      const geom::NurbsCurve2& piece = pieces[i];
+      // per_piece points for every span of the surface the piece runs over (a wall's end is one
+      // straight piece along the whole of u).
+      const double a = piece.evaluate(piece.first_param()).x(), b = piece.evaluate(piece.last_param()).x();
+      int spans = 1;
+      for (double knot : s.knots_u()) spans += knot > std::min(a, b) + tol && knot < std::max(a, b) - tol ? 1 : 0;
+      const int count = per_piece * spans;
+      for (int j = 0; j < count; ++j) {
+        end.polygon.push_back(piece.evaluate(piece.first_param() + (piece.last_param() - piece.first_param()) * j / count));
+      }
+    }
+    if (end.polygon.empty()) return {};
+    const geom::NurbsCurve2& last = pieces[(to + pieces.size() - 1) % pieces.size()];
+    end.polygon.push_back(last.evaluate(last.last_param()));
+    ends.push_back(std::move(end));
+  }
+  return ends;
+}
+
+std::pair<BaseFace, BaseFace> facing(const std::vector<BaseFace>& a, const std::vector<BaseFace>& b) {
+  if (a.empty() || b.empty()) throw Error(ErrorCode::kInvalidArgument, "connection: a face has no loop to connect along");
+  auto centroid = [](const BaseFace& f) {
+    geom::Vec3 c = geom::Vec3::Zero();
+    for (const Vec2& v : f.polygon) c += f.surface.evaluate(v.x(), v.y());
+    return geom::Vec3(c / static_cast<double>(f.polygon.size()));
+  };
+  std::pair<std::size_t, std::size_t> best{0, 0};
+  double nearest = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    for (std::size_t j = 0; j < b.size(); ++j) {
+      const double d = (centroid(a[i]) - centroid(b[j])).norm();
+      if (d < nearest) {
+        nearest = d;
+        best = {i, j};
+      }
+    }
+  }
+  return {a[best.first], b[best.second]};
 }
 
 void check_polygon(const BaseFace& face, double tol, const std::string& what) {

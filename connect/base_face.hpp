@@ -4,6 +4,7 @@
 // their left).
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "brep/trimmed_patch.hpp"
@@ -30,6 +31,16 @@ int winding(const BaseFace& face, double tol);
 // The face's loop `loop` as a polygon through `per_piece` points of every Bezier piece of its
 // segments. Throws brep::Error naming `what` and the loop when it does not exist.
 BaseFace base_face(const TrimmedPatch& patch, int loop, int per_piece, const std::string& what);
+
+// On a face closed in u whose loop `loop` runs along both sides of the seam (a cylinder wall's
+// boundary: one end, the seam, the other end, the seam again), the loop's two ends, each a
+// polygon once around the face (period_u set) through `per_piece` points of every Bezier piece,
+// the face on its left. Empty for any other face or loop.
+std::vector<BaseFace> ends_around(const TrimmedPatch& patch, int loop, int per_piece);
+
+// Of the candidate loops of two faces, the pair that face each other (the closest centroids
+// of their images): a cylinder wall's end nearer the other face.
+std::pair<BaseFace, BaseFace> facing(const std::vector<BaseFace>& a, const std::vector<BaseFace>& b);
 
 // Throws brep::Error naming `what` when the polygon has fewer than 3 vertices, is not closed
 // (its last vertex more than `tol` from its first, or from its first one period along on a

@@ -4,8 +4,8 @@
 // w = 1.0. Each loop runs once around its cylinder, across the seam. Run:
 //   connect_cylinders out/
 // It prints each connection's quality and writes the connected shells (.btx, and .step with
-// OCCT) and zebra pictures out/cylinder_to_sheet_zebra.png, out/cylinders_w0.1_zebra.png and
-// out/cylinders_w1_zebra.png.
+// OCCT), zebra pictures out/cylinder_to_sheet_zebra.png, out/cylinders_w0.1_zebra.png and
+// out/cylinders_w1_zebra.png, and a tube's wall out/connect_tube.btx for `brep connect`.
 
 #include <cmath>
 #include <filesystem>
@@ -133,7 +133,16 @@ int main(int argc, char** argv) {
       const connect::Connection c = connect::connect_faces(lower.loop, upper.loop, o);
       write(c, lower.wall, 0, upper.wall, 0, fmt::format("{}/cylinders_w{}", dir, w), fmt::format("cylinders, w = {}", w));
     }
-    fmt::print("wrote {}/cylinder_to_sheet, cylinders_w0.1, cylinders_w1 (.btx{}, _zebra.png)\n", dir,
+    // A tube's wall as a file, its upper end under examples/data/connect_upper.btx's hole:
+    // `brep connect` takes it (examples/data has it) and connects the end that faces the hole.
+    {
+      Model m;
+      m.open_shells.push_back(
+          single_face_shell(tube(elliptic_tube(0.5, 0.35, 1.2, Vec3(0.2, -0.1, 0.0), Vec3::UnitZ()), 0.5, true).wall,
+                            m.tolerance));
+      save_text(dir + "/connect_tube.btx", m);
+    }
+    fmt::print("wrote {}/cylinder_to_sheet, cylinders_w0.1, cylinders_w1 (.btx{}, _zebra.png), connect_tube.btx\n", dir,
                BREP_WITH_OCCT ? ", .step" : "");
   } catch (const Error& e) {
     std::cerr << "connect_cylinders: " << e.what() << '\n';

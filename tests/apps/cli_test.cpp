@@ -59,6 +59,12 @@ double printed_volume(const std::string& output) {
   return at == std::string::npos ? std::nan("") : std::strtod(output.c_str() + at + 8, nullptr);
 }
 
+// The number of field `key` in a --json object, NaN when there is none.
+double json_number(const std::string& output, const std::string& key) {
+  const std::size_t at = output.find("\"" + key + "\":");
+  return at == std::string::npos ? std::nan("") : std::strtod(output.c_str() + at + key.size() + 3, nullptr);
+}
+
 TEST(Cli, MakeWritesAValidPrimitiveThatInfoReads) {
   const std::string file = temp("sphere.btx");
   const CliRun made = run_cli("make sphere --radius 2 --center 1,2,3 -o " + file);
@@ -410,10 +416,7 @@ TEST(Cli, ConnectJoinsTwoFacesSmoothlyAndRefusesBadTension) {
   const std::string upper = std::string(BREP_EXAMPLES_DATA) + "/connect_upper.btx";
   const CliRun c = run_cli("connect " + lower + " " + upper + " -o " + temp("connected.btx") + " --json");
   ASSERT_EQ(c.exit_code, 0) << c.output;
-  auto number = [&](const std::string& key) {
-    const std::size_t at = c.output.find("\"" + key + "\":");
-    return at == std::string::npos ? std::nan("") : std::strtod(c.output.c_str() + at + key.size() + 3, nullptr);
-  };
+  auto number = [&](const std::string& key) { return json_number(c.output, key); };
   EXPECT_LE(number("g0_max"), 1e-6) << c.output;
   EXPECT_LE(number("g1_max_degrees"), 0.5) << c.output;
   EXPECT_LE(number("interior_c1"), 1e-9) << c.output;
@@ -428,6 +431,24 @@ TEST(Cli, ConnectJoinsTwoFacesSmoothlyAndRefusesBadTension) {
   EXPECT_NE(same.output.find("cannot be connected"), std::string::npos) << same.output;
   const CliRun loop = run_cli("connect " + lower + " " + upper + " -o " + temp("x.btx") + " --loop-a 7");
   EXPECT_NE(loop.output.find("no trim loop 7"), std::string::npos) << loop.output;
+}
+
+TEST(Cli, ConnectRunsAroundATubeAlongTheEndThatFacesTheOtherFace) {
+  // A tube's wall: its loop is both ends and the seam twice; the upper end faces the hole.
+  const std::string tube = std::string(BREP_EXAMPLES_DATA) + "/connect_tube.btx";
+  const std::string upper = std::string(BREP_EXAMPLES_DATA) + "/connect_upper.btx";
+  const CliRun c = run_cli("connect " + tube + " " + upper + " -o " + temp("tube.btx") + " --w1 0.4 --w2 0.4 --json");
+  ASSERT_EQ(c.exit_code, 0) << c.output;
+  auto number = [&](const std::string& key) { return json_number(c.output, key); };
+  EXPECT_LE(number("g0_max"), 1e-7) << c.output;
+  EXPECT_LE(number("g1_constraint_degrees"), 1e-6) << c.output;
+  EXPECT_LE(number("g1_max_degrees"), 0.5) << c.output;
+  EXPECT_LE(number("displacement_a"), 1e-4) << c.output;
+  EXPECT_NE(c.output.find("\"warning\":\"\""), std::string::npos) << c.output;  // the guideline holds
+  // The shell: the tube below its upper end, the connection, the sheet; open only at the
+  // tube's lower end and the sheet's outer loop.
+  const CliRun check = run_cli("check " + temp("tube.btx"));
+  EXPECT_NE(check.output.find("valid: yes"), std::string::npos) << check.output;
 }
 
 }  // namespace
