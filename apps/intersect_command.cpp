@@ -1,6 +1,7 @@
 // brep intersect A B -o OUT: the intersection curves of every face of A with every face of B.
 
 #include <chrono>
+#include <cmath>
 #include <iostream>
 #include <ostream>
 
@@ -12,6 +13,7 @@
 #include "apps/json_writer.hpp"
 #include "apps/model_files.hpp"
 #include "base/error.hpp"
+#include "boolean/cut_curves.hpp"
 #include "geom/bounds.hpp"
 #include "ssi/ssi.hpp"
 
@@ -19,13 +21,17 @@ namespace brep::cli {
 
 namespace {
 
-constexpr const char* kHelp = R"(usage: brep intersect A B [-o OUT] [--json] [--schema ap214|ap242]
+constexpr const char* kHelp = R"(usage: brep intersect A B [-o OUT] [--json] [--tolerance T] [--schema ap214|ap242]
 
 Intersects the untrimmed surface of every face of A with that of every face of B whose boxes
 overlap (formats: {}), and writes the branches' fitted 3D curves to OUT (STEP, IGES or BREP),
 in A's length unit. Prints a summary: face pairs, branches, contact points, coincident regions,
 and the largest deviation of a fitted curve from its surfaces.
   -o OUT          where to write the curves (needed unless --json)
+  --tolerance T   surfaces within T of each other everywhere are one (a coincident region);
+                  at a nearly constant distance beyond 4 T, where one faces the other, they do
+                  not meet (both as the Boolean has it); between, the pair is reported as an
+                  ambiguous offset [the larger of the models' tolerances]
   --json          per face pair: the branches (points, closed, ends, deviations, tangential
                   stretches), contact nodes, coincident regions and milliseconds
   --schema        the STEP schema of OUT [ap214]
@@ -107,7 +113,7 @@ void write_pair(JsonWriter& j, const Face& fa, const Face& fb, const ssi::SsiRes
 }  // namespace
 
 int intersect_command(Args args, std::ostream& out, std::ostream& err) {
-  const Arguments a(args, {"-o", "--schema"}, {"--help", "--json"});
+  const Arguments a(args, {"-o", "--schema", "--tolerance"}, {"--help", "--json"});
   if (a.flag("--help")) {
     out << fmt::format(kHelp, model_formats());
     return kExitOk;
@@ -119,6 +125,12 @@ int intersect_command(Args args, std::ostream& out, std::ostream& err) {
   const Model ma = load_model(a.positional()[0], Tolerance{}.linear, false, &err);
   const Model mb = load_model(a.positional()[1], Tolerance{}.linear, false, &err);
   const std::vector<Face> fa = faces_of(ma), fb = faces_of(mb);
+  const double tol = a.number("--tolerance", std::max(ma.tolerance, mb.tolerance));
+  if (!(tol > 0.0) || !std::isfinite(tol)) throw UsageError("option '--tolerance' must be positive");
+  ssi::SsiOptions options;
+  options.coincidence_distance = tol;
+  options.apart_distance = boolean::kOffsetReach * tol;
+  int ambiguous = 0;
 
   std::vector<geom::NurbsCurve3> curves;
   int pairs = 0, branches = 0, nodes = 0, regions = 0;
@@ -131,7 +143,7 @@ int intersect_command(Args args, std::ostream& out, std::ostream& err) {
       const auto start = std::chrono::steady_clock::now();
       ssi::SsiResult r;
       try {
-        r = ssi::intersect(*x.surface, *y.surface);
+        r = ssi::intersect(*x.surface, *y.surface, options);
       } catch (const Error& e) {
         throw Error(e.code(), fmt::format("{} solid {} face {} with {} solid {} face {}: {}", a.positional()[0],
                                           x.solid, x.index, a.positional()[1], y.solid, y.index, e.what()));
@@ -141,6 +153,7 @@ int intersect_command(Args args, std::ostream& out, std::ostream& err) {
       branches += static_cast<int>(r.branches.size());
       nodes += static_cast<int>(r.nodes.size());
       regions += static_cast<int>(r.regions.size());
+      ambiguous += r.ambiguous_offset ? 1 : 0;
       for (const ssi::SsiBranch& b : r.branches) {
         curves.push_back(b.curve);
         worst = std::max({worst, b.curve_deviation, b.pcurve_a_deviation, b.pcurve_b_deviation});
@@ -155,12 +168,17 @@ int intersect_command(Args args, std::ostream& out, std::ostream& err) {
   if (a.flag("--json")) {
     j.end_array();
     j.key("face_pairs").value(pairs).key("branches").value(branches).key("nodes").value(nodes);
-    j.key("regions").value(regions).key("max_deviation").value(worst);
+    j.key("regions").value(regions).key("ambiguous_offsets").value(ambiguous).key("max_deviation").value(worst);
     j.end_object();
     out << "\n";
   } else {
     out << fmt::format("{} face pairs: {} branches, {} contact points, {} coincident regions; largest deviation {:.3g}\n",
                        pairs, branches, nodes, regions, worst);
+    if (ambiguous > 0) {
+      out << fmt::format("{} face pairs lie parallel between {:.3g} and {:.3g} apart: neither one surface nor two "
+                         "(see --tolerance)\n",
+                         ambiguous, tol, boolean::kOffsetReach * tol);
+    }
     if (output) out << fmt::format("wrote {} curves to {}\n", curves.size(), *output);
   }
   return kExitOk;

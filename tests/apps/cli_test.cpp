@@ -59,10 +59,12 @@ double printed_volume(const std::string& output) {
   return at == std::string::npos ? std::nan("") : std::strtod(output.c_str() + at + 8, nullptr);
 }
 
-// The number of field `key` in a --json object, NaN when there is none.
-double json_number(const std::string& output, const std::string& key) {
-  const std::size_t at = output.find("\"" + key + "\":");
-  return at == std::string::npos ? std::nan("") : std::strtod(output.c_str() + at + key.size() + 3, nullptr);
+// The number of field `key` in a --json object, NaN when there is none; `last`: its last
+// occurrence (a total after per-item fields of the same name).
+double json_number(const std::string& output, const std::string& key, bool last = false) {
+  const std::string field = "\"" + key + "\":";
+  const std::size_t at = last ? output.rfind(field) : output.find(field);
+  return at == std::string::npos ? std::nan("") : std::strtod(output.c_str() + at + field.size(), nullptr);
 }
 
 TEST(Cli, MakeWritesAValidPrimitiveThatInfoReads) {
@@ -217,6 +219,29 @@ TEST(Cli, IntersectWritesTheCurvesOfEveryFacePair) {
   const CliRun missing = run_cli("intersect " + temp("ssi_none.btx") + " " + temp("ssi_box.btx") + " --json");
   EXPECT_EQ(missing.exit_code, 1);
   EXPECT_NE(missing.output.find("ssi_none.btx"), std::string::npos) << missing.output;
+}
+
+TEST(Cli, IntersectTellsCoaxialWallsApartCoincidentOrAmbiguousByTheTolerance) {
+  // Coaxial cylinders of radius 1 and 1 + d with the same caps: the caps are coincident, the
+  // walls apart (d beyond 4 tolerances), one (within it) or neither (between).
+  ASSERT_EQ(run_cli("make cylinder --radius 1 -o " + temp("wall_1.btx")).exit_code, 0);
+  ASSERT_EQ(run_cli("make cylinder --radius 1.000001 -o " + temp("wall_2.btx")).exit_code, 0);
+  const std::string pair = temp("wall_1.btx") + " " + temp("wall_2.btx");
+  auto summary = [&](const std::string& options) {
+    const CliRun r = run_cli("intersect " + pair + " --json" + options);
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    return std::array<double, 3>{json_number(r.output, "branches", true), json_number(r.output, "regions", true),
+                                 json_number(r.output, "ambiguous_offsets", true)};
+  };
+  // The walls 1e-6 apart at the models' tolerance 1e-7: no branch between them; each wall
+  // still meets the other's two cap planes (4 circles).
+  const std::array<double, 3> apart = summary("");
+  EXPECT_EQ(apart[0], 4);
+  EXPECT_EQ(apart[1], 2) << "the two pairs of caps";
+  EXPECT_EQ(apart[2], 0);
+  EXPECT_EQ(summary(" --tolerance 1e-5")[1], 3) << "caps and walls, all coincident";
+  EXPECT_EQ(summary(" --tolerance 4e-7")[2], 1) << "the walls between 1 and 4 tolerances apart";
+  EXPECT_EQ(run_cli("intersect " + pair + " --json --tolerance 0").exit_code, 2);
 }
 
 TEST(Cli, BooleanDrillsABoxAndReportsEmptyResults) {
