@@ -85,12 +85,29 @@ std::optional<Corrected> edge_end(const SurfacePair& s, const State& x, const St
     const double eps = 1e-12 * (s.high()[k] - s.low()[k]);
     const bool low = predicted[k] <= s.low()[k] + eps, high = predicted[k] >= s.high()[k] - eps;
     if (!low && !high) continue;
+    // Already on that edge (a tangent line along A's seam): the step runs along it, and it is
+    // another edge that the step crosses.
+    if ((low && x[k] <= s.low()[k] + eps) || (high && x[k] >= s.high()[k] - eps)) continue;
     Constraint c;
     c.kind = Constraint::Kind::kParameter;
     c.index = k;
     c.value = low ? s.low()[k] : s.high()[k];
     State start = s.clamped(predicted);
-    if (k >= 2) start.tail<2>() = x.tail<2>();
+    if (k >= 2) {
+      // B's domain ends before the step does. From beyond it the constraint would have no
+      // slope (B's foot stays clamped on the edge) and the correction would keep A's predicted
+      // parameters, the whole step on (a tangent line touching B up to B's end stopped a
+      // point tolerance short of it, then a step short of it): start where B's parameter, at
+      // its rate along the step, reaches the edge.
+      const Vec3 p = s.point(x).point;
+      const geom::SurfaceD1 db = s.b().evaluate_d1(x[2], x[3]);
+      const double rate = surface_rates(db.du, db.dv, target - p)[k - 2];
+      const double fraction = rate != 0.0 ? (c.value - x[k]) / rate : -1.0;
+      if (fraction > 0.0 && fraction <= 1.0) {
+        start.head<2>() = s.clamped(State(x[0] + fraction * (guess[0] - x[0]), x[1] + fraction * (guess[1] - x[1]), x[2], x[3])).head<2>();
+      }
+      start.tail<2>() = x.tail<2>();
+    }
     if (const std::optional<Corrected> e = correct(s, State(start[0], start[1], x[2], x[3]), c)) return e;
   }
   return std::nullopt;

@@ -1,6 +1,7 @@
 // Surface/surface intersection against closed forms.
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <vector>
 #include <numbers>
@@ -408,6 +409,28 @@ TEST(SsiTest, APlaneThroughASpheresSeamAndPolesGivesTwoMeridians) {
   // The seam (0 or 2 pi) and pi.
   EXPECT_NEAR(std::min(longitudes[0], std::abs(longitudes[1] - 2 * std::numbers::pi)), 0.0, 1e-6);
   EXPECT_TRUE(std::abs(longitudes[0] - std::numbers::pi) < 1e-6 || std::abs(longitudes[1] - std::numbers::pi) < 1e-6);
+}
+
+// Parallel cylinders touching along a line that lies on A's seam, from B's bottom to A's top:
+// the tangent branch must end on both boundaries exactly (it stopped 3e-7 and 5e-7 short: at
+// B's end the correction started beyond B's domain, at A's end A's seam edge, along which the
+// branch runs, was taken for the edge the step crossed).
+TEST(SsiTest, ATangentLineAlongASeamEndsOnTheBoundaries) {
+  const auto a = cylinder_surface(Vec3::Zero(), Vec3::UnitZ(), 1.0, 0.0, 2.0);
+  const Vec3 seam = a.evaluate(a.first_u(), a.first_v()) - Vec3(0, 0, 0);  // at z = 0
+  const auto b = cylinder_surface(1.6 * seam, Vec3::UnitZ(), 0.6, 0.3, 2.5);
+  const ssi::SsiResult r = ssi::intersect(a, b);
+  ASSERT_EQ(r.branches.size(), 1u);
+  const ssi::SsiBranch& line = r.branches.front();
+  EXPECT_TRUE(line.points.front().flags & ssi::kTangential);
+  std::array<double, 2> z{line.points.front().point.z(), line.points.back().point.z()};
+  std::sort(z.begin(), z.end());
+  EXPECT_NEAR(z[0], 0.3, 1e-12);
+  EXPECT_NEAR(z[1], 2.0, 1e-12);
+  for (const ssi::SsiPoint& p : line.points) {
+    EXPECT_NEAR((p.point - Vec3(seam.x(), seam.y(), p.point.z())).norm(), 0.0, 1e-9);
+    EXPECT_TRUE(p.uv_a[0] == a.first_u() || p.uv_a[0] == a.last_u()) << p.uv_a[0];
+  }
 }
 
 }  // namespace

@@ -294,6 +294,16 @@ TEST(StressRegressions, ABoxFaceThroughASpheresSeamAndPoles) {
   expect_passes(2, 41, "a box face through a sphere's seam and poles");
 }
 
+// Parallel cylinders touching along a line that lies exactly on one's seam: the tangent
+// branch's ends stopped short of the boundaries it was flagged on (at B's end the correction
+// started from beyond B's domain, where its clamped foot gave the edge constraint no slope; at
+// A's end the branch runs along A's seam edge and that edge, not the top one, was taken as the
+// one the step crossed), and the cut along the seam left 4.6e-7 seam slivers
+// (SsiTest.ATangentLineAlongASeamEndsOnTheBoundaries).
+TEST(StressRegressions, ParallelCylindersTouchingAlongASeam) {
+  expect_passes(3, 2, "parallel cylinders touching along a line");
+}
+
 // Overlaps of ten and twenty tolerances: the short cut across the overlap was no longer than
 // the vertex reach (then ten tolerances) and closed on itself, and no face point fitted in the
 // sliver. Ends within three tolerances are one vertex now, and slivers a few parametric
