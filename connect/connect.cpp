@@ -55,11 +55,6 @@ std::string guideline(const ConnectionCurves& c, const std::array<geom::NurbsSur
                      w.w1, w.w2, w.w1 * d[0] + w.w2 * d[1], 3 * hs, 3 * hs / (d[0] + d[1]));
 }
 
-// On a face closed in u, the loop of the strip between a curve that runs once around it (on
-// the unrolled face, the kept side on its left) and the face's end on that side: the curve cut
-// where it crosses the seam and both pieces moved into the face's one period, the seam's two
-// sides and the end joining them. Running towards -u the kept side is below the curve (v
-// decreasing), towards +u above it.
 // Where the domain curve (on the unrolled face) crosses the seam between the copies, unless it
 // does so at an end; throws brep::Error when it crosses more than once.
 std::optional<double> seam_crossing(const geom::NurbsCurve2& d, const geom::NurbsSurface& face) {
@@ -77,7 +72,12 @@ std::optional<double> seam_crossing(const geom::NurbsCurve2& d, const geom::Nurb
   return inner.empty() ? std::nullopt : std::optional<double>(inner.front());
 }
 
-TrimLoop strip_beside(const geom::NurbsCurve2& d, const geom::NurbsSurface& face, double tolerance) {
+// On a face closed in u, the loop of the strip between a curve that runs once around it (on
+// the unrolled face, the kept side on its left) and the face's end on that side: the curve cut
+// where it crosses the seam and both pieces moved into the face's one period, the seam's two
+// sides and the end joining them. Running towards -u the kept side is below the curve (v
+// decreasing), towards +u above it.
+TrimLoop strip_beside(const geom::NurbsCurve2& d, const geom::NurbsSurface& face) {
   const double u0 = face.first_u(), u1 = face.last_u(), period = u1 - u0;
   std::vector<geom::NurbsCurve2> path;
   auto into_period = [&](geom::NurbsCurve2 piece) {
@@ -104,8 +104,10 @@ TrimLoop strip_beside(const geom::NurbsCurve2& d, const geom::NurbsSurface& face
   const Vec2 a(end.x(), far_v), b(start.x(), far_v);
   std::vector<TrimSegment> segments;
   for (geom::NurbsCurve2& p : path) segments.push_back({std::move(p), {}});
+  // A side is left out where the curve meets the far end itself (no room between them).
+  const double none = 1e-12 * (period + face.last_v() - face.first_v());
   for (const auto& [from, to] : {std::pair{end, a}, std::pair{a, b}, std::pair{b, start}}) {
-    if ((to - from).norm() > tolerance) segments.push_back({geom::line_segment<2>(from, to), {}});
+    if ((to - from).norm() > none) segments.push_back({geom::line_segment<2>(from, to), {}});
   }
   return TrimLoop(std::move(segments));
 }
@@ -186,7 +188,7 @@ Solid connection_shell(const Connection& c, const TrimmedPatch& a_patch, int a_l
     const geom::NurbsCurve2 d = curve.reversed ? geom::reversed(curve.domain_curve) : curve.domain_curve;
     const geom::NurbsSurface& surface = c.bases[static_cast<std::size_t>(k)].surface;
     loops.push_back(curve.drift == Vec2::Zero() ? TrimLoop({TrimSegment{.curve = d, .edge = {}}})
-                                                : strip_beside(d, surface, tolerance));
+                                                : strip_beside(d, surface));
     return TrimmedPatch{.surface = c.bases[static_cast<std::size_t>(k)].surface,
                         .region = CsgTree2D::from_handedness(std::move(loops), 1e-9),
                         .reversed = patch.reversed};

@@ -1,6 +1,7 @@
 #include "connect/unrolled_face.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include <fmt/format.h>
 
