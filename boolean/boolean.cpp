@@ -84,6 +84,27 @@ void propagate_splits(const Solid& solid, Side& side, double tol) {
   }
 }
 
+// The surface across each trim of each patch: the other patch that uses the trim's edge.
+std::vector<TrimNeighbours> trim_neighbours(const Solid& solid) {
+  std::vector<TrimNeighbours> out(solid.patches().size());
+  for (std::size_t p = 0; p < solid.patches().size(); ++p) {
+    const TrimmedPatch& patch = solid.patches()[p];
+    for (int l = 0; l < patch.region.size(); ++l) {
+      std::vector<const geom::NurbsSurface*>& across = out[p].emplace_back();
+      for (const TrimSegment& seg : patch.region.loop(l).segments()) {
+        const geom::NurbsSurface* other = nullptr;
+        if (seg.edge.valid()) {
+          for (const SegmentUse& use : solid.edge(seg.edge).uses) {
+            if (use.patch != static_cast<int>(p)) other = &solid.patch(use.patch).surface;
+          }
+        }
+        across.push_back(other);
+      }
+    }
+  }
+  return out;
+}
+
 enum class Fate { kDrop, kKeep, kFlip };
 
 // Where a piece of one operand's boundary lies against the other solid; on its boundary, with
@@ -453,13 +474,15 @@ Model combine_at(Operation op, const Solid& first, const Solid& second, double t
     }
   }
   std::vector<PatchCuts> found(pairs.size());
+  const std::vector<TrimNeighbours> across_a = trim_neighbours(a), across_b = trim_neighbours(b);
   {
     std::optional<tbb::global_control> limit;
     if (options.threads > 0) limit.emplace(tbb::global_control::max_allowed_parallelism, options.threads);
     tbb::parallel_for(std::size_t{0}, pairs.size(), [&](std::size_t k) {
       const auto [i, j] = pairs[k];
       try {
-        found[k] = cut_curves(a.patch(i), b.patch(j), tol, budget);
+        found[k] = cut_curves(a.patch(i), b.patch(j), tol, budget, &across_a[static_cast<std::size_t>(i)],
+                              &across_b[static_cast<std::size_t>(j)]);
       } catch (const Error& e) {
         throw Error(e.code(), fmt::format("boolean: patch {} of A with patch {} of B: {}", i, j, e.what()));
       }

@@ -14,6 +14,7 @@
 #include "geom/curve_intersection.hpp"
 #include "geom/joining.hpp"
 #include "geom/splitting.hpp"
+#include "ssi/meeting_point.hpp"
 #include "ssi/ssi.hpp"
 
 namespace brep::boolean {
@@ -28,14 +29,58 @@ constexpr double kParallelSine = 1e-3;
 // The shortest piece past a domain's edge that counts as running along it, in tolerances.
 constexpr double kPressedEdge = 100.0;
 
-// Parameters where the pcurve crosses the patch's trim loops.
-void trim_crossings(const geom::NurbsCurve2& pcurve, const TrimmedPatch& patch, double tol, std::vector<double>& out) {
+// How far (in tolerances) the exact meeting point may lie from the pcurves' crossing: their
+// fit error over the sine of a shallow angle (1e-3 and more); farther, Newton found another.
+constexpr double kMeetingReach = 1e4;
+
+// One branch against the trims of one of its patches (`first`: of A).
+struct BranchOnPatch {
+  const ssi::SsiBranch& branch;
+  const geom::NurbsSurface& a;
+  const geom::NurbsSurface& b;
+  bool first;
+  const TrimmedPatch& patch;
+  const TrimNeighbours* across;
+  // The branch was found on these surfaces (not on planes widened past their edges, whose
+  // crossings with their straight trims are sound anyway).
+  bool refine;
+};
+
+// The branch's parameter at the exact point where it meets the trim (the common point of A, B
+// and the face across the trim, else of A, B and the trim's image), from t where the pcurves
+// cross; t itself where that is not found near.
+double meeting_parameter(const BranchOnPatch& on, int loop, int segment, double t, double tol) {
+  if (!on.refine) return t;
+  const ssi::SsiBranch& br = on.branch;
+  ssi::SsiPoint near;
+  near.point = br.curve.evaluate(t);
+  near.uv_a = br.pcurve_a.evaluate(t);
+  near.uv_b = br.pcurve_b.evaluate(t);
+  const geom::NurbsSurface* across =
+      on.across ? (*on.across)[static_cast<std::size_t>(loop)][static_cast<std::size_t>(segment)] : nullptr;
+  const geom::NurbsCurve2& trim = on.patch.region.loop(loop).segments()[static_cast<std::size_t>(segment)].curve;
+  std::optional<ssi::SsiPoint> x;
+  if (across) x = ssi::meet_surface(on.a, on.b, *across, near);
+  if (!x) {
+    ssi::SsiPoint swapped = near;
+    std::swap(swapped.uv_a, swapped.uv_b);
+    x = on.first ? ssi::meet_curve_on_a(on.a, on.b, trim, near) : ssi::meet_curve_on_a(on.b, on.a, trim, swapped);
+  }
+  if (!x || (x->point - near.point).norm() > kMeetingReach * tol) return t;
+  const geom::CurveProjection<3> foot = geom::closest_point(br.curve, x->point);
+  return foot.distance <= tol ? foot.u : t;
+}
+
+// Parameters where the branch crosses the patch's trim loops.
+void trim_crossings(const BranchOnPatch& on, double tol, std::vector<double>& out) {
+  const geom::NurbsCurve2& pcurve = on.first ? on.branch.pcurve_a : on.branch.pcurve_b;
   geom::CurveIntersectionOptions o;
-  o.tolerance = parametric_tolerance(patch.surface, tol);
-  for (const CsgNode& node : patch.region.nodes()) {
-    for (const TrimSegment& s : node.loop.segments()) {
-      const geom::CurveIntersections x = geom::intersect(pcurve, s.curve, o);
-      for (const geom::CurveCrossing& c : x.crossings) out.push_back(c.ta);
+  o.tolerance = parametric_tolerance(on.patch.surface, tol);
+  for (int l = 0; l < on.patch.region.size(); ++l) {
+    const auto& segments = on.patch.region.loop(l).segments();
+    for (int k = 0; k < static_cast<int>(segments.size()); ++k) {
+      const geom::CurveIntersections x = geom::intersect(pcurve, segments[static_cast<std::size_t>(k)].curve, o);
+      for (const geom::CurveCrossing& c : x.crossings) out.push_back(meeting_parameter(on, l, k, c.ta, tol));
       for (const geom::CurveOverlap& v : x.overlaps) {
         out.push_back(v.ta0);
         out.push_back(v.ta1);
@@ -183,7 +228,8 @@ std::optional<geom::NurbsCurve2> into_domain(const geom::NurbsCurve2& c, const g
 
 }  // namespace
 
-PatchCuts cut_curves(const TrimmedPatch& a, const TrimmedPatch& b, double tol, const Budget& budget) {
+PatchCuts cut_curves(const TrimmedPatch& a, const TrimmedPatch& b, double tol, const Budget& budget,
+                     const TrimNeighbours* across_a, const TrimNeighbours* across_b) {
   PatchCuts out;
   ssi::SsiOptions options;
   options.budget = budget;
@@ -209,8 +255,8 @@ PatchCuts cut_curves(const TrimmedPatch& a, const TrimmedPatch& b, double tol, c
     require_fitted(br, kVertexReach * tol);
     const double t0 = br.curve.first_param(), t1 = br.curve.last_param();
     std::vector<double> cuts{t0, t1};
-    trim_crossings(br.pcurve_a, a, tol, cuts);
-    trim_crossings(br.pcurve_b, b, tol, cuts);
+    trim_crossings({br, a.surface, b.surface, true, a, across_a, !wide}, tol, cuts);
+    trim_crossings({br, a.surface, b.surface, false, b, across_b, !wide}, tol, cuts);
     std::sort(cuts.begin(), cuts.end());
     // t is 3D chord length: crossings closer than the tolerance to each other or to an end
     // are one point (a tangent line ending on a cap circle crosses it a hair from its end),

@@ -35,7 +35,13 @@ inline constexpr double kVertexReach = 3.0;
 // they are one; in between the Boolean needs a larger tolerance.
 inline constexpr double kOffsetReach = 4.0;
 
-// `tol`: linear tolerance (model units).
-PatchCuts cut_curves(const TrimmedPatch& a, const TrimmedPatch& b, double tol, const Budget& budget = {});
+// The surface of the face across each trim of a patch, [loop][segment]: where the trim is an
+// edge shared with another patch; null elsewhere (a seam, an unlinked trim).
+using TrimNeighbours = std::vector<std::vector<const geom::NurbsSurface*>>;
+
+// `tol`: linear tolerance (model units). The neighbours, where given, place the ends of the
+// cuts on the trims as the common points of three surfaces; else on the trims' own images.
+PatchCuts cut_curves(const TrimmedPatch& a, const TrimmedPatch& b, double tol, const Budget& budget = {},
+                     const TrimNeighbours* across_a = nullptr, const TrimNeighbours* across_b = nullptr);
 
 }  // namespace brep::boolean

@@ -103,9 +103,9 @@ State SurfacePair::copy_near(State x, const State& near) const {
   return x;
 }
 
-std::optional<State> SurfacePair::correct(const State& x0, const Constraint& c) const {
+std::optional<State> SurfacePair::correct(const State& x0, const Constraint& c, double tolerance) const {
   State x = clamped(x0);
-  const double tol = 0.1 * point_tolerance();
+  const double tol = tolerance > 0.0 ? tolerance : 0.1 * point_tolerance();
   for (int iteration = 0; iteration < options_.max_newton; ++iteration) {
     const geom::SurfaceD1 sa = a_.evaluate_d1(x[0], x[1]);
     const geom::SurfaceD1 sb = b_.evaluate_d1(x[2], x[3]);

@@ -62,9 +62,10 @@ class SurfacePair {
   // nearer `near` (a point corrected next to its neighbours keeps their side of the seam).
   State copy_near(State x, const State& near) const;
 
-  // Newton from x0 onto A = B and the constraint; nullopt when it does not converge within
-  // max_newton iterations (or leaves the domains by more than the slack of one step).
-  std::optional<State> correct(const State& x0, const Constraint& c) const;
+  // Newton from x0 onto A = B and the constraint, to `tolerance` (model units; 0: a tenth of
+  // the point tolerance); nullopt when it does not converge within max_newton iterations (or
+  // leaves the domains by more than the slack of one step).
+  std::optional<State> correct(const State& x0, const Constraint& c, double tolerance = 0.0) const;
   PairFrame frame(const State& x) const;
   // Whether the surfaces are tangent at f as far as the point tolerance can tell.
   bool tangential(const PairFrame& f) const;

@@ -11,6 +11,9 @@
 
 #include "geom/reparametrization.hpp"
 #include "geom/revolution.hpp"
+#include "geom/circle.hpp"
+#include "geom/closest_point.hpp"
+#include "ssi/meeting_point.hpp"
 #include "ssi/ssi.hpp"
 #include "tests/ssi/test_surfaces.hpp"
 
@@ -431,6 +434,43 @@ TEST(SsiTest, ATangentLineAlongASeamEndsOnTheBoundaries) {
     EXPECT_NEAR((p.point - Vec3(seam.x(), seam.y(), p.point.z())).norm(), 0.0, 1e-9);
     EXPECT_TRUE(p.uv_a[0] == a.first_u() || p.uv_a[0] == a.last_u()) << p.uv_a[0];
   }
+}
+
+// The vertex where a cap plane's intersection with one cylinder ends on the rim of another,
+// the two cylinders parallel and overlapping by 4e-6: the circles cross at 4e-3 rad, and a
+// start 1e-6 off along the curve (the pcurves' fit error over that sine) is brought onto the
+// common point of the three surfaces, and onto the rim circle drawn in the plane's domain.
+TEST(SsiTest, ThreeSurfacesMeetAtTheirCommonPointWhereTwoOfThemCrossAtAShallowAngle) {
+  const double r1 = 0.6, r2 = 0.4, d = r1 + r2 - 4e-6, h = 0.5;
+  const auto plane = plane_surface(Vec3(-2, -2, h), Vec3(4, 0, 0), Vec3(0, 4, 0));
+  const auto rim = cylinder_surface(Vec3::Zero(), Vec3::UnitZ(), r1, 0.0, 1.0);
+  const auto wall = cylinder_surface(Vec3(d, 0, 0), Vec3::UnitZ(), r2, 0.0, 1.0);
+  const double x = (d * d + r1 * r1 - r2 * r2) / (2.0 * d);
+  const Vec3 exact(x, std::sqrt(r1 * r1 - x * x), h);
+  // 1e-6 along the wall's circle from the exact point.
+  const double a0 = std::atan2(exact.y(), exact.x() - d) + 1e-6 / r2;
+  ssi::SsiPoint near;
+  near.point = Vec3(d + r2 * std::cos(a0), r2 * std::sin(a0), h);
+  near.uv_a = geom::Vec2((near.point.x() + 2) / 4, (near.point.y() + 2) / 4);
+  const geom::SurfaceProjection on_wall = geom::closest_point(wall, near.point);
+  near.uv_b = geom::Vec2(on_wall.u, on_wall.v);
+  ASSERT_GT((near.point - exact).norm(), 9e-7);
+
+  const std::optional<ssi::SsiPoint> by_surface = ssi::meet_surface(plane, wall, rim, near);
+  ASSERT_TRUE(by_surface.has_value());
+  EXPECT_LT((by_surface->point - exact).norm(), 1e-12);
+  EXPECT_LT((plane.evaluate(by_surface->uv_a[0], by_surface->uv_a[1]) - exact).norm(), 1e-12);
+  EXPECT_LT((wall.evaluate(by_surface->uv_b[0], by_surface->uv_b[1]) - exact).norm(), 1e-12);
+
+  const auto rim_in_plane = geom::circle<2>(geom::Vec2(0.5, 0.5), geom::Vec2(1, 0), geom::Vec2(0, 1), r1 / 4);
+  const std::optional<ssi::SsiPoint> by_curve = ssi::meet_curve_on_a(plane, wall, rim_in_plane, near);
+  ASSERT_TRUE(by_curve.has_value());
+  EXPECT_LT((by_curve->point - exact).norm(), 1e-12);
+
+  // A third surface along the curve meets it nowhere near: nothing, not a point far off.
+  const auto along = cylinder_surface(Vec3(d, 0, 0), Vec3::UnitZ(), r2 + 0.5, 0.0, 1.0);
+  const std::optional<ssi::SsiPoint> none = ssi::meet_surface(plane, wall, along, near);
+  EXPECT_FALSE(none.has_value());
 }
 
 }  // namespace

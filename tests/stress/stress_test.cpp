@@ -304,6 +304,19 @@ TEST(StressRegressions, ParallelCylindersTouchingAlongASeam) {
   expect_passes(3, 2, "parallel cylinders touching along a line");
 }
 
+// Parallel cylinders overlapping by a hair (3.9e-6, 8.3e-6, 4e-6): the walls cross at a
+// shallow angle (4e-3 rad), and where the cap's intersection with the other wall ends on the
+// cap's rim, the pcurves' crossing slid 1.2e-6 along the rim (their fit error over the sine),
+// while the walls' own cut ended on it where the rim is crossed square: the rim was split
+// twice, beyond the vertex reach, and a face of the wall had no room for a point. The ends are
+// the common points of the three surfaces now
+// (SsiTest.ThreeSurfacesMeetAtTheirCommonPointWhereTwoOfThemCrossAtAShallowAngle).
+TEST(StressRegressions, ParallelCylindersOverlappingByAHair) {
+  expect_passes(1, 6, "parallel cylinders overlapping by 3.9e-06");
+  expect_passes(3, 61, "parallel cylinders overlapping by 8.3e-06");
+  expect_passes(3, 83, "parallel cylinders overlapping by 4e-06");
+}
+
 // Overlaps of ten and twenty tolerances: the short cut across the overlap was no longer than
 // the vertex reach (then ten tolerances) and closed on itself, and no face point fitted in the
 // sliver. Ends within three tolerances are one vertex now, and slivers a few parametric
