@@ -19,6 +19,8 @@
 #include "brep/trim_projection.hpp"
 #include "geom/bounds.hpp"
 #include "geom/closest_point.hpp"
+#include "geom/curve_intersection.hpp"
+#include "geom/line_segment.hpp"
 #include "pmc/classify.hpp"
 
 namespace brep::boolean {
@@ -154,6 +156,9 @@ constexpr double kClearFacePoint = 1e-3;
 // ratio are tried.
 constexpr double kSliverOffsets = 4.0;
 constexpr double kSliverRatio = 0.95;
+// The first crossing of a segment's normal with another curve is found to this fraction of the
+// parametric tolerance.
+constexpr double kMidwayPrecision = 1e-3;
 
 // A point of the face to the left of the cycle, well inside it: next to the middle of one of its
 // segments (a cut one where there is one), as far to the left as stays clear of every curve.
@@ -199,6 +204,14 @@ std::optional<geom::Vec2> face_point(const TrimmedPatch& patch, const Cycle& cyc
     }
     return true;
   };
+  // On the cycle's left, not across a thin part of its face (a lens near a pole is far
+  // thinner in one parameter than the other): inside a counter-clockwise cycle, outside a
+  // clockwise one.
+  const auto on_left = [&](const geom::Vec2& q) {
+    const std::optional<int> winding =
+        cycle_box.contains(q, ptol) ? TrimLoop::winding_number(cycle_pieces, q, ptol) : std::optional<int>(0);
+    return winding && (*winding != 0) == ccw;
+  };
   const double good = kClearFacePoint * domain.diagonal();
   std::optional<geom::Vec2> best;
   double best_delta = 0.0;
@@ -215,12 +228,7 @@ std::optional<geom::Vec2> face_point(const TrimmedPatch& patch, const Cycle& cyc
       for (double delta = from; delta > 2.0 * ptol && delta > best_delta; delta *= ratio) {
         const geom::Vec2 q = p + delta * left;
         if (region.classify(q, ptol) != Containment::kIn) continue;
-        // On the cycle's left, not across a thin part of its face (a lens near a pole is far
-        // thinner in one parameter than the other): inside a counter-clockwise cycle, outside a
-        // clockwise one.
-        const std::optional<int> winding =
-            cycle_box.contains(q, ptol) ? TrimLoop::winding_number(cycle_pieces, q, ptol) : std::optional<int>(0);
-        if (!winding || (*winding != 0) != ccw) continue;
+        if (!on_left(q)) continue;
         if (!clear_of(q, 0.5 * delta) || !reached(p, left, delta)) continue;
         if (delta >= good) return q;
         best = q;
@@ -230,8 +238,37 @@ std::optional<geom::Vec2> face_point(const TrimmedPatch& patch, const Cycle& cyc
     }
     return std::nullopt;
   };
+  // A ring a few tolerances wide (between a cut and a trim of coaxial cylinders ten tolerances
+  // apart) may hold no offset that keeps twice the tolerance from the segment and half the
+  // offset from every curve: the point midway to the first curve the segment's normal meets,
+  // if that is more than the tolerance from both.
+  const auto midway = [&]() -> std::optional<geom::Vec2> {
+    const double reach = 1e-2 * domain.diagonal();
+    geom::CurveIntersectionOptions o;
+    o.tolerance = kMidwayPrecision * ptol;
+    for (int k : order) {
+      const geom::NurbsCurve2& c = cycle.loop.segments()[static_cast<std::size_t>(k)].curve;
+      const double tm = 0.5 * (c.first_param() + c.last_param());
+      const geom::Vec2 p = c.evaluate(tm), d = c.derivative(tm, 1);
+      if (!(d.norm() > 0.0)) continue;
+      const geom::Vec2 left(-d.y() / d.norm(), d.x() / d.norm());
+      const geom::NurbsCurve2 normal = geom::line_segment<2>(p, p + reach * left);
+      double nearest = reach;
+      for (const geom::NurbsCurve2& other : curves) {
+        for (const geom::CurveCrossing& x : geom::intersect(normal, other, o).crossings) {
+          if (x.ta * reach > o.tolerance) nearest = std::min(nearest, x.ta * reach);  // not p itself
+        }
+      }
+      const geom::Vec2 q = p + 0.5 * nearest * left;
+      if (0.5 * nearest > ptol && region.classify(q, ptol) == Containment::kIn && on_left(q) && clear_of(q, ptol)) {
+        return q;
+      }
+    }
+    return std::nullopt;
+  };
   if (const auto q = search(1e-2 * domain.diagonal(), 0.5)) return q;
   if (!best) search(kSliverOffsets * ptol, kSliverRatio);
+  if (!best) return midway();
   return best;
 }
 

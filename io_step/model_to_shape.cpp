@@ -33,6 +33,7 @@
 #include "brep/shell_components.hpp"
 #include "geom/bounds.hpp"
 #include "geom/reparametrization.hpp"
+#include "io_step/loop_separation.hpp"
 #include "io_step/occt_geometry.hpp"
 #include "io_step/occt_shape.hpp"
 
@@ -249,17 +250,25 @@ class SolidBuilder {
       builder_.MakeFace(face, surface, tol_);
       std::vector<int> loops{island};
       loops.insert(loops.end(), node.children.begin(), node.children.end());
+      std::vector<std::vector<const geom::NurbsCurve2*>> trims;
+      for (int l : loops) {
+        auto& loop = trims.emplace_back();
+        for (const TrimSegment& seg : patch.region.loop(l).segments()) loop.push_back(&seg.curve);
+      }
+      const std::vector<std::vector<geom::NurbsCurve2>> pcurves =
+          separated_loops(trims, parametric_tolerance(patch.surface, tol_));
       // Pcurves first, per edge, so that a seam gets both of its pcurves in one call.
       std::map<int, std::vector<std::pair<bool, const geom::NurbsCurve2*>>> uses;
       std::vector<std::vector<std::pair<int, bool>>> wires;
-      for (int l : loops) {
+      for (std::size_t i = 0; i < loops.size(); ++i) {
+        const int l = loops[i];
         auto& wire = wires.emplace_back();
         const auto& segments = patch.region.loop(l).segments();
         for (int s = 0; s < static_cast<int>(segments.size()); ++s) {
           const SegmentUse u{p, l, s};
           const int edge = edge_of(segments[static_cast<std::size_t>(s)], u, vertex_at);
           const bool forward = forward_in_edge(edge, u);
-          uses[edge].push_back({forward, &segments[static_cast<std::size_t>(s)].curve});
+          uses[edge].push_back({forward, &pcurves[i][static_cast<std::size_t>(s)]});
           wire.push_back({edge, forward});
         }
       }

@@ -262,13 +262,18 @@ TEST(Boolean, ConcentricSpheresATenthOfTheToleranceApart) {
 // hole inside it). A tenth: the short wall lies on the long one (its caps' circles a hair
 // wider than the long wall, once grazing the edges of the cap's square). Volumes within the
 // tolerance band of the closed forms; A - B is the long cylinder's two ends either way.
+// With the seams a turn apart too (0.3 and 1 rad): the union's cap ring, ten tolerances wide
+// between the cap's rim and the cut of the narrow wall, held no offset from the cut that kept
+// twice the tolerance from it and half the offset from the rim, and no face point was found;
+// the point midway to the rim is.
 TEST(Boolean, CoaxialCylindersTenAndATenthOfTheToleranceApart) {
   const double r = 0.6, tol = 1e-7;
   const Placement axis{Vec3(0.1, 0.2, 0.3), Vec3(0.6, 0.0, 0.8), Vec3(0.0, 1.0, 0.0)};
   const Solid a = make_cylinder(r, 2.0, axis);
-  for (const double gap : {10 * tol, 0.1 * tol}) {
-    SCOPED_TRACE(fmt::format("radii {} apart", gap));
-    const Solid b = make_cylinder(r + gap, 1.0, Placement{axis.origin + 0.5 * axis.axis, axis.axis, axis.ref_direction});
+  for (const auto& [gap, seam] : {std::pair{10 * tol, 0.0}, {10 * tol, 0.3}, {10 * tol, 1.0}, {0.1 * tol, 0.0}}) {
+    SCOPED_TRACE(fmt::format("radii {} apart, seams {} rad apart", gap, seam));
+    const Vec3 ref = std::cos(seam) * axis.ref_direction + std::sin(seam) * Vec3(0.8, 0.0, -0.6);
+    const Solid b = make_cylinder(r + gap, 1.0, Placement{axis.origin + 0.5 * axis.axis, axis.axis, ref});
     const double shell = kPi * ((r + gap) * (r + gap) - r * r);
     const double band = 2 * kPi * r * 3.0 * tol;
     const auto [u, i, d] = combine_valid(a, b);

@@ -82,6 +82,33 @@ TEST(BooleanOracle, TouchingSolidsAndHollowResultsAreValidShellsForOcct) {
   EXPECT_NEAR(volume(hollow), 27.0 - 4.0 / 3.0 * std::acos(-1.0), 1e-9 * 27.0);
 }
 
+// Coaxial cylinders whose radii are ten tolerances apart (`brep stress` seed 2, case 104): the
+// union's and the difference's cap rings are 1e-6 wide between concentric B-spline circles,
+// which OCCT's wire classification (sampling each pcurve a few times per knot span) could not
+// tell apart: BRepCheck refused them (InvalidImbricationOfWires). The exported pcurves are
+// refined where loops run that close. Seams a radian apart: with both circles' vertices on one
+// ray from the centre OCCT still refuses the ring (and the same shape written to a .brep file
+// and read back passes), a defect of its classifier that no pcurve refinement reaches
+// (docs/ROBUSTNESS.md).
+TEST(BooleanOracle, ARingTenTolerancesWideIsValidForOcct) {
+  const double r = 0.5, R = 0.5 + 1e-6, pi = std::acos(-1.0);
+  const Solid wide = make_cylinder(R, 1.0);
+  const Solid tall = make_cylinder(r, 2.0, Placement{Vec3(0, 0, -0.5), Vec3::UnitZ(), Vec3(std::cos(1.0), std::sin(1.0), 0)});
+  const double ring = pi * (R * R - r * r);
+  const double exact[3] = {2 * pi * r * r + ring, pi * r * r, ring};
+  for (int k = 0; k < 3; ++k) {
+    SCOPED_TRACE(boolean::to_string(static_cast<boolean::Operation>(k)));
+    const Model ours = boolean::combine(static_cast<boolean::Operation>(k), wide, tall);
+    const io::OracleCheck check = io::oracle_check(ours);
+    EXPECT_TRUE(check.valid);
+    for (const std::string& problem : check.problems) ADD_FAILURE() << problem;
+    EXPECT_EQ(check.free_edges, 0);
+    ASSERT_EQ(check.solids.size(), 1u);
+    EXPECT_NEAR(check.solids[0].volume, exact[k], 1e-6 * exact[0]);
+    EXPECT_NEAR(volume(ours), exact[k], 2 * pi * r * 3e-7);
+  }
+}
+
 // OCCT's Boolean has no time limit of its own: the oracle's progress indicator breaks it once
 // the limit has passed (the stress run gives it the engine's), and says so; without a limit it
 // runs to the end.

@@ -1,6 +1,7 @@
 // Export to STEP (AP214, AP242), IGES and BREP: OCCT finds every exported solid valid with no
 // free edges, without sewing; import -> export -> import keeps face counts and volumes (1e-9 by
 // the engine's own mass properties, 1e-6 by OCCT's); failures leave no file behind.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -12,10 +13,12 @@
 
 #include "base/error.hpp"
 #include "brep/mass_properties.hpp"
+#include "geom/circle.hpp"
 #include "brep/primitives.hpp"
 #include "brep/validity.hpp"
 #include "io_step/export.hpp"
 #include "io_step/import.hpp"
+#include "io_step/loop_separation.hpp"
 #include "io_step/oracle.hpp"
 #include "tests/oracle/samples.hpp"
 
@@ -225,6 +228,39 @@ TEST_P(SampleRoundTrip, ValidSameFacesSameVolumes) {
 
 INSTANTIATE_TEST_SUITE_P(OcctSamples, SampleRoundTrip, ::testing::ValuesIn(test::sample_files()),
                          [](const auto& param_info) { return test::test_name(param_info.param); });
+
+// Loops of one face that run close are exported on finer spans, the same curves; loops far
+// apart keep theirs.
+TEST(LoopSeparation, TrimsNearAnotherLoopAreRefinedTheSameCurves) {
+  const geom::NurbsCurve2 outer = geom::circle<2>(geom::Vec2(0.5, 0.5), geom::Vec2(1, 0), geom::Vec2(0, 1), 0.3 + 1e-6);
+  const geom::NurbsCurve2 inner = geom::circle<2>(geom::Vec2(0.5, 0.5), geom::Vec2(1, 0), geom::Vec2(0, 1), 0.3);
+  const geom::NurbsCurve2 far = geom::circle<2>(geom::Vec2(0.5, 0.5), geom::Vec2(1, 0), geom::Vec2(0, 1), 0.1);
+  const auto out = io::separated_loops({{&outer}, {&inner}, {&far}}, 1e-9);
+  ASSERT_EQ(out.size(), 3u);
+  const auto spans = [](const geom::NurbsCurve2& c) {
+    std::vector<double> k = c.knots();
+    k.erase(std::unique(k.begin(), k.end()), k.end());
+    return static_cast<int>(k.size()) - 1;
+  };
+  EXPECT_EQ(spans(out[2][0]), spans(far));
+  for (int i = 0; i < 2; ++i) {
+    const geom::NurbsCurve2& before = i == 0 ? outer : inner;
+    const geom::NurbsCurve2& after = out[static_cast<std::size_t>(i)][0];
+    EXPECT_GT(spans(after), 64 * spans(before));
+    for (int k = 0; k <= 100; ++k) {
+      const double t = before.first_param() + (before.last_param() - before.first_param()) * k / 100.0;
+      EXPECT_LT((after.evaluate(t) - before.evaluate(t)).norm(), 1e-15);
+    }
+    // Every span's chord within ten gaps of its arc.
+    std::vector<double> k = after.knots();
+    k.erase(std::unique(k.begin(), k.end()), k.end());
+    for (std::size_t j = 0; j + 1 < k.size(); ++j) {
+      const geom::Vec2 mid = after.evaluate(0.5 * (k[j] + k[j + 1]));
+      const geom::Vec2 chord = 0.5 * (after.evaluate(k[j]) + after.evaluate(k[j + 1]));
+      EXPECT_LE((mid - chord).norm(), io::kChordSagPerGap * 1e-6 * 1.01);
+    }
+  }
+}
 
 }  // namespace
 }  // namespace brep
