@@ -511,6 +511,11 @@ Model combine_at(Operation op, const Solid& first, const Solid& second, double t
     }
   }
   std::vector<PatchCuts> found(pairs.size());
+  // Each pair's failure is kept: faces that are neither one nor two at this tolerance make the
+  // operation run again at a larger one, whatever another pair made of them (the cap circles of
+  // coaxial cylinders one tolerance apart run within it of each other and exhaust the curve
+  // intersection's bound).
+  std::vector<std::optional<Error>> failed(pairs.size());
   const std::vector<TrimNeighbours> across_a = trim_neighbours(a), across_b = trim_neighbours(b);
   {
     std::optional<tbb::global_control> limit;
@@ -521,16 +526,19 @@ Model combine_at(Operation op, const Solid& first, const Solid& second, double t
         found[k] = cut_curves(a.patch(i), b.patch(j), tol, budget, &across_a[static_cast<std::size_t>(i)],
                               &across_b[static_cast<std::size_t>(j)]);
       } catch (const Error& e) {
-        throw Error(e.code(), fmt::format("boolean: patch {} of A with patch {} of B: {}", i, j, e.what()));
+        failed[k].emplace(e.code(), fmt::format("boolean: patch {} of A with patch {} of B: {}", i, j, e.what()));
       }
     });
   }
   for (std::size_t k = 0; k < pairs.size(); ++k) {
     if (found[k].ambiguous_offset > 0.0) {
-      throw InvalidResult(fmt::format("boolean: patch {} of A and patch {} of B are parallel {:.3g} apart, between "
+      throw InvalidResult(fmt::format("boolean: patch {} of A and patch {} of B run {:.3g} apart, between "
                                       "the tolerance ({:.3g}) and {} times it: neither one face nor two",
                                       pairs[k].first, pairs[k].second, found[k].ambiguous_offset, tol, kOffsetReach));
     }
+  }
+  for (const std::optional<Error>& e : failed) {
+    if (e) throw *e;
   }
   Side sa{a, std::vector<std::vector<geom::NurbsCurve2>>(a.patches().size()),
           std::vector<std::vector<geom::NurbsCurve2>>(a.patches().size()),

@@ -71,15 +71,19 @@ double meeting_parameter(const BranchOnPatch& on, int loop, int segment, double 
   return foot.distance <= tol ? foot.u : t;
 }
 
-// Parameters where the branch crosses the patch's trim loops.
-void trim_crossings(const BranchOnPatch& on, double tol, std::vector<double>& out) {
+// Parameters where the branch crosses the patch's trim loops. False where the branch runs
+// along a trim about the tolerance apart (the curve intersection splits them until its bound):
+// neither on the trim nor off it at this tolerance.
+bool trim_crossings(const BranchOnPatch& on, double tol, std::vector<double>& out) {
   const geom::NurbsCurve2& pcurve = on.first ? on.branch.pcurve_a : on.branch.pcurve_b;
   geom::CurveIntersectionOptions o;
   o.tolerance = parametric_tolerance(on.patch.surface, tol);
+  o.report_exhaustion = true;
   for (int l = 0; l < on.patch.region.size(); ++l) {
     const auto& segments = on.patch.region.loop(l).segments();
     for (int k = 0; k < static_cast<int>(segments.size()); ++k) {
       const geom::CurveIntersections x = geom::intersect(pcurve, segments[static_cast<std::size_t>(k)].curve, o);
+      if (x.exhausted) return false;
       for (const geom::CurveCrossing& c : x.crossings) out.push_back(meeting_parameter(on, l, k, c.ta, tol));
       for (const geom::CurveOverlap& v : x.overlaps) {
         out.push_back(v.ta0);
@@ -87,6 +91,7 @@ void trim_crossings(const BranchOnPatch& on, double tol, std::vector<double>& ou
       }
     }
   }
+  return true;
 }
 
 Containment where(const TrimmedPatch& patch, const geom::Vec2& uv, double tol) {
@@ -255,8 +260,11 @@ PatchCuts cut_curves(const TrimmedPatch& a, const TrimmedPatch& b, double tol, c
     require_fitted(br, kVertexReach * tol);
     const double t0 = br.curve.first_param(), t1 = br.curve.last_param();
     std::vector<double> cuts{t0, t1};
-    trim_crossings({br, a.surface, b.surface, true, a, across_a, !wide}, tol, cuts);
-    trim_crossings({br, a.surface, b.surface, false, b, across_b, !wide}, tol, cuts);
+    if (!trim_crossings({br, a.surface, b.surface, true, a, across_a, !wide}, tol, cuts) ||
+        !trim_crossings({br, a.surface, b.surface, false, b, across_b, !wide}, tol, cuts)) {
+      out.ambiguous_offset = tol;
+      return out;
+    }
     std::sort(cuts.begin(), cuts.end());
     // t is 3D chord length: crossings closer than the tolerance to each other or to an end
     // are one point (a tangent line ending on a cap circle crosses it a hair from its end),

@@ -25,7 +25,8 @@ struct PatchCuts {
   std::vector<CutCurve> cuts;
   int branches = 0;  // SSI branches before cutting
   // Where the surfaces are parallel at a distance between the tolerance and kOffsetReach of
-  // it: that distance (neither one face nor two at this tolerance); else 0.
+  // it: that distance (neither one face nor two at this tolerance); where a branch runs along
+  // a trim about the tolerance apart (neither on it nor off it): the tolerance; else 0.
   double ambiguous_offset = 0.0;
 };
 

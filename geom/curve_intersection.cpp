@@ -138,9 +138,14 @@ class Search {
       auto [p, q] = std::move(stack.back());
       stack.pop_back();
       if (++examined > o_.max_pairs) {
-        throw Error(ErrorCode::kNotConverged,
-                    fmt::format("curve intersection: more than {} segment pairs, near a({:.9g}) and b({:.9g})",
-                                o_.max_pairs, p.t0, q.t0));
+        if (!o_.report_exhaustion) {
+          throw Error(ErrorCode::kNotConverged,
+                      fmt::format("curve intersection: more than {} segment pairs, near a({:.9g}) and b({:.9g})",
+                                  o_.max_pairs, p.t0, q.t0));
+        }
+        CurveIntersections out;
+        out.exhausted = true;
+        return out;
       }
       if (!p.box.overlaps(q.box, o_.tolerance)) continue;
       if (fat_line_apart(p, q, o_.tolerance) || fat_line_apart(q, p, o_.tolerance)) continue;

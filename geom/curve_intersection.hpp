@@ -18,6 +18,10 @@ struct CurveIntersectionOptions {
   double tolerance = 1e-9;  // distance (model units) below which the curves meet
   int max_depth = 60;       // subdivisions of one segment
   int max_pairs = 200000;   // segment pairs examined in all
+  // When the pair budget runs out: false, throw brep::Error; true, return nothing but
+  // CurveIntersections::exhausted (curves that run about the tolerance apart for a stretch
+  // keep splitting: the caller may take that for neither meeting nor apart).
+  bool report_exhaustion = false;
 };
 
 struct CurveCrossing {
@@ -34,9 +38,10 @@ struct CurveOverlap {
 struct CurveIntersections {
   std::vector<CurveCrossing> crossings;  // by ta, none inside an overlap
   std::vector<CurveOverlap> overlaps;    // by ta0
+  bool exhausted = false;                // the pair budget ran out (report_exhaustion only)
 };
 
-// Throws brep::Error when the pair budget runs out.
+// Throws brep::Error when the pair budget runs out, unless told to report it.
 CurveIntersections intersect(const NurbsCurve2& a, const NurbsCurve2& b, const CurveIntersectionOptions& options = {});
 
 }  // namespace brep::geom

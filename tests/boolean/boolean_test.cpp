@@ -284,6 +284,28 @@ TEST(Boolean, CoaxialCylindersTenAndATenthOfTheToleranceApart) {
   }
 }
 
+// Coaxial cylinders whose radii are one tolerance apart, seams aligned or not: the narrow
+// wall's cut on the wide cap runs along the cap's rim about the tolerance from it, neither on
+// it nor off it, and the curve intersection split the two until its bound (a clear error, but
+// at a tolerance the operation could have grown to). Such a run is neither one edge nor two:
+// the operation runs at twice the tolerance, where the walls are one.
+TEST(Boolean, CoaxialCylindersOneToleranceApartAreOneAtTwiceIt) {
+  const double r = 0.5, tol = 1e-7;
+  const Solid wide = make_cylinder(r + tol, 1.0);
+  for (const double seam : {0.0, 0.3}) {
+    SCOPED_TRACE(fmt::format("seams {} rad apart", seam));
+    const Solid tall = make_cylinder(r, 2.0, Placement{Vec3(0, 0, -0.5), Vec3::UnitZ(), Vec3(std::cos(seam), std::sin(seam), 0)});
+    BooleanStats stats;
+    const Model u = combine(Operation::kUnion, wide, tall, {}, &stats);
+    expect_valid(u);
+    EXPECT_EQ(u.tolerance, 2 * tol);
+    EXPECT_NEAR(volume(u), 2 * kPi * r * r, 2 * kPi * r * 3.0 * 2 * tol);
+    const Model i = combine(Operation::kIntersection, wide, tall);
+    expect_valid(i);
+    EXPECT_NEAR(volume(i), kPi * r * r, 2 * kPi * r * 3.0 * 2 * tol);
+  }
+}
+
 // Concentric spheres exactly one tolerance apart are neither one surface nor two at that
 // tolerance (SSI had marched along them until the time ran out): the operation runs at twice
 // it, where they are one.
