@@ -279,8 +279,11 @@ StressCase near_coincident(Draw& draw, double tol) {
     }
     case 3: {
       const double r = draw.uniform(0.3, 0.8);
+      // Seams at one angle, or turned apart (the cut rings then start elsewhere than the rims).
+      const double seam = draw.coin() ? 0.0 : draw.uniform(0.2, 3.0);
       return pair(fmt::format("coaxial cylinders, radii {}x the tolerance apart", factor),
-                  placed(cylinder(r, 2.0), f, Vec3::Zero()), placed(cylinder(r + delta, 1.0), f, Vec3(0, 0, 0.5)),
+                  placed(cylinder(r, 2.0), f, Vec3::Zero()),
+                  placed(cylinder(r + delta, 1.0), f, Vec3(0, 0, 0.5), Vec3::UnitZ(), Vec3(std::cos(seam), std::sin(seam), 0)),
                   kPi * std::pow(std::min(r, r + delta), 2));
     }
     default: {
