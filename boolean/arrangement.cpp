@@ -27,6 +27,7 @@ constexpr double kNearInDomain = 100.0;
 struct DirectedEdge {
   NurbsCurve2 curve;  // oriented as traversed
   bool cut = false;
+  int cut_index = -1, piece = -1;  // of the cut curve it is a piece of
   int from = -1, to = -1;
   int twin = -1;       // the same cut curve the other way
   double angle = 0.0;  // of the departure direction at `from`
@@ -73,7 +74,8 @@ Vec2 end_direction(const NurbsCurve2& c, bool at_start, bool cut) {
   return c.evaluate(t + sign * kChordFraction * (b - a)) - c.evaluate(t);
 }
 
-// The trim segment cut at the parameters of the cut ends that lie on it.
+// The curve (a trim segment, or a cut another one ends on) cut at the parameters of the cut
+// ends that lie on it.
 std::vector<NurbsCurve2> split_at(const NurbsCurve2& c, const std::vector<Vec2>& ends, double ptol) {
   std::vector<double> at;
   const double span = c.last_param() - c.first_param();
@@ -128,25 +130,26 @@ std::vector<Cycle> arrange(const TrimmedPatch& patch, const std::vector<NurbsCur
                            const std::vector<Vec2>& splits, double ptol, double reach) {
   std::vector<Cycle> cycles;
   std::vector<Vec2> ends = splits;
-  std::vector<const NurbsCurve2*> open;
-  for (const NurbsCurve2& c : cuts) {
+  std::vector<int> open;
+  for (int k = 0; k < static_cast<int>(cuts.size()); ++k) {
+    const NurbsCurve2& c = cuts[static_cast<std::size_t>(k)];
     const Vec2 a = c.evaluate(c.first_param()), b = c.evaluate(c.last_param());
     if ((a - b).norm() <= ptol) {
       // A closed cut: the boundary of the disc it encloses and a hole in the face around it.
-      Cycle inner{TrimLoop({TrimSegment{c, {}}}), {true}};
-      Cycle outer{inner.loop.reversed(), {true}};
+      Cycle inner{TrimLoop({TrimSegment{c, {}}}), {true}, {k}, {0}};
+      Cycle outer{inner.loop.reversed(), {true}, {k}, {0}};
       cycles.push_back(std::move(inner));
       cycles.push_back(std::move(outer));
       continue;
     }
     ends.push_back(a);
     ends.push_back(b);
-    open.push_back(&c);
+    open.push_back(k);
   }
   Vertices vertices(patch.surface, ptol, reach);
   std::vector<DirectedEdge> edges;
-  auto add = [&](NurbsCurve2 curve, bool cut) {
-    DirectedEdge e{std::move(curve), cut};
+  auto add = [&](NurbsCurve2 curve, bool cut, int cut_index = -1, int piece = -1) {
+    DirectedEdge e{std::move(curve), cut, cut_index, piece};
     e.from = vertices.at(e.curve.evaluate(e.curve.first_param()));
     e.to = vertices.at(e.curve.evaluate(e.curve.last_param()));
     const Vec2 d = end_direction(e.curve, true, cut);
@@ -158,12 +161,18 @@ std::vector<Cycle> arrange(const TrimmedPatch& patch, const std::vector<NurbsCur
       for (NurbsCurve2& piece : split_at(s.curve, ends, ptol)) add(std::move(piece), false);
     }
   }
-  for (const NurbsCurve2* c : open) {
-    add(*c, true);
-    add(geom::reversed(*c), true);
-    const int n = static_cast<int>(edges.size());
-    edges[static_cast<std::size_t>(n - 2)].twin = n - 1;
-    edges[static_cast<std::size_t>(n - 1)].twin = n - 2;
+  // A cut that another one ends on inside it (a T: the other solid's edge ends there on a face
+  // of this one) is split there; left whole, the other one dangled and its face was lost.
+  for (const int k : open) {
+    std::vector<NurbsCurve2> pieces = split_at(cuts[static_cast<std::size_t>(k)], ends, ptol);
+    for (int j = 0; j < static_cast<int>(pieces.size()); ++j) {
+      NurbsCurve2 back = geom::reversed(pieces[static_cast<std::size_t>(j)]);
+      add(std::move(pieces[static_cast<std::size_t>(j)]), true, k, j);
+      add(std::move(back), true, k, j);
+      const int n = static_cast<int>(edges.size());
+      edges[static_cast<std::size_t>(n - 2)].twin = n - 1;
+      edges[static_cast<std::size_t>(n - 1)].twin = n - 2;
+    }
   }
   prune_dangling_cuts(edges);
   // Faces on the left: arriving at a vertex, leave by the first edge clockwise from the way back.
@@ -186,6 +195,8 @@ std::vector<Cycle> arrange(const TrimmedPatch& patch, const std::vector<NurbsCur
       cur.used = true;
       segments.push_back({cur.curve, {}});
       cycle.is_cut.push_back(cur.cut);
+      cycle.cut.push_back(cur.cut_index);
+      cycle.piece.push_back(cur.piece);
       const Vec2 back = end_direction(cur.curve, false, cur.cut);
       const double back_angle = std::atan2(back.y(), back.x());
       const auto v = static_cast<std::size_t>(cur.to);

@@ -14,10 +14,13 @@ namespace brep::boolean {
 struct Cycle {
   TrimLoop loop;
   std::vector<bool> is_cut;  // per segment: part of a cut curve (else of an old trim)
+  // Per segment: the index of its cut curve and which piece of it (a cut is split where
+  // another one ends on it); -1 for trims.
+  std::vector<int> cut, piece;
 };
 
 // `cuts`: curves in the patch's domain that run inside its trimmed region from boundary to
-// boundary (or to each other's ends), or are closed; `splits`: more points on the trims where
+// boundary (or to each other's ends, or to a point inside another one), or are closed; `splits`: more points on the trims where
 // they must be cut (ends of edges that run along them). `ptol`: the parametric tolerance at
 // which ends meet; `reach`: the distance in 3D at which nearby ends meet too. Throws
 // brep::Error when the arrangement does not close up (a dangling end).

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <map>
 #include <optional>
 
 #include <fmt/format.h>
@@ -303,25 +304,21 @@ std::vector<Fate> classify_faces(Operation op, bool first, const TrimmedPatch& p
 // The cuts whose two faces have different fates. A cut with one fate on both sides (the rim
 // of a box standing on part of a face: A - B keeps A's face inside and outside it) is no edge
 // of the result: kept, the face would be two pieces whose loops coincide along it. A cut's
-// faces are the cycles that run along its middle.
-std::vector<bool> separating(const std::vector<geom::NurbsCurve2>& cuts, const std::vector<Cycle>& cycles,
-                             const std::vector<Fate>& fates, double ptol) {
-  std::vector<bool> out(cuts.size(), true);
-  for (std::size_t k = 0; k < cuts.size(); ++k) {
-    const geom::NurbsCurve2& c = cuts[k];
-    const geom::Vec2 mid = c.evaluate(0.5 * (c.first_param() + c.last_param()));
-    std::vector<std::size_t> sides;
-    for (std::size_t i = 0; i < cycles.size(); ++i) {
-      const auto& segments = cycles[i].loop.segments();
-      for (std::size_t j = 0; j < segments.size(); ++j) {
-        if (cycles[i].is_cut[j] && geom::control_box(segments[j].curve).contains(mid, ptol) &&
-            geom::closest_point(segments[j].curve, mid).distance <= ptol) {
-          sides.push_back(i);
-          break;
-        }
-      }
+// faces are the cycles on the two sides of each of its pieces; one that is in no cycle (pruned
+// as dangling) stays as it is.
+std::vector<bool> separating(std::size_t cuts, const std::vector<Cycle>& cycles, const std::vector<Fate>& fates) {
+  std::map<std::pair<int, int>, std::vector<std::size_t>> sides;  // (cut, piece) -> cycles
+  for (std::size_t i = 0; i < cycles.size(); ++i) {
+    for (std::size_t j = 0; j < cycles[i].cut.size(); ++j) {
+      if (cycles[i].cut[j] >= 0) sides[{cycles[i].cut[j], cycles[i].piece[j]}].push_back(i);
     }
-    out[k] = !(sides.size() == 2 && fates[sides[0]] == fates[sides[1]]);
+  }
+  std::vector<bool> out(cuts, true), seen(cuts, false);
+  for (const auto& [piece, on] : sides) {
+    const auto k = static_cast<std::size_t>(piece.first);
+    const bool needed = !(on.size() == 2 && fates[on[0]] == fates[on[1]]);
+    out[k] = seen[k] ? out[k] || needed : needed;
+    seen[k] = true;
   }
   return out;
 }
@@ -350,7 +347,7 @@ void keep_pieces(Operation op, bool first, const TrimmedPatch& patch, int index,
   };
   std::vector<Cycle> cycles = arrange(patch, cuts, splits, ptol, kVertexReach * tol);
   std::vector<Fate> fates = classify_faces(op, first, patch, index, cycles, with_trims(cuts), other_solid, other, tol, ptol);
-  const std::vector<bool> needed = separating(cuts, cycles, fates, ptol);
+  const std::vector<bool> needed = separating(cuts.size(), cycles, fates);
   if (std::find(needed.begin(), needed.end(), false) != needed.end()) {
     std::vector<geom::NurbsCurve2> kept;
     for (std::size_t k = 0; k < cuts.size(); ++k) {

@@ -1,16 +1,19 @@
 // Boolean operations against closed forms, with the result's validity.
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include "boolean/arrangement.hpp"
 #include "boolean/boolean.hpp"
 #include "brep/mass_properties.hpp"
 #include "brep/primitives.hpp"
 #include "base/error.hpp"
 #include "brep/validity.hpp"
+#include "geom/line_segment.hpp"
 
 namespace brep::boolean {
 namespace {
@@ -451,6 +454,39 @@ TEST(Boolean, AMemoryLimitEndsTheOperationWithAnError) {
   const double limited = volume(combine(Operation::kUnion, a, b, options));
   options.memory_limit = 0;
   EXPECT_EQ(limited, volume(combine(Operation::kUnion, a, b, options)));
+}
+
+// A cut that ends inside another one (a T: an edge of the other solid ends there on a face of
+// this one, where that solid is not manifold) splits it there. Left whole, the ending cut
+// dangled and was pruned, and its face was lost (seed 4's case 109, ten Booleans of boxes: a
+// face of the union went missing).
+TEST(Arrangement, ACutEndingInsideAnotherSplitsItThere) {
+  const Solid box = make_box(Vec3(1, 1, 1));
+  const TrimmedPatch& face = box.patch(0);
+  const double u0 = face.surface.first_u(), u1 = face.surface.last_u(), v0 = face.surface.first_v(),
+               v1 = face.surface.last_v();
+  const double um = 0.5 * (u0 + u1), vm = 0.5 * (v0 + v1);
+  const std::vector<geom::NurbsCurve2> cuts{geom::line_segment<2>(geom::Vec2(u0, vm), geom::Vec2(u1, vm)),
+                                            geom::line_segment<2>(geom::Vec2(um, vm), geom::Vec2(um, v1))};
+  const double ptol = 1e-9;
+  const std::vector<Cycle> cycles = arrange(face, cuts, {}, ptol, 1e-9);
+  std::vector<double> areas;
+  for (const Cycle& c : cycles) areas.push_back(c.loop.signed_area() / ((u1 - u0) * (v1 - v0)));
+  std::sort(areas.begin(), areas.end());
+  ASSERT_EQ(areas.size(), 3u);
+  EXPECT_NEAR(areas[0], 0.25, 1e-12);
+  EXPECT_NEAR(areas[1], 0.25, 1e-12);
+  EXPECT_NEAR(areas[2], 0.5, 1e-12);
+  // The long cut is two pieces, each with a face on either side.
+  for (const Cycle& c : cycles) {
+    for (std::size_t j = 0; j < c.cut.size(); ++j) {
+      if (c.cut[j] == 0) {
+        EXPECT_TRUE(c.piece[j] == 0 || c.piece[j] == 1);
+      } else if (c.cut[j] == 1) {
+        EXPECT_EQ(c.piece[j], 0);
+      }
+    }
+  }
 }
 
 }  // namespace

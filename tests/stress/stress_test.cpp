@@ -317,6 +317,14 @@ TEST(StressRegressions, ParallelCylindersOverlappingByAHair) {
   expect_passes(3, 83, "parallel cylinders overlapping by 4e-06");
 }
 
+// Ten Booleans of boxes: the seventh result has an edge ending inside another of its faces'
+// edges (a solid that is not manifold along a line), so on the next box's top face one cut
+// ended inside another, which was not split there: the ending cut dangled, was pruned, and the
+// union lost a face (Arrangement.ACutEndingInsideAnotherSplitsItThere).
+TEST(StressRegressions, ABoxChainWithACutEndingInsideAnother) {
+  expect_passes(4, 109, "ten Booleans of boxes on a quarter-unit grid");
+}
+
 // Overlaps of ten and twenty tolerances: the short cut across the overlap was no longer than
 // the vertex reach (then ten tolerances) and closed on itself, and no face point fitted in the
 // sliver. Ends within three tolerances are one vertex now, and slivers a few parametric
