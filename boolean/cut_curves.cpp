@@ -26,6 +26,9 @@ namespace {
 constexpr double kWidening = 0.9;
 // Planes whose normals' cross product is below this are parallel (not widened).
 constexpr double kParallelSine = 1e-3;
+// SSI's point and fitting tolerances at most these fractions of the Boolean's tolerance.
+constexpr double kPointShare = 1e-2;
+constexpr double kFitShare = 1e-1;
 // The shortest piece past a domain's edge that counts as running along it, in tolerances.
 constexpr double kPressedEdge = 100.0;
 
@@ -238,6 +241,14 @@ PatchCuts cut_curves(const TrimmedPatch& a, const TrimmedPatch& b, double tol, c
   PatchCuts out;
   ssi::SsiOptions options;
   options.budget = budget;
+  // SSI's tolerances are fractions of the pair's size; at a large scale (spheres a thousand
+  // units across) those fractions exceed the Boolean's own tolerance, and the fitted curves
+  // strayed beyond the vertex reach. They are tightened to fractions of the tolerance there.
+  geom::Box3 both = geom::tight_box(a.surface);
+  both.extend(geom::tight_box(b.surface));
+  const double size = std::max(both.diagonal(), 1e-300);
+  options.point_tolerance = std::min(options.point_tolerance, kPointShare * tol / size);
+  options.fit_tolerance = std::min(options.fit_tolerance, kFitShare * tol / size);
   // Surfaces closer than the tolerance everywhere are one face (concentric spheres 1e-8 apart).
   options.coincidence_distance = tol;
   // Parallel surfaces farther apart than this are two faces: clear of the vertex reach, so the

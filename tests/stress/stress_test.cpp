@@ -325,6 +325,12 @@ TEST(StressRegressions, ABoxChainWithACutEndingInsideAnother) {
   expect_passes(4, 109, "ten Booleans of boxes on a quarter-unit grid");
 }
 
+// Spheres overlapping at a scale of 557 (a thousand units across): SSI's point and fitting
+// tolerances are fractions of the pair's size (the fit's 1e-9 x 2000), beyond the Boolean's
+// vertex reach (3e-7), and a branch could not be fitted within it. They are fractions of the
+// Boolean's tolerance at such scales.
+TEST(StressRegressions, SpheresAThousandUnitsAcross) { expect_passes(4, 31, "spheres overlapping, scaled by 557"); }
+
 // Overlaps of ten and twenty tolerances: the short cut across the overlap was no longer than
 // the vertex reach (then ten tolerances) and closed on itself, and no face point fitted in the
 // sliver. Ends within three tolerances are one vertex now, and slivers a few parametric
