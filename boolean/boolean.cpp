@@ -219,13 +219,20 @@ std::optional<geom::Vec2> face_point(const TrimmedPatch& patch, const Cycle& cyc
   // Offsets from 1e-2 of the domain's diagonal down by halves; a sliver a few tolerances wide
   // (boxes overlapping by ten tolerances) has room only between 2 and 4 ptol, which halving
   // can step over: those are tried more finely when nothing else is found.
+  // The middle of segment k and the unit normal to its left there; nothing where it has no
+  // direction.
+  const auto middle_and_left = [&](int k) -> std::optional<std::pair<geom::Vec2, geom::Vec2>> {
+    const geom::NurbsCurve2& c = cycle.loop.segments()[static_cast<std::size_t>(k)].curve;
+    const double tm = 0.5 * (c.first_param() + c.last_param());
+    const geom::Vec2 p = c.evaluate(tm), d = c.derivative(tm, 1);
+    if (!(d.norm() > 0.0)) return std::nullopt;
+    return std::pair{p, geom::Vec2(-d.y() / d.norm(), d.x() / d.norm())};
+  };
   const auto search = [&](double from, double ratio) -> std::optional<geom::Vec2> {
     for (int k : order) {
-      const geom::NurbsCurve2& c = cycle.loop.segments()[static_cast<std::size_t>(k)].curve;
-      const double tm = 0.5 * (c.first_param() + c.last_param());
-      const geom::Vec2 p = c.evaluate(tm), d = c.derivative(tm, 1);
-      if (!(d.norm() > 0.0)) continue;
-      const geom::Vec2 left(-d.y() / d.norm(), d.x() / d.norm());
+      const auto at = middle_and_left(k);
+      if (!at) continue;
+      const auto& [p, left] = *at;
       for (double delta = from; delta > 2.0 * ptol && delta > best_delta; delta *= ratio) {
         const geom::Vec2 q = p + delta * left;
         if (region.classify(q, ptol) != Containment::kIn) continue;
@@ -248,11 +255,9 @@ std::optional<geom::Vec2> face_point(const TrimmedPatch& patch, const Cycle& cyc
     geom::CurveIntersectionOptions o;
     o.tolerance = kMidwayPrecision * ptol;
     for (int k : order) {
-      const geom::NurbsCurve2& c = cycle.loop.segments()[static_cast<std::size_t>(k)].curve;
-      const double tm = 0.5 * (c.first_param() + c.last_param());
-      const geom::Vec2 p = c.evaluate(tm), d = c.derivative(tm, 1);
-      if (!(d.norm() > 0.0)) continue;
-      const geom::Vec2 left(-d.y() / d.norm(), d.x() / d.norm());
+      const auto at = middle_and_left(k);
+      if (!at) continue;
+      const auto& [p, left] = *at;
       const geom::NurbsCurve2 normal = geom::line_segment<2>(p, p + reach * left);
       double nearest = reach;
       for (const geom::NurbsCurve2& other : curves) {

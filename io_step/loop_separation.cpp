@@ -15,13 +15,11 @@ namespace {
 // Points per span at which one trim's distance to another is sampled.
 constexpr int kGapSamples = 16;
 
-// The distinct knot values of the curve: its spans' ends.
+// The ends of the curve's spans.
 std::vector<double> breaks(const geom::NurbsCurve2& c) {
-  std::vector<double> out;
-  for (double k : c.knots()) {
-    if (k < c.first_param() || k > c.last_param()) continue;
-    if (out.empty() || k > out.back()) out.push_back(k);
-  }
+  std::vector<double> out{c.first_param()};
+  for (double k : geom::interior_breaks(c.knots(), c.degree())) out.push_back(k);
+  out.push_back(c.last_param());
   return out;
 }
 
