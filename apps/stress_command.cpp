@@ -104,6 +104,10 @@ void print_text(std::ostream& out, const stress::StressOptions& options, const s
     out << fmt::format("OCCT's volume was off the closed form (which the engine met) in {} Booleans\n",
                        s.occt_off_closed_form);
   }
+  if (s.occt_contradicts_itself > 0) {
+    out << fmt::format("OCCT's volume contradicted its other two (which agreed with the engine's) in {} Booleans\n",
+                       s.occt_contradicts_itself);
+  }
   for (const stress::CaseOutcome& o : s.reported) {
     out << fmt::format("\ncase {} ({}, {}, {:.1f} s): {}\n", o.c.index, stress::to_string(o.c.family),
                        stress::to_string(o.report.verdict), o.seconds, o.c.what);
@@ -122,7 +126,8 @@ void print_json(std::ostream& out, const stress::StressOptions& options, const s
   JsonWriter j(out);
   j.begin_object().key("seed").value(static_cast<long>(options.seed));
   tally_json(j, s.total);
-  j.key("occt_off_closed_form").value(s.occt_off_closed_form).key("seconds").value(s.seconds);
+  j.key("occt_off_closed_form").value(s.occt_off_closed_form);
+  j.key("occt_contradicts_itself").value(s.occt_contradicts_itself).key("seconds").value(s.seconds);
   j.key("families").begin_object();
   for (int k = 0; k < stress::kFamilyCount; ++k) {
     const stress::Tally& t = s.families[static_cast<std::size_t>(k)];

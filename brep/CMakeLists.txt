@@ -6,6 +6,7 @@ brep_add_library(brep_core core
     shell_components.cpp
     trim_projection.cpp
     primitives.cpp
+    radial_pairing.cpp
     solid.cpp
     text_format.cpp
     trim_loop.cpp

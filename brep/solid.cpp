@@ -3,12 +3,17 @@
 #include <fmt/format.h>
 
 #include "base/error.hpp"
+#include "brep/radial_pairing.hpp"
 #include "brep/trim_projection.hpp"
 #include "geom/curve_on_surface.hpp"
 
 namespace brep {
 
 using geom::Vec3;
+
+// Faces along one edge closer than this (radians) around it are tangent there: their order
+// around the edge is not taken from their directions.
+constexpr double kDistinctFaceAngle = 1e-6;
 
 Solid::Solid(std::vector<TrimmedPatch> patches, std::vector<Edge> edges)
     : patches_(std::move(patches)), edges_(std::move(edges)) {
@@ -98,6 +103,34 @@ Solid link_by_geometry(std::vector<TrimmedPatch> patches, double tol) {
     };
     return on(a.use, b.middle) && on(b.use, a.middle);
   };
+  // More than two segments along one edge: twins by their order around it. False (nothing
+  // linked) when that order is ambiguous.
+  auto link_around_edge = [&](std::size_t i, const std::vector<std::size_t>& opposite,
+                              const std::vector<std::size_t>& alongside) {
+    std::vector<std::size_t> group{i};
+    group.insert(group.end(), opposite.begin(), opposite.end());
+    group.insert(group.end(), alongside.begin(), alongside.end());
+    std::vector<SegmentUse> uses;
+    for (const std::size_t g : group) uses.push_back(images[g].use);
+    const Image& a = images[i];
+    const auto pairs = pair_around_edge(patches, uses, a.end - a.start, kDistinctFaceAngle);
+    if (!pairs) return false;
+    for (const auto& [x, y] : *pairs) {
+      const Image& p = images[group[static_cast<std::size_t>(x)]];
+      const Image& q = images[group[static_cast<std::size_t>(y)]];
+      if ((p.start - q.end).norm() > tol || (p.end - q.start).norm() > tol) return false;  // not twins
+    }
+    for (const auto& [x, y] : *pairs) {
+      const EdgeId id{static_cast<int>(edges.size())};
+      Edge edge;
+      edge.curve = exact(uses[static_cast<std::size_t>(x)]);
+      assign(uses[static_cast<std::size_t>(x)], id);
+      assign(uses[static_cast<std::size_t>(y)], id);
+      edges.push_back(std::move(edge));
+    }
+    for (const std::size_t g : group) done[g] = true;
+    return true;
+  };
   for (std::size_t i = 0; i < images.size(); ++i) {
     if (done[i]) continue;
     const Image& a = images[i];
@@ -107,15 +140,21 @@ Solid link_by_geometry(std::vector<TrimmedPatch> patches, double tol) {
     if ((a.start - a.middle).norm() <= tol && (a.end - a.middle).norm() <= tol) {
       edge.degenerate = true;
     } else {
-      edge.curve = exact(a.use);
+      std::vector<std::size_t> opposite, alongside;
       for (std::size_t j = i + 1; j < images.size(); ++j) {
         const Image& b = images[j];
         if (done[j]) continue;
         if ((a.start - b.end).norm() <= tol && (a.end - b.start).norm() <= tol && same_middle(a, b)) {
-          done[j] = true;
-          assign(b.use, id);
-          break;
+          opposite.push_back(j);
+        } else if ((a.start - b.start).norm() <= tol && (a.end - b.end).norm() <= tol && same_middle(a, b)) {
+          alongside.push_back(j);
         }
+      }
+      if (opposite.size() > 1 && link_around_edge(i, opposite, alongside)) continue;
+      edge.curve = exact(a.use);
+      if (!opposite.empty()) {
+        done[opposite.front()] = true;
+        assign(images[opposite.front()].use, id);
       }
     }
     assign(a.use, id);

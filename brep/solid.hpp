@@ -52,7 +52,8 @@ class Solid {
 // Links the segments of the patches into edges by their 3D images: two segments whose images
 // run between the same points in opposite directions (start and end within `tol`, and the
 // middles too, or each middle on the other's image when their parametrisations differ)
-// become one edge; a segment whose image is a point becomes a degenerate edge. Edge curves are
+// become one edge (where more than two run along one edge, twins by their order around it:
+// brep/radial_pairing.hpp); a segment whose image is a point becomes a degenerate edge. Edge curves are
 // the exact images where geom::exact_image has them. Segments left alone get their own edge.
 Solid link_by_geometry(std::vector<TrimmedPatch> patches, double tol);
 

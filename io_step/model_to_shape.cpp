@@ -34,6 +34,7 @@
 #include "geom/bounds.hpp"
 #include "geom/reparametrization.hpp"
 #include "io_step/loop_separation.hpp"
+#include "io_step/pinched_loops.hpp"
 #include "io_step/occt_geometry.hpp"
 #include "io_step/occt_shape.hpp"
 
@@ -174,11 +175,9 @@ class SolidBuilder {
 
   // One shell per set of patches linked by edges (a solid with voids has several).
   std::vector<TopoDS_Shell> build() {
-    const std::vector<int> classes = vertex_classes(solid_, index_);
-    vertices_ = make_vertices(solid_, index_, classes, tol_);
-    const auto vertex_at = [&](const SegmentUse& u, bool end) {
-      return vertices_.at(classes[static_cast<std::size_t>(2 * index_.of(u) + (end ? 1 : 0))]);
-    };
+    classes_ = vertex_classes(solid_, index_);
+    vertices_ = make_vertices(solid_, index_, classes_, tol_);
+    const auto vertex_at = [&](const SegmentUse& u, bool end) { return vertices_.at(vertex_class(u, end)); };
     for (const Edge& e : solid_.edges()) edges_.push_back(make_edge(e, vertex_at));
     std::vector<TopoDS_Shell> shells;
     for (const std::vector<int>& component : shell_components(solid_)) {
@@ -255,21 +254,28 @@ class SolidBuilder {
         auto& loop = trims.emplace_back();
         for (const TrimSegment& seg : patch.region.loop(l).segments()) loop.push_back(&seg.curve);
       }
-      const std::vector<std::vector<geom::NurbsCurve2>> pcurves =
-          separated_loops(trims, parametric_tolerance(patch.surface, tol_));
+      const double ptol = parametric_tolerance(patch.surface, tol_);
+      const std::vector<std::vector<geom::NurbsCurve2>> pcurves = separated_loops(trims, ptol);
       // Pcurves first, per edge, so that a seam gets both of its pcurves in one call.
       std::map<int, std::vector<std::pair<bool, const geom::NurbsCurve2*>>> uses;
       std::vector<std::vector<std::pair<int, bool>>> wires;
       for (std::size_t i = 0; i < loops.size(); ++i) {
         const int l = loops[i];
-        auto& wire = wires.emplace_back();
         const auto& segments = patch.region.loop(l).segments();
+        std::vector<std::pair<int, bool>> loop_edges;
+        std::vector<SegmentStart> starts;
         for (int s = 0; s < static_cast<int>(segments.size()); ++s) {
           const SegmentUse u{p, l, s};
-          const int edge = edge_of(segments[static_cast<std::size_t>(s)], u, vertex_at);
+          const TrimSegment& seg = segments[static_cast<std::size_t>(s)];
+          const int edge = edge_of(seg, u, vertex_at);
           const bool forward = forward_in_edge(edge, u);
           uses[edge].push_back({forward, &pcurves[i][static_cast<std::size_t>(s)]});
-          wire.push_back({edge, forward});
+          loop_edges.push_back({edge, forward});
+          starts.push_back({vertex_class(u, false), seg.start()});
+        }
+        for (const std::vector<int>& simple : split_pinched_loop(starts, ptol)) {
+          auto& wire = wires.emplace_back();
+          for (const int s : simple) wire.push_back(loop_edges[static_cast<std::size_t>(s)]);
         }
       }
       for (const auto& [edge, on_face] : uses) attach_pcurves(edge, on_face, face, p);
@@ -306,8 +312,13 @@ class SolidBuilder {
                             edge, on_face.size()));
   }
 
+  int vertex_class(const SegmentUse& u, bool end) const {
+    return classes_[static_cast<std::size_t>(2 * index_.of(u) + (end ? 1 : 0))];
+  }
+
   const Solid& solid_;
   SegmentIndex index_;
+  std::vector<int> classes_;  // per segment end (SegmentIndex numbering), its vertex
   double tol_;
   int number_;
   BRep_Builder builder_;

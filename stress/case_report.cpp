@@ -43,7 +43,8 @@ void degrade(CaseReport& report, Verdict v, std::string why) {
 }
 
 std::string encode(const CaseReport& r) {
-  std::string out = fmt::format("verdict {}\nocct_off {}\n", static_cast<int>(r.verdict), r.occt_off_closed_form);
+  std::string out = fmt::format("verdict {}\nocct_off {}\nocct_self {}\n", static_cast<int>(r.verdict),
+                                r.occt_off_closed_form, r.occt_contradicts_itself);
   for (const std::string& p : r.problems) out += "problem " + one_line(p) + "\n";
   for (const std::string& f : r.files) out += "file " + one_line(f) + "\n";
   for (const OpReport& o : r.ops) {
@@ -72,6 +73,9 @@ CaseReport decode(std::string_view text) {
       rest_of_line(in);
     } else if (tag == "occt_off") {
       in >> r.occt_off_closed_form;
+      rest_of_line(in);
+    } else if (tag == "occt_self") {
+      in >> r.occt_contradicts_itself;
       rest_of_line(in);
     } else if (tag == "problem") {
       r.problems.push_back(rest_of_line(in));

@@ -39,6 +39,9 @@ struct CaseReport {
   std::vector<OpReport> ops;
   // OCCT's volume is off a closed form that the engine meets (OCCT was the one wrong).
   int occt_off_closed_form = 0;
+  // OCCT's volume for an operation contradicts its other two, which agree with the engine's
+  // (see judge_step): OCCT was the one wrong.
+  int occt_contradicts_itself = 0;
   std::vector<std::string> files;  // the failing step's operands, as written
 };
 

@@ -11,6 +11,7 @@
 #include "brep/mass_properties.hpp"
 #include "brep/text_format.hpp"
 #include "brep/validity.hpp"
+#include "stress/step_judgement.hpp"
 #if BREP_WITH_OCCT
 #include "io_step/export.hpp"
 #include "io_step/oracle.hpp"
@@ -121,45 +122,6 @@ void run_occt(OpReport& o, const Solid& a, const Solid& b, double tol, const Run
 #endif
 }
 
-// Checks one step's three results; true when the step passed.
-// `occt_band`: how far OCCT's volume may be off by its own tolerance (the operands' area
-// times it), which at small sizes is far above the agreement asked for.
-bool judge_step(CaseReport& r, std::span<const OpReport> ops, double va, double vb, double scale, double agreement,
-                double occt_band) {
-  const Verdict before = r.verdict;
-  const std::size_t problems = r.problems.size();
-  const double slack = agreement * scale;
-  const double occt_slack = std::max(slack, occt_band);
-  for (const OpReport& o : ops) {
-    const std::string where = fmt::format("step {} {}", o.step + 1, boolean::to_string(o.op));
-    if (!o.completed) {
-      degrade(r, Verdict::kError, fmt::format("{}: the engine failed: {}", where, o.error));
-      continue;
-    }
-    if (o.defects > 0) degrade(r, Verdict::kWrong, fmt::format("{}: {} validity defects: {}", where, o.defects, o.error));
-    if (o.occt_valid && !*o.occt_valid) degrade(r, Verdict::kWrong, fmt::format("{}: {}", where, o.occt_error));
-    if (o.expected) {
-      if (std::abs(o.volume - *o.expected) > slack) {
-        degrade(r, Verdict::kWrong, fmt::format("{}: volume {:.12g}, closed form {:.12g}", where, o.volume, *o.expected));
-      } else if (o.occt_volume && std::abs(*o.occt_volume - *o.expected) > slack) {
-        ++r.occt_off_closed_form;
-      }
-    } else if (o.occt_volume && std::abs(o.volume - *o.occt_volume) > occt_slack) {
-      degrade(r, Verdict::kWrong, fmt::format("{}: volume {:.12g}, OCCT's {:.12g}", where, o.volume, *o.occt_volume));
-    }
-  }
-  if (ops[0].completed && ops[1].completed && ops[2].completed) {
-    const double u = ops[0].volume, i = ops[1].volume, d = ops[2].volume;
-    if (std::abs(u + i - va - vb) > slack || std::abs(d + i - va) > slack) {
-      degrade(r, Verdict::kWrong,
-              fmt::format("step {}: inclusion-exclusion fails: union {:.12g} + intersection {:.12g} against "
-                          "{:.12g} + {:.12g}, difference {:.12g}",
-                          ops[0].step + 1, u, i, va, vb, d));
-    }
-  }
-  return r.verdict == before && r.problems.size() == problems;
-}
-
 }  // namespace
 
 CaseReport run_case(const StressCase& c, const RunOptions& options) {
@@ -197,8 +159,8 @@ CaseReport run_case(const StressCase& c, const RunOptions& options) {
       r.ops.push_back(o);
     }
     const double band = c.tolerance * (mass_properties(running).area + mass_properties(tool).area);
-    const bool passed =
-        judge_step(r, std::span<const OpReport>(r.ops).last(3), va, vb, std::max(va, vb), options.agreement, band);
+    const bool passed = judge_step(r, std::span<const OpReport>(r.ops).last(3),
+                                   {.first_volume = va, .second_volume = vb, .agreement = options.agreement, .occt_band = band});
     if (!passed && !options.failure_dir.empty() && r.files.empty()) {
       try {
         r.files = write_operands(options.failure_dir, {{"a", running}, {"b", tool}});

@@ -113,6 +113,7 @@ StressSummary run_stress(const StressOptions& options,
     summary.verdicts.push_back(outcome.report.verdict);
     summary.families[static_cast<std::size_t>(outcome.c.family)].add(outcome.report.verdict);
     summary.occt_off_closed_form += outcome.report.occt_off_closed_form;
+    summary.occt_contradicts_itself += outcome.report.occt_contradicts_itself;
     if (outcome.report.verdict != Verdict::kPassed || options.only_case) summary.reported.push_back(std::move(outcome));
     ++done;
     if (progress) progress(done, static_cast<int>(indices.size()), summary);

@@ -46,6 +46,7 @@ struct StressSummary {
   std::vector<Verdict> verdicts;      // of every case run, in order
   std::vector<CaseOutcome> reported;  // in full: every case that did not pass, or the one asked for
   int occt_off_closed_form = 0;       // Booleans where OCCT was off a closed form the engine met
+  int occt_contradicts_itself = 0;    // Booleans where OCCT's volume contradicted its other two
   double seconds = 0.0;
 };
 

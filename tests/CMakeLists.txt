@@ -38,6 +38,7 @@ brep_add_test(geom_test SOURCES
 
 brep_add_test(brep_test SOURCES
   brep/csg_tree_test.cpp
+  brep/edge_linking_test.cpp
   brep/mass_properties_test.cpp
   brep/primitives_test.cpp
   brep/text_format_test.cpp

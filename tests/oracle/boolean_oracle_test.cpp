@@ -10,6 +10,8 @@
 #include "boolean/boolean.hpp"
 #include "brep/mass_properties.hpp"
 #include "brep/primitives.hpp"
+#include "brep/validity.hpp"
+#include "io_step/export.hpp"
 #include "io_step/import.hpp"
 #include "io_step/oracle.hpp"
 #include "tests/oracle/samples.hpp"
@@ -107,6 +109,68 @@ TEST(BooleanOracle, ARingTenTolerancesWideIsValidForOcct) {
     EXPECT_NEAR(check.solids[0].volume, exact[k], 1e-6 * exact[0]);
     EXPECT_NEAR(volume(ours), exact[k], 2 * pi * r * 3e-7);
   }
+}
+
+// Found by `brep stress` (seed 4 case 76, ten Booleans of boxes): a hole that touches the
+// face's boundary at a corner is one trim loop through that vertex twice, which OCCT's
+// BRepCheck calls unorientable and its wire explorer misreads when the file is read back (the
+// face lost its hole). It is exported as two wires touching at the vertex. An L-shaped block
+// (a unit cube less a notch) with a slot cut down from the top, the slot's corner on the
+// notch's inner edge: the top face is an L with a hole at its inner corner.
+TEST(BooleanOracle, AHoleTouchingAFacesBoundaryAtACornerIsValidForOcctAndReadsBack) {
+  const Solid cube = make_box(Vec3(1, 1, 1));
+  const Solid notch = make_box(Vec3(0.25, 0.5, 2), Placement{Vec3(0, 0.5, -0.5)});
+  const Model block = boolean::combine(boolean::Operation::kDifference, cube, notch);
+  ASSERT_EQ(block.solids.size(), 1u);
+  const Solid slot = make_box(Vec3(0.5, 0.25, 1), Placement{Vec3(0.25, 0.25, 0.5)});
+  const Model slotted = boolean::combine(boolean::Operation::kDifference, block.solids[0], slot);
+  const double exact = 1.0 - 0.25 * 0.5 - 0.5 * 0.25 * 0.5;
+  ASSERT_EQ(slotted.solids.size(), 1u);
+  EXPECT_NEAR(volume(slotted), exact, 1e-12);
+  // The case this is about: some loop of the result passes one point twice.
+  bool pinched = false;
+  for (const TrimmedPatch& p : slotted.solids[0].patches()) {
+    for (int l = 0; l < p.region.size(); ++l) {
+      std::vector<Vec3> corners;
+      for (const TrimSegment& seg : p.region.loop(l).segments()) {
+        const Vec3 x = p.surface.evaluate(seg.start().x(), seg.start().y());
+        for (const Vec3& c : corners) pinched = pinched || (c - x).norm() < 1e-9;
+        corners.push_back(x);
+      }
+    }
+  }
+  ASSERT_TRUE(pinched);
+  const io::OracleCheck check = io::oracle_check(slotted);
+  EXPECT_TRUE(check.valid);
+  for (const std::string& problem : check.problems) ADD_FAILURE() << problem;
+  EXPECT_EQ(check.free_edges, 0);
+  ASSERT_EQ(check.solids.size(), 1u);
+  EXPECT_NEAR(check.solids[0].volume, exact, 1e-9);
+  const std::string path = testing::TempDir() + "slotted_block.brep";
+  io::export_model(path, slotted);
+  const Model back = io::import_model(path);
+  ASSERT_EQ(back.solids.size(), 1u);
+  EXPECT_TRUE(brep::check(back.solids[0], Tolerance{back.tolerance}).empty());
+  EXPECT_NEAR(volume(back), exact, 1e-12);
+  EXPECT_NEAR(mass_properties(back.solids[0]).area, mass_properties(slotted.solids[0]).area, 1e-12);
+}
+
+// Boxes sharing an edge: four faces meet along it, and their union is two solids, each a
+// closed manifold shell (the faces of each box twinned around the edge, not across it).
+TEST(BooleanOracle, BoxesSharingAnEdgeAreTwoSolidsValidForOcct) {
+  const Solid a = make_box(Vec3(1, 1, 1)), b = make_box(Vec3(1, 1, 1), Placement{Vec3(1, 1, 0)});
+  const Model both = boolean::combine(boolean::Operation::kUnion, a, b);
+  ASSERT_EQ(both.solids.size(), 2u);
+  for (const Solid& s : both.solids) {
+    EXPECT_TRUE(brep::check(s).empty());
+    EXPECT_EQ(s.patches().size(), 6u);
+    EXPECT_NEAR(mass_properties(s).volume, 1.0, 1e-12);
+  }
+  const io::OracleCheck check = io::oracle_check(both);
+  EXPECT_TRUE(check.valid);
+  for (const std::string& problem : check.problems) ADD_FAILURE() << problem;
+  EXPECT_EQ(check.free_edges, 0);
+  EXPECT_EQ(check.solids.size(), 2u);
 }
 
 // OCCT's Boolean has no time limit of its own: the oracle's progress indicator breaks it once

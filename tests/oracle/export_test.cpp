@@ -20,6 +20,7 @@
 #include "io_step/import.hpp"
 #include "io_step/loop_separation.hpp"
 #include "io_step/oracle.hpp"
+#include "io_step/pinched_loops.hpp"
 #include "tests/oracle/samples.hpp"
 
 namespace brep {
@@ -260,6 +261,29 @@ TEST(LoopSeparation, TrimsNearAnotherLoopAreRefinedTheSameCurves) {
       EXPECT_LE((mid - chord).norm(), io::kChordSagPerGap * 1e-6 * 1.01);
     }
   }
+}
+
+// A loop through a vertex twice at one point of the domain (a hole touching the boundary at a
+// corner) becomes two loops; one passing a vertex at two points (a cylinder's seam vertex,
+// at both ends of the seam in the domain) stays one.
+TEST(PinchedLoops, SplitAtAVertexPassedTwiceAtOnePoint) {
+  using geom::Vec2;
+  // The L of an outer boundary (vertices 0-5) with a hole (vertices 6-8) hung at vertex 3.
+  const std::vector<io::SegmentStart> pinched{{0, Vec2(0, 0)},      {1, Vec2(1, 0)},      {2, Vec2(1, 1)},
+                                              {3, Vec2(0.25, 1)},   {4, Vec2(0.25, 0.5)}, {6, Vec2(0.75, 0.5)},
+                                              {7, Vec2(0.75, 0.25)}, {8, Vec2(0.25, 0.25)}, {4, Vec2(0.25, 0.5)},
+                                              {5, Vec2(0, 0.5)}};
+  const std::vector<std::vector<int>> parts = io::split_pinched_loop(pinched, 1e-9);
+  ASSERT_EQ(parts.size(), 2u);
+  EXPECT_EQ(parts[0], (std::vector<int>{4, 5, 6, 7}));
+  EXPECT_EQ(parts[1], (std::vector<int>{0, 1, 2, 3, 8, 9}));
+  // A cylinder's side: bottom circle from the seam vertex 0, the seam up, the top circle
+  // backwards from vertex 1, the seam down; vertex 0 starts two segments, at u = 0 and 2 pi.
+  const double pi2 = 2 * std::acos(-1.0);
+  const std::vector<io::SegmentStart> seam{{0, Vec2(0, 0)}, {0, Vec2(pi2, 0)}, {1, Vec2(pi2, 1)}, {1, Vec2(0, 1)}};
+  const std::vector<std::vector<int>> whole = io::split_pinched_loop(seam, 1e-9);
+  ASSERT_EQ(whole.size(), 1u);
+  EXPECT_EQ(whole[0], (std::vector<int>{0, 1, 2, 3}));
 }
 
 }  // namespace

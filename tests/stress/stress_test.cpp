@@ -22,6 +22,7 @@
 #include "brep/validity.hpp"
 #include "stress/closed_forms.hpp"
 #include "stress/isolated_run.hpp"
+#include "stress/step_judgement.hpp"
 #include "stress/stress_run.hpp"
 
 namespace brep::stress {
@@ -95,6 +96,7 @@ TEST(StressReport, CrossesTheWireUnchanged) {
   degrade(r, Verdict::kError, "step 1 union: the engine failed:\nover two lines");
   degrade(r, Verdict::kWrong, "step 1 intersection: volume 1, closed form 2");
   r.occt_off_closed_form = 2;
+  r.occt_contradicts_itself = 1;
   r.files = {"dir/a.btx", "dir/b step.step"};
   OpReport o;
   o.step = 3;
@@ -112,6 +114,7 @@ TEST(StressReport, CrossesTheWireUnchanged) {
   EXPECT_EQ(back.problems[0], "step 1 union: the engine failed: over two lines");
   EXPECT_EQ(back.files, r.files);
   EXPECT_EQ(back.occt_off_closed_form, 2);
+  EXPECT_EQ(back.occt_contradicts_itself, 1);
   ASSERT_EQ(back.ops.size(), 2u);
   EXPECT_EQ(back.ops[0].step, 3);
   EXPECT_EQ(back.ops[0].op, boolean::Operation::kDifference);
@@ -124,6 +127,64 @@ TEST(StressReport, CrossesTheWireUnchanged) {
   EXPECT_FALSE(back.ops[1].occt_valid);
   EXPECT_THROW(decode("verdict 4\nop 1 2"), Error);
   EXPECT_THROW(decode(""), Error);
+}
+
+// A step whose operands have volumes 1 and 0.5 overlapping by 0.25: union 1.25,
+// intersection 0.25, difference 0.75 by the engine; OCCT's volumes as given.
+std::vector<OpReport> step_reports(double occt_union, double occt_intersection, double occt_difference) {
+  std::vector<OpReport> ops(3);
+  const double engine[3] = {1.25, 0.25, 0.75}, occt[3] = {occt_union, occt_intersection, occt_difference};
+  for (int j = 0; j < 3; ++j) {
+    ops[j].op = static_cast<boolean::Operation>(j);
+    ops[j].completed = true;
+    ops[j].volume = engine[j];
+    ops[j].occt_volume = occt[j];
+    ops[j].occt_valid = true;
+  }
+  return ops;
+}
+
+TEST(StressJudgement, OcctContradictingItselfIsNotHeldAgainstTheEngine) {
+  const StepScale scale{.first_volume = 1.0, .second_volume = 0.5, .agreement = 1e-6, .occt_band = 0.0};
+  CaseReport agree;
+  EXPECT_TRUE(judge_step(agree, step_reports(1.25, 0.25, 0.75), scale));
+  EXPECT_EQ(agree.occt_contradicts_itself, 0);
+  // OCCT's difference is A itself while its union and intersection say 0.25 overlaps.
+  CaseReport contradicted;
+  EXPECT_TRUE(judge_step(contradicted, step_reports(1.25, 0.25, 1.0), scale));
+  EXPECT_EQ(contradicted.verdict, Verdict::kPassed);
+  EXPECT_EQ(contradicted.occt_contradicts_itself, 1);
+  // OCCT's intersection failed; its union still says 0.25 overlaps.
+  std::vector<OpReport> one_failed = step_reports(1.25, 0.25, 1.0);
+  one_failed[1].occt_volume.reset();
+  CaseReport with_two;
+  EXPECT_TRUE(judge_step(with_two, one_failed, scale));
+  EXPECT_EQ(with_two.occt_contradicts_itself, 1);
+  // Only the one volume from OCCT: nothing to contradict.
+  std::vector<OpReport> alone = step_reports(1.25, 0.25, 1.0);
+  alone[0].occt_volume.reset(), alone[1].occt_volume.reset();
+  CaseReport single;
+  EXPECT_FALSE(judge_step(single, alone, scale));
+  EXPECT_EQ(single.verdict, Verdict::kWrong);
+  // Two of OCCT's volumes off the engine's: nothing says which is right.
+  CaseReport two_off;
+  EXPECT_FALSE(judge_step(two_off, step_reports(1.25, 0.3, 1.0), scale));
+  EXPECT_EQ(two_off.verdict, Verdict::kWrong);
+  EXPECT_EQ(two_off.occt_contradicts_itself, 0);
+  // The engine inconsistent: its difference is off OCCT's and its own other two.
+  std::vector<OpReport> inconsistent = step_reports(1.25, 0.25, 1.0);
+  inconsistent[2].volume = 0.8;
+  CaseReport wrong;
+  EXPECT_FALSE(judge_step(wrong, inconsistent, scale));
+  EXPECT_EQ(wrong.verdict, Verdict::kWrong);
+  EXPECT_EQ(wrong.occt_contradicts_itself, 0);
+  // A closed form decides over OCCT.
+  std::vector<OpReport> closed = step_reports(1.25, 0.25, 0.75);
+  for (OpReport& o : closed) o.expected = o.volume;
+  closed[0].occt_volume = 1.3;
+  CaseReport by_closed_form;
+  EXPECT_TRUE(judge_step(by_closed_form, closed, scale));
+  EXPECT_EQ(by_closed_form.occt_off_closed_form, 1);
 }
 
 TEST(StressIsolation, ACrashOrAHangEndsTheChildNotTheCaller) {
@@ -323,6 +384,14 @@ TEST(StressRegressions, ParallelCylindersOverlappingByAHair) {
 // union lost a face (Arrangement.ACutEndingInsideAnotherSplitsItThere).
 TEST(StressRegressions, ABoxChainWithACutEndingInsideAnother) {
   expect_passes(4, 109, "ten Booleans of boxes on a quarter-unit grid");
+}
+
+// Ten Booleans of boxes: the ninth difference leaves a face whose hole touches its boundary
+// at a corner, one trim loop through that vertex twice, which OCCT's check called
+// unorientable (and its reading of the file back lost the hole). Exported as two wires
+// touching there (BooleanOracle.AHoleTouchingAFacesBoundaryAtACornerIsValidForOcctAndReadsBack).
+TEST(StressRegressions, ABoxChainWithAHoleTouchingAFacesBoundary) {
+  expect_passes(4, 76, "ten Booleans of boxes on a quarter-unit grid");
 }
 
 // Spheres overlapping at a scale of 557 (a thousand units across): SSI's point and fitting
