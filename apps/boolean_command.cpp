@@ -20,7 +20,8 @@ namespace brep::cli {
 namespace {
 
 constexpr const char* kHelp = R"(usage: brep boolean union|intersection|difference A B -o OUT [--json] [--fuzzy T] [--threads N]
-                    [--tolerance-growth G] [--time-limit SEC] [--memory-limit MIB] [--schema ap214|ap242]
+                    [--tolerance-growth G] [--time-limit SEC] [--memory-limit MIB] [--keep-faces]
+                    [--schema ap214|ap242]
 
 The Boolean of the solids of A and B (formats: {}; a model with several solids stands for
 their union), written to OUT in A's length unit. Prints the result's summary (solids, patches, volume, area, validity) and
@@ -33,6 +34,8 @@ reported.
                 apart), run again at twice it, up to G times it; the result's tolerance is
                 reported; 1 never grows it [4]
   --threads N   surface pairs in parallel; 0 for all cores [0]
+  --keep-faces  keep apart the faces of the result that lie in one plane and meet along an
+                edge (by default they are one face: two boxes side by side unite into six faces)
   --time-limit SEC  give up with an error after SEC seconds; 0 for no limit [0]
   --memory-limit MIB  give up with an error when the heap has grown by MIB mebibytes; 0 for no limit [0]
   --json        the summary as JSON, with "op", "milliseconds", "tolerance" and the SSI statistics
@@ -57,7 +60,7 @@ const Model& only_solids(const Model& m, const std::string& path) {
 
 int boolean_command(Args args, std::ostream& out, std::ostream& err) {
   const Arguments a(args, {"-o", "--threads", "--schema", "--time-limit", "--memory-limit", "--fuzzy", "--tolerance-growth"},
-                    {"--help", "--json"});
+                    {"--help", "--json", "--keep-faces"});
   if (a.flag("--help")) {
     out << fmt::format(kHelp, model_formats());
     return kExitOk;
@@ -74,6 +77,7 @@ int boolean_command(Args args, std::ostream& out, std::ostream& err) {
   boolean::BooleanOptions options;
   options.tolerance = std::max({ma.tolerance, mb.tolerance, fuzzy_tolerance(a)});
   options.threads = static_cast<int>(threads);
+  options.merge_coplanar_faces = !a.flag("--keep-faces");
   options.time_limit = a.number("--time-limit", 0.0);
   if (!(options.time_limit >= 0.0)) throw UsageError("option '--time-limit' must not be negative");
   options.memory_limit = a.mebibytes("--memory-limit", 0);

@@ -14,6 +14,7 @@
 #include "base/error.hpp"
 #include "boolean/arrangement.hpp"
 #include "boolean/cut_curves.hpp"
+#include "boolean/face_merging.hpp"
 #include "boolean/repeated_curves.hpp"
 #include "boolean/result_solids.hpp"
 #include "brep/region_faces.hpp"
@@ -580,6 +581,9 @@ Model combine_at(Operation op, const Solid& first, const Solid& second, double t
   Model result;
   result.tolerance = tol;
   result.solids = assemble_solids(std::move(patches), kVertexReach * tol, tol);
+  if (options.merge_coplanar_faces) {
+    for (Solid& solid : result.solids) solid = merge_coplanar_faces(solid, tol, kVertexReach * tol);
+  }
   require_closed(result);
   require_joined(result, tol);
   return result;

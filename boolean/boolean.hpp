@@ -31,6 +31,9 @@ struct BooleanOptions {
   // Bytes the heap may grow by during the operation before it gives up likewise; 0: no limit.
   // (The growth of the whole process: see base/budget.hpp.)
   std::size_t memory_limit = 0;
+  // Faces of the result in one plane, facing the same way and meeting along an edge (the
+  // tops of two boxes side by side, united) become one face (boolean/face_merging.hpp).
+  bool merge_coplanar_faces = true;
 };
 
 struct BooleanStats {

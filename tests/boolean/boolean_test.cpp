@@ -175,6 +175,53 @@ TEST(Boolean, CoplanarOverlappingFaces) {
   check_all(make_box(Vec3(2, 2, 1)), make_box(Vec3(2, 2, 1), Placement{Vec3(1, 1, 0)}), {7.0, 1.0, 3.0});
 }
 
+// The union of boxes sharing a whole face is one box: the faces in one plane that meet along
+// an edge are one face (the edge between them bounds nothing), six in all; kept apart on
+// request. The same for boxes turned in space and against each other (B a quarter turn about
+// the shared face's normal: the merged trims are carried through a rotation of the parameters).
+TEST(Boolean, BoxesSharingAWholeFaceUniteIntoOneBoxOfSixFaces) {
+  const Vec3 z = Vec3(1, 2, 2).normalized(), x = Vec3(2, -1, 0).normalized(), y = z.cross(x);
+  struct Case {
+    const char* name;
+    Solid a, b;
+  };
+  const std::vector<Case> cases{
+      {"axis-aligned", make_box(Vec3(1, 1, 1)), make_box(Vec3(1, 1, 1), Placement{Vec3(1, 0, 0)})},
+      {"turned", make_box(Vec3(1, 1, 1), Placement{Vec3(0.5, 0.2, 0.1), z, x}),
+       make_box(Vec3(1, 1, 1), Placement{Vec3(0.5, 0.2, 0.1) + 2.0 * x, z, y})},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    const Model one = combine(Operation::kUnion, c.a, c.b);
+    expect_valid(one);
+    ASSERT_EQ(one.solids.size(), 1u);
+    EXPECT_EQ(one.solids[0].patches().size(), 6u);
+    const MassProperties m = mass_properties(one.solids[0]);
+    EXPECT_NEAR(m.volume, 2.0, 1e-12);
+    EXPECT_NEAR(m.area, 10.0, 1e-12);
+    BooleanOptions keep;
+    keep.merge_coplanar_faces = false;
+    const Model apart = combine(Operation::kUnion, c.a, c.b, keep);
+    expect_valid(apart);
+    ASSERT_EQ(apart.solids.size(), 1u);
+    EXPECT_EQ(apart.solids[0].patches().size(), 10u);
+    EXPECT_NEAR(mass_properties(apart.solids[0]).volume, 2.0, 1e-12);
+  }
+}
+
+// Boxes overlapping in a corner with their tops and bottoms in one plane: each of those is one
+// face of eight corners (with the eight sides, ten faces), and the union is valid with the area of
+// the closed form.
+TEST(Boolean, CoplanarOverlappingFacesUniteIntoOneFace) {
+  const Model u = combine(Operation::kUnion, make_box(Vec3(2, 2, 1)), make_box(Vec3(2, 2, 1), Placement{Vec3(1, 1, 0)}));
+  expect_valid(u);
+  ASSERT_EQ(u.solids.size(), 1u);
+  EXPECT_EQ(u.solids[0].patches().size(), 10u);
+  const MassProperties m = mass_properties(u.solids[0]);
+  EXPECT_NEAR(m.volume, 7.0, 1e-12);
+  EXPECT_NEAR(m.area, 2 * 7.0 + 12.0, 1e-12);
+}
+
 TEST(Boolean, IdenticalSolids) {
   const Solid box = make_box(Vec3(1, 2, 3));
   check_all(box, box, {6.0, 6.0, 0.0});
