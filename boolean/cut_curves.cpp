@@ -254,6 +254,8 @@ PatchCuts cut_curves(const TrimmedPatch& a, const TrimmedPatch& b, double tol, c
   // Parallel surfaces farther apart than this are two faces: clear of the vertex reach, so the
   // edges on them stay apart too.
   options.apart_distance = kOffsetReach * tol;
+  // Coincident faces are told apart by classification, not by SSI's regions.
+  options.partial_regions = false;
   // Planes meet planes a tolerance short of their edges (near-coincident boxes); curved
   // surfaces keep their domains (a widened plane would graze them past its corners).
   // Parallel planes are left alone: their coincident regions must stay on the faces.

@@ -49,7 +49,7 @@ bool covers_block(int samples) {
   return false;
 }
 
-PairSearch search_pairs(const SurfacePair& surfaces, PieceTree& a, PieceTree& b) {
+PairSearch search_pairs(const SurfacePair& surfaces, PieceTree& a, PieceTree& b, bool coplanar) {
   const SsiOptions& o = surfaces.options();
   const double tol = surfaces.point_tolerance();
   PairSearch out;
@@ -82,6 +82,24 @@ PairSearch search_pairs(const SurfacePair& surfaces, PieceTree& a, PieceTree& b)
     const Piece& pa = a.piece(pair.a);
     const Piece& pb = b.piece(pair.b);
     if (!pa.box.overlaps(pb.box, tol)) continue;
+    if (coplanar) {
+      // Each piece on the other surface is part of a region; the others are split while
+      // they are larger than the regions' resolution, the larger first.
+      const bool a_on_b = count_on(on_b, pair.a, pa.patch, surfaces.b()) == kAllSamples;
+      const bool b_on_a = count_on(on_a, pair.b, pb.patch, surfaces.a()) == kAllSamples;
+      if (a_on_b && !std::exchange(reported_a[pair.a], true)) out.coincident_a.push_back(pair.a);
+      if (b_on_a && !std::exchange(reported_b[pair.b], true)) out.coincident_b.push_back(pair.b);
+      const double resolution = kRegionResolution * surfaces.size();
+      const bool a_open = !a_on_b && pa.box.diagonal() > resolution && pa.depth < o.max_depth;
+      const bool b_open = !b_on_a && pb.box.diagonal() > resolution && pb.depth < o.max_depth;
+      if (!a_open && !b_open) continue;
+      if (a_open && (!b_open || pa.box.diagonal() >= pb.box.diagonal())) {
+        for (int child : a.children(pair.a)) stack.push_back({child, pair.b});
+      } else {
+        for (int child : b.children(pair.b)) stack.push_back({pair.a, child});
+      }
+      continue;
+    }
     if (cones_separated(pa.cone, pb.cone)) {
       out.simple.push_back(pair);
       continue;

@@ -23,8 +23,10 @@ struct PairSearch {
   int examined = 0;
 };
 
-// Throws brep::Error when more than options.max_pairs pairs would be examined.
-PairSearch search_pairs(const SurfacePair& surfaces, PieceTree& a, PieceTree& b);
+// Throws brep::Error when more than options.max_pairs pairs would be examined. `coplanar`:
+// the surfaces are planes in one plane (ssi/coplanar_planes.hpp), which share regions and no
+// curve: pieces are split only to find the regions, and no pair is simple or a contact leaf.
+PairSearch search_pairs(const SurfacePair& surfaces, PieceTree& a, PieceTree& b, bool coplanar = false);
 
 // Which of the piece's samples on a 3 x 3 grid lie within `tol` of the surface: bit 3 i + j
 // for sample (i, j). All nine: the piece lies on it.

@@ -6,6 +6,7 @@
 #include "geom/closest_point.hpp"
 #include "ssi/branch_fit.hpp"
 #include "ssi/contact.hpp"
+#include "ssi/coplanar_planes.hpp"
 #include "ssi/edge_crossings.hpp"
 #include "ssi/march.hpp"
 #include "ssi/offset_surfaces.hpp"
@@ -15,6 +16,9 @@
 namespace brep::ssi {
 
 namespace {
+
+// Planes in one plane with less area in common than the square of this (x L) only touch.
+constexpr double kCoplanarResolution = 1e-3;
 
 // Seeds closer than this (x L) in 3D and on both domains are one seed.
 constexpr double kSameSeed = 1e-9;
@@ -414,8 +418,13 @@ SsiResult intersect(const geom::NurbsSurface& a, const geom::NurbsSurface& b, co
     case OffsetKind::kApart: return result;
     case OffsetKind::kAmbiguous: result.ambiguous_offset = offset.distance; return result;
   }
+  // Planes in one plane: a region or nothing (touching along an edge), never a curve.
+  const std::optional<CoplanarPlanes> coplanar =
+      coplanar_planes(a, b, std::max(options.coincidence_distance, s.point_tolerance()));
+  const double resolution = kCoplanarResolution * s.size();
+  if (coplanar && (!options.partial_regions || coplanar->common_area <= resolution * resolution)) return result;
   PieceTree ta(a), tb(b);
-  const PairSearch pairs = search_pairs(s, ta, tb);
+  const PairSearch pairs = search_pairs(s, ta, tb, coplanar.has_value());
   result.stats.pairs = pairs.examined;
   result.stats.simple_pairs = static_cast<int>(pairs.simple.size());
   result.stats.contact_leaves = static_cast<int>(pairs.contact.size());

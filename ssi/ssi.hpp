@@ -53,6 +53,10 @@ struct SsiOptions {
   // to the tolerance all over). Between coincidence_distance and this the pair is neither:
   // SsiResult::ambiguous_offset says so and the caller decides. 0: only coincidence is tested.
   double apart_distance = 0.0;
+  // Whether coincident regions are found where they are not whole domains (planes in one
+  // plane that overlap in part: SsiResult::regions to a resolution of 1e-3 L, thousands of
+  // piece pairs along the region's border). Without, such planes give nothing at once.
+  bool partial_regions = true;
 };
 
 enum PointFlag : std::uint8_t {

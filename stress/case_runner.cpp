@@ -12,7 +12,10 @@
 #include "brep/text_format.hpp"
 #include "brep/validity.hpp"
 #include "stress/step_judgement.hpp"
+#include "stress/isolated_run.hpp"
 #if BREP_WITH_OCCT
+#include <tbb/global_control.h>
+
 #include "io_step/export.hpp"
 #include "io_step/oracle.hpp"
 #endif
@@ -25,6 +28,9 @@ using boolean::Operation;
 // OCCT's Booleans get the engine's time limit each too (they stop at their next progress
 // check once it has passed).
 constexpr double kOcctTimeFactor = 1.0;
+// Its process is killed after this many times its limit (OCCT's deadline is only checked at
+// its progress points).
+constexpr double kOcctKillFactor = 1.5;
 
 constexpr std::array<Operation, 3> kOperations{Operation::kUnion, Operation::kIntersection, Operation::kDifference};
 
@@ -105,17 +111,38 @@ Engine run_engine(Operation op, const Solid& a, const Solid& b, double tol, cons
   return e;
 }
 
+// OCCT's Boolean in a process of its own: it does not check its progress everywhere (spheres
+// overlapping by 1.3e-6: their intersection ran 106 s past a 10 s limit), and a hang of OCCT's
+// must not pass for the engine's. Failing, crashing or killed, it is recorded, not held
+// against the engine.
 void run_occt(OpReport& o, const Solid& a, const Solid& b, double tol, const RunOptions& options) {
 #if BREP_WITH_OCCT
   if (!options.compare_with_occt) return;
   const auto start = std::chrono::steady_clock::now();
-  try {
-    const io::OracleOperation op = static_cast<io::OracleOperation>(static_cast<int>(o.op));
-    o.occt_volume = volume(io::oracle_boolean(op, a, b, tol, kOcctTimeFactor * options.time_limit));
-  } catch (const std::exception& err) {
-    // Kept apart from the engine's own error: OCCT failing is recorded, not held against it.
-    if (o.occt_error.empty()) o.occt_error = fmt::format("OCCT's Boolean failed: {}", err.what());
+  const double limit = kOcctTimeFactor * options.time_limit;
+  const io::OracleOperation op = static_cast<io::OracleOperation>(static_cast<int>(o.op));
+  const IsolatedResult r = run_isolated(
+      [&]() -> std::string {
+        // The forked child has no TBB workers: the conversion of OCCT's result runs on this thread.
+        const tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
+        try {
+          return fmt::format("volume {:.17g}", volume(io::oracle_boolean(op, a, b, tol, limit)));
+        } catch (const std::exception& err) {
+          return fmt::format("error {}", err.what());
+        }
+      },
+      kOcctKillFactor * limit);
+  std::string why;
+  if (r.end == IsolatedResult::End::kTimedOut) {
+    why = fmt::format("OCCT's Boolean was still running after {:g} s (stopped)", kOcctKillFactor * limit);
+  } else if (r.end == IsolatedResult::End::kCrashed) {
+    why = fmt::format("OCCT's Boolean crashed: {}", r.detail);
+  } else if (r.output.rfind("volume ", 0) == 0) {
+    o.occt_volume = std::stod(r.output.substr(7));
+  } else {
+    why = fmt::format("OCCT's Boolean failed: {}", r.output.rfind("error ", 0) == 0 ? r.output.substr(6) : r.output);
   }
+  if (!why.empty() && o.occt_error.empty()) o.occt_error = why;
   o.occt_milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 #else
   (void)o, (void)a, (void)b, (void)tol, (void)options;

@@ -23,7 +23,7 @@ struct StressOptions {
   std::vector<Family> families;   // empty: all
   // The run's time_limit bounds each engine Boolean (it gives up with an error); a case's
   // process is killed after (6 time_limit + 30 s) per step: three engine Booleans, three of
-  // OCCT's (stopped at their next progress check after time_limit), and a margin.
+  // OCCT's (each in a process of its own, killed after 1.5 time_limit), and a margin.
   RunOptions run;                 // its failure_dir is set per case under `failure_dir`
   std::string failure_dir = "stress-failures";  // empty: write nothing
 };

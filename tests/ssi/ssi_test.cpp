@@ -299,6 +299,39 @@ TEST(SsiTest, OverlappingCoplanarRectanglesAreARegion) {
   for (const auto& [lo, hi] : r.regions[0].rectangles_b) EXPECT_LE(hi[0], 0.5 + 1e-12);
 }
 
+// Planes in one plane overlapping in a corner a quarter of each wide (`brep stress` seed 5
+// case 32: a box's face on another's, facing it): too small for the 3 x 3 samples of the
+// search to see, which traced a tangent curve zigzagging through it. Planes in one plane share
+// a region or nothing, never a curve: no branch, facing either way; the region (found when
+// asked for) is the corner; planes that only touch along an edge give nothing.
+TEST(SsiTest, PlanesInOnePlaneOverlappingInACornerShareARegionAndNoCurve) {
+  const auto a = plane_surface(Vec3::Zero(), Vec3(1, 0, 0), Vec3(0, 0.5, 0));
+  for (const bool facing : {false, true}) {
+    SCOPED_TRACE(facing ? "facing" : "same way");
+    const auto b = facing ? plane_surface(Vec3(-0.75, -0.25, 0), Vec3(0, 0.5, 0), Vec3(1, 0, 0))
+                          : plane_surface(Vec3(-0.75, -0.25, 0), Vec3(1, 0, 0), Vec3(0, 0.5, 0));
+    ssi::SsiOptions quick;
+    quick.partial_regions = false;
+    const ssi::SsiResult fast = ssi::intersect(a, b, quick);
+    EXPECT_TRUE(fast.branches.empty());
+    EXPECT_TRUE(fast.regions.empty());
+    const ssi::SsiResult r = ssi::intersect(a, b);
+    EXPECT_TRUE(r.branches.empty());
+    ASSERT_EQ(r.regions.size(), 1u);
+    EXPECT_EQ(r.regions[0].same_orientation, !facing);
+    // x, y in [0, 0.25]: u in [0, 0.25], v in [0, 0.5] on A, a region of 1/8 of its domain,
+    // found as pieces inside it down to 1e-3 of the pair's size.
+    const double area = rectangles_area(r.regions[0].rectangles_a);
+    EXPECT_LE(area, 0.125 + 1e-12);
+    EXPECT_GE(area, 0.125 - 0.01);
+    for (const auto& [lo, hi] : r.regions[0].rectangles_a) EXPECT_LE(hi[0], 0.25 + 1e-12);
+  }
+  const auto beside = plane_surface(Vec3(1, 0, 0), Vec3(1, 0, 0), Vec3(0, 0.5, 0));
+  const ssi::SsiResult touching = ssi::intersect(a, beside);
+  EXPECT_TRUE(touching.branches.empty());
+  EXPECT_TRUE(touching.regions.empty());
+}
+
 TEST(SsiTest, SphereAndItsRotatedCopyCoincideEverywhere) {
   const auto a = geom::sphere_surface(Vec3::Zero(), 1.0);
   const auto b = tilted_sphere(Vec3::Zero(), 1.0, Vec3(1, 0.3, 0.2));

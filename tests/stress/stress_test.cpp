@@ -394,6 +394,21 @@ TEST(StressRegressions, ABoxChainWithAHoleTouchingAFacesBoundary) {
   expect_passes(4, 76, "ten Booleans of boxes on a quarter-unit grid");
 }
 
+// Ten Booleans of boxes in a turned frame: a face of the fourth box lay on a face of the
+// running result, facing it, overlapping in a corner a quarter of the face wide: SSI traced a
+// tangent curve zigzagging through the common region, which split the face into slivers
+// (SsiTest.PlanesInOnePlaneOverlappingInACornerShareARegionAndNoCurve).
+TEST(StressRegressions, ABoxChainWithFacesOnFacesOverlappingInACorner) {
+  expect_passes(5, 32, "ten Booleans of boxes on a quarter-unit grid");
+}
+
+// Spheres overlapping by 1.3e-6: OCCT's intersection ran 106 s past its 10 s limit (it checks
+// its deadline only at progress points), and the case was killed as if the engine had hung.
+// OCCT runs in a process of its own now, stopped after 1.5 times its limit and recorded.
+TEST(StressRegressions, SpheresOverlappingByAHairWhereOcctHangs) {
+  expect_passes(5, 72, "spheres overlapping by 1.3e-06");
+}
+
 // Spheres overlapping at a scale of 557 (a thousand units across): SSI's point and fitting
 // tolerances are fractions of the pair's size (the fit's 1e-9 x 2000), beyond the Boolean's
 // vertex reach (3e-7), and a branch could not be fitted within it. They are fractions of the
