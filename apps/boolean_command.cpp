@@ -91,7 +91,18 @@ int boolean_command(Args args, std::ostream& out, std::ostream& err) {
                                   &stats);
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   result.length_unit = ma.length_unit;
-  if (!result.solids.empty()) save_model(*output, result, save);
+  // An empty result is written where the format can hold an empty model (a stale file from an
+  // earlier run must not pass for this one's result); where it cannot, that is reported.
+  std::string unwritten;
+  if (result.solids.empty()) {
+    try {
+      save_model(*output, result, save);
+    } catch (const Error& e) {
+      unwritten = e.what();
+    }
+  } else {
+    save_model(*output, result, save);
+  }
   const ModelSummary summary = summarize(result, Tolerance{result.tolerance});
   const bool grown = result.tolerance > options.tolerance;
   if (a.flag("--json")) {
@@ -101,7 +112,7 @@ int boolean_command(Args args, std::ostream& out, std::ostream& err) {
     j.key("milliseconds").value(ms);
     j.key("tolerance").value(result.tolerance);
     j.key("patch_pairs").value(stats.patch_pairs).key("branches").value(stats.branches).key("cuts").value(stats.cuts);
-    j.key("empty").value(result.solids.empty());
+    j.key("empty").value(result.solids.empty()).key("written").value(unwritten.empty());
     j.key("volume").value(summary.volume).key("area").value(summary.area);
     j.key("patches").value(summary.patches).key("valid").value(summary.valid());
     j.end_object();
@@ -114,7 +125,8 @@ int boolean_command(Args args, std::ostream& out, std::ostream& err) {
                          options.tolerance, result.tolerance);
     }
     if (result.solids.empty()) {
-      out << "the result is empty: nothing written\n";
+      out << (unwritten.empty() ? fmt::format("the result is empty: wrote an empty model to {}\n", *output)
+                                : fmt::format("the result is empty: nothing written ({})\n", unwritten));
     } else {
       print_text(out, summary, true);
       out << fmt::format("wrote {}\n", *output);

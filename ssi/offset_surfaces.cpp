@@ -36,7 +36,18 @@ struct Samples {
   double nearest = 0.0;  // the smallest distance of a facing sample
   double farthest = 0.0;
   geom::Box2 feet;
+  // A sample within the coincidence distance whose foot is inside the other's domain, not on
+  // its boundary: the surfaces overlap there, not only touch along an edge.
+  bool inside_foot = false;
 };
+
+// A foot this far (x the domain's extent) inside the domain's boundary is off it.
+constexpr double kInsideMargin = 1e-6;
+
+bool inside_domain(const geom::NurbsSurface& s, double u, double v) {
+  const double mu = kInsideMargin * (s.last_u() - s.first_u()), mv = kInsideMargin * (s.last_v() - s.first_v());
+  return u > s.first_u() + mu && u < s.last_u() - mu && v > s.first_v() + mv && v < s.last_v() - mv;
+}
 
 std::vector<double> span_breaks(const std::vector<double>& knots, int degree, double first, double last) {
   std::vector<double> b{first};
@@ -52,6 +63,7 @@ Samples sample(const geom::NurbsSurface& from, const geom::NurbsSurface& to, dou
   const std::vector<double> bv = span_breaks(from.knots_v(), from.degree_v(), from.first_v(), from.last_v());
   double facing_min = std::numeric_limits<double>::infinity(), facing_max = 0.0;
   double beyond_min = std::numeric_limits<double>::infinity(), farthest = 0.0;
+  bool inside_foot = false;
   int side = 0;
   geom::Box2 feet;
   for (std::size_t i = 0; i + 1 < bu.size(); ++i) {
@@ -63,16 +75,20 @@ Samples sample(const geom::NurbsSurface& from, const geom::NurbsSurface& to, dou
           const geom::Vec3 p = from.evaluate(u, v);
           const geom::SurfaceProjection foot = geom::closest_point(to, p);
           const double d = foot.distance;
-          if (d > near) return {};
-          farthest = std::max(farthest, d);
           const geom::Vec3 chord = p - foot.point;
           const geom::Vec3 n = to.normal(foot.u, foot.v);
           const bool facing = d <= coincidence || n.cross(chord).norm() <= kFootSine * d;
+          // Far where it faces the other: no offset pair. Far beyond the other's edge: the
+          // surfaces may still coincide where they do face (coaxial cylinders overlapping by
+          // a hundredth of their height).
+          if (d > near && facing) return {};
+          farthest = std::max(farthest, d);
           if (!facing) {
             beyond_min = std::min(beyond_min, d);
             continue;
           }
           feet.extend(geom::Vec2(foot.u, foot.v));
+          if (d <= coincidence && inside_domain(to, foot.u, foot.v)) inside_foot = true;
           if (d > coincidence) {
             const int s = chord.dot(n) > 0.0 ? 1 : -1;
             if (side != 0 && s != side) return {};  // the surfaces cross
@@ -86,13 +102,13 @@ Samples sample(const geom::NurbsSurface& from, const geom::NurbsSurface& to, dou
     }
   }
   if (!std::isfinite(facing_min)) return {};
-  if (farthest <= coincidence) return {OneWay::kWithin, facing_min, farthest, feet};
+  if (farthest <= coincidence) return {OneWay::kWithin, facing_min, farthest, feet, inside_foot};
   // Beyond the other's edge the surface must stay at least as far as it faces it.
   if (beyond_min < (1.0 - kDistanceSpread) * facing_min) return {};
   const OneWay kind = facing_max <= coincidence ? OneWay::kPartly
                       : facing_min <= coincidence ? OneWay::kStraddle
                                                   : OneWay::kOffset;
-  return {kind, facing_min, facing_max, feet};
+  return {kind, facing_min, facing_max, feet, inside_foot};
 }
 
 }  // namespace
@@ -109,6 +125,16 @@ OffsetPair classify_offset(const geom::NurbsSurface& a, const geom::NurbsSurface
     out.distance = std::max(ab.kind == OneWay::kWithin ? ab.farthest : 0.0, ba.kind == OneWay::kWithin ? ba.farthest : 0.0);
     out.a_on_b = ab.kind == OneWay::kWithin;
     out.b_on_a = ba.kind == OneWay::kWithin;
+    out.feet_on_b = ab.feet;
+    out.feet_on_a = ba.feet;
+    return out;
+  }
+  // Each lies on the other where they face, and beyond its edges elsewhere, and somewhere
+  // one's point has its foot inside the other's domain: one surface in part of both domains
+  // (coaxial cylinders of one radius overlapping in height). Feet only on edges: they touch.
+  if (ab.kind == OneWay::kPartly && ba.kind == OneWay::kPartly && (ab.inside_foot || ba.inside_foot)) {
+    out.kind = OffsetKind::kCoincident;
+    out.distance = std::max(ab.farthest, ba.farthest);  // where they face
     out.feet_on_b = ab.feet;
     out.feet_on_a = ba.feet;
     return out;

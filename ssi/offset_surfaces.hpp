@@ -23,8 +23,9 @@ enum class OffsetKind {
 struct OffsetPair {
   OffsetKind kind = OffsetKind::kGeneral;
   double distance = 0.0;  // the sampled distance that decided an offset kind
-  // kCoincident: which surfaces lie wholly on the other, and the box of their feet there (the
-  // part of the other's domain they cover).
+  // kCoincident: which surfaces lie wholly on the other (neither: each lies on the other in
+  // part of its domain, coaxial cylinders overlapping in height), and the box of their feet
+  // there (the part of the other's domain they cover).
   bool a_on_b = false, b_on_a = false;
   geom::Box2 feet_on_a, feet_on_b;
 };

@@ -264,6 +264,10 @@ TEST(Cli, BooleanDrillsABoxAndReportsEmptyResults) {
                                temp("bool_empty.btx"));
   EXPECT_EQ(empty.exit_code, 0) << empty.output;
   EXPECT_NE(empty.output.find("empty"), std::string::npos) << empty.output;
+  // Written as an empty model, so that no file from an earlier run stands for this result.
+  const CliRun none = run_cli("info " + temp("bool_empty.btx"));
+  EXPECT_EQ(none.exit_code, 0) << none.output;
+  EXPECT_NE(none.output.find("solids: 0"), std::string::npos) << none.output;
   EXPECT_EQ(run_cli("boolean xor " + pair + " -o " + temp("bool_x.btx")).exit_code, 2);
   EXPECT_EQ(run_cli("boolean union " + pair).exit_code, 2);
 }

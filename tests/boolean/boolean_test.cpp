@@ -409,6 +409,24 @@ TEST(Boolean, CoaxialCylindersOfOneRadius) {
   }
 }
 
+// Their walls one surface over a hundredth of their height, and a thousandth: neither wall lies
+// wholly on the other, and the overlap is narrower than the rows of samples that find offset
+// pairs and the pieces that find coincident regions (the search traced tangent curves through
+// it: "no point found inside a face"). Stacked end to end they touch along a circle.
+TEST(Boolean, CoaxialCylindersOfOneRadiusOverlappingByAHundredthOfTheirHeight) {
+  const Solid a = make_cylinder(1.0, 2.0);
+  for (const double overlap : {0.02, 0.002}) {
+    for (const double angle : {0.0, 0.6}) {
+      SCOPED_TRACE(fmt::format("overlap {}, B's seam at {} rad", overlap, angle));
+      const Solid b = make_cylinder(1.0, 2.0,
+                                    Placement{Vec3(0, 0, 2 - overlap), Vec3::UnitZ(), Vec3(std::cos(angle), std::sin(angle), 0)});
+      check_all(a, b, {kPi * (4 - overlap), kPi * overlap, kPi * (2 - overlap)});
+    }
+  }
+  const Solid stacked = make_cylinder(1.0, 2.0, Placement{Vec3(0, 0, 2), Vec3::UnitZ(), Vec3(0.6, 0.8, 0)});
+  check_all(a, stacked, {4 * kPi, 0.0, 2 * kPi});
+}
+
 // Tangent contact along lines: a cylinder inside a box touching two of its faces.
 TEST(Boolean, CylinderTouchingBoxFacesAlongLines) {
   const Solid box = make_box(Vec3(2, 1, 1));

@@ -455,7 +455,11 @@ TEST(StressRegressions, FacesOneToleranceApartMakeAResultAtTwiceTheTolerance) {
     boolean::combine(boolean::Operation::kUnion, a, b, options);
     ADD_FAILURE() << "a valid union at the tolerance itself";
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("the result is not valid"), std::string::npos) << e.what();
+    // Either the result's twins a tolerance apart, or (found first) the faces themselves.
+    const std::string what = e.what();
+    EXPECT_TRUE(what.find("the result is not valid") != std::string::npos ||
+                what.find("neither one face nor two") != std::string::npos)
+        << what;
   }
   options.max_tolerance_growth = 0.5;
   EXPECT_THROW(boolean::combine(boolean::Operation::kUnion, a, b, options), Error);
