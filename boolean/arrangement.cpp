@@ -124,6 +124,23 @@ void prune_dangling_cuts(std::vector<DirectedEdge>& edges) {
   }
 }
 
+// Whether the piece runs along a cut piece already placed, between the same two ends (either
+// way) and within `ptol` at its middle. Cuts of two faces of the other solid that meet along
+// an edge lying in this face both run along that edge: split at each other's ends, they
+// share the stretch between, which bounds no face (the walk round such a two-edge "face" took
+// the wrong one of two equal departures and left a curve unclosed).
+bool repeats_a_piece(const NurbsCurve2& piece, const std::vector<DirectedEdge>& edges, double ptol) {
+  const Vec2 a = piece.evaluate(piece.first_param()), b = piece.evaluate(piece.last_param());
+  const Vec2 mid = piece.evaluate(0.5 * (piece.first_param() + piece.last_param()));
+  for (const DirectedEdge& e : edges) {
+    if (!e.cut) continue;
+    const Vec2 p = e.curve.evaluate(e.curve.first_param()), q = e.curve.evaluate(e.curve.last_param());
+    if ((p - a).norm() > ptol || (q - b).norm() > ptol) continue;  // each piece's two directions are placed
+    if (geom::closest_point(e.curve, mid).distance <= ptol) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 std::vector<Cycle> arrange(const TrimmedPatch& patch, const std::vector<NurbsCurve2>& cuts,
@@ -166,6 +183,7 @@ std::vector<Cycle> arrange(const TrimmedPatch& patch, const std::vector<NurbsCur
   for (const int k : open) {
     std::vector<NurbsCurve2> pieces = split_at(cuts[static_cast<std::size_t>(k)], ends, ptol);
     for (int j = 0; j < static_cast<int>(pieces.size()); ++j) {
+      if (repeats_a_piece(pieces[static_cast<std::size_t>(j)], edges, ptol)) continue;
       NurbsCurve2 back = geom::reversed(pieces[static_cast<std::size_t>(j)]);
       add(std::move(pieces[static_cast<std::size_t>(j)]), true, k, j);
       add(std::move(back), true, k, j);

@@ -534,6 +534,10 @@ Model combine_at(Operation op, const Solid& first, const Solid& second, double t
     });
   }
   for (std::size_t k = 0; k < pairs.size(); ++k) {
+    if (found[k].unfitted) {
+      throw InvalidResult(fmt::format("boolean: patch {} of A with patch {} of B: {}", pairs[k].first, pairs[k].second,
+                                      *found[k].unfitted));
+    }
     if (found[k].ambiguous_offset > 0.0) {
       throw InvalidResult(fmt::format("boolean: patch {} of A and patch {} of B run {:.3g} apart, between "
                                       "the tolerance ({:.3g}) and {} times it: neither one face nor two",

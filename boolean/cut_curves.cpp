@@ -139,15 +139,16 @@ void drop_repeated_cuts(std::vector<CutCurve>& cuts, double reach) {
 }
 
 // A branch whose fitted curves stray from the surfaces by more than the edges' linking
-// reach would give edges that do not meet (or cut the wrong pieces): a clear error instead.
-void require_fitted(const ssi::SsiBranch& br, double reach) {
+// reach would give edges that do not meet (or cut the wrong pieces): what is wrong, for the
+// caller to retry at a larger tolerance or report (a circle of tangent contact is traced
+// only so well: a sphere inscribed in a cylinder strayed 3.8e-7 against a reach of 3e-7).
+std::optional<std::string> unfitted(const ssi::SsiBranch& br, double reach) {
   const double worst = std::max({br.curve_deviation, br.pcurve_a_deviation, br.pcurve_b_deviation});
-  if (worst <= reach) return;
+  if (worst <= reach) return std::nullopt;
   const ssi::SsiPoint& p = br.points.front();
-  throw Error(ErrorCode::kNotConverged,
-              fmt::format("ssi: a branch of {} points from A(u, v) = ({:.9g}, {:.9g}), B(u, v) = ({:.9g}, {:.9g}) "
-                          "could not be fitted within {:.3g} (its curves stray {:.3g} from the surfaces)",
-                          br.points.size(), p.uv_a[0], p.uv_a[1], p.uv_b[0], p.uv_b[1], reach, worst));
+  return fmt::format("ssi: a branch of {} points from A(u, v) = ({:.9g}, {:.9g}), B(u, v) = ({:.9g}, {:.9g}) "
+                     "could not be fitted within {:.3g} (its curves stray {:.3g} from the surfaces)",
+                     br.points.size(), p.uv_a[0], p.uv_a[1], p.uv_b[0], p.uv_b[1], reach, worst);
 }
 
 // A degree-1 polynomial surface (planar faces of boxes and prisms) carried `reach` further
@@ -270,7 +271,7 @@ PatchCuts cut_curves(const TrimmedPatch& a, const TrimmedPatch& b, double tol, c
   out.branches = static_cast<int>(r.branches.size());
   out.ambiguous_offset = r.ambiguous_offset;
   for (const ssi::SsiBranch& br : r.branches) {
-    require_fitted(br, kVertexReach * tol);
+    if ((out.unfitted = unfitted(br, kVertexReach * tol))) return out;
     const double t0 = br.curve.first_param(), t1 = br.curve.last_param();
     std::vector<double> cuts{t0, t1};
     if (!trim_crossings({br, a.surface, b.surface, true, a, across_a, !wide}, tol, cuts) ||

@@ -2,6 +2,8 @@
 // The intersection curves of two patches: the SSI branches of their untrimmed surfaces cut
 // down to the parts that lie inside both trimmed regions.
 
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "base/budget.hpp"
@@ -28,6 +30,8 @@ struct PatchCuts {
   // it: that distance (neither one face nor two at this tolerance); where a branch runs along
   // a trim about the tolerance apart (neither on it nor off it): the tolerance; else 0.
   double ambiguous_offset = 0.0;
+  // A branch that could not be fitted within the vertex reach at this tolerance: why.
+  std::optional<std::string> unfitted;
 };
 
 // Ends of cut curves and trims within this many linear tolerances are one vertex.

@@ -9,7 +9,6 @@
 #include <fmt/format.h>
 
 #include "base/error.hpp"
-#include "geom/gauss_legendre.hpp"
 
 namespace brep::geom {
 
@@ -18,33 +17,66 @@ namespace {
 constexpr int kMaxComponents = 16;
 using Values = std::array<double, kMaxComponents>;
 
+// The 21-point Gauss-Kronrod rule on [-1, 1] (QUADPACK's qk21): the 10-point Gauss rule's
+// nodes (odd entries) and ten more, so that one set of 21 values gives both the integral
+// (exact for polynomials of degree 31) and, from the Gauss rule, an estimate of its error:
+// 21 evaluations per accepted interval where comparing a rule with its two halves takes 48.
+constexpr std::array<double, 11> kKronrodNodes{
+    0.995657163025808080735527280689003, 0.973906528517171720077964012084452, 0.930157491355708226001207180059508,
+    0.865063366688984510732096688423493, 0.780817726586416897063717578345042, 0.679409568299024406234327365114874,
+    0.562757134668604683339000099272694, 0.433395394129247190799265943165784, 0.294392862701460198131126603103866,
+    0.148874338981631210884826001129720, 0.0};
+constexpr std::array<double, 11> kKronrodWeights{
+    0.011694638867371874278064396062192, 0.032558162307964727478818972459390, 0.054755896574351996031381300244580,
+    0.075039674810919952767043140916190, 0.093125454583697605535065465083366, 0.109387158802297641899210590325805,
+    0.123491976262065851077958109831074, 0.134709217311473325928054001771707, 0.142775938577060080797094273138717,
+    0.147739104901338491374841515972068, 0.149445554002916905664936468389821};
+// Weights of the Gauss rule at kKronrodNodes[1], [3], ..., [9].
+constexpr std::array<double, 5> kGaussWeights{0.066671344308688137593568809893332, 0.149451349150580593145776339657697,
+                                              0.219086362515982043995534934228163, 0.269266719309996355091226921569469,
+                                              0.295524224714752870173892994651338};
+
 struct Estimate {
   Values value{};
-  Values magnitude{};  // the same rule applied to |f|: the scale of rounding and of the tolerance
+  Values error{};
+  Values magnitude{};  // the rule applied to |f|: the scale of rounding and of the tolerance
 };
 
-Estimate gauss(const std::function<void(double, double*)>& f, int count, double a, double b) {
-  const QuadratureRule rule = gauss_legendre(16);
-  Estimate e;
-  double value[kMaxComponents];
-  for (std::size_t i = 0; i < rule.nodes.size(); ++i) {
-    f(a + (b - a) * rule.nodes[i], value);
-    for (int c = 0; c < count; ++c) {
-      e.value[static_cast<std::size_t>(c)] += rule.weights[i] * value[c];
-      e.magnitude[static_cast<std::size_t>(c)] += rule.weights[i] * std::abs(value[c]);
-    }
-  }
-  for (int c = 0; c < count; ++c) {
-    e.value[static_cast<std::size_t>(c)] *= (b - a);
-    e.magnitude[static_cast<std::size_t>(c)] *= std::abs(b - a);
-  }
-  return e;
+// QUADPACK's error estimate: the Kronrod-Gauss difference, made less pessimistic where it is
+// already small against the integrand's variation on the interval (the Kronrod value is
+// far more accurate than the Gauss value the difference measures).
+double kronrod_error(double difference, double variation) {
+  if (variation == 0.0 || difference == 0.0) return std::abs(difference);
+  return variation * std::min(1.0, std::pow(200.0 * std::abs(difference) / variation, 1.5));
 }
 
-double largest_difference(const Values& x, const Values& y, int count) {
-  double worst = 0.0;
-  for (int c = 0; c < count; ++c) worst = std::max(worst, std::abs(x[static_cast<std::size_t>(c)] - y[static_cast<std::size_t>(c)]));
-  return worst;
+Estimate kronrod(const std::function<void(double, double*)>& f, int count, double a, double b) {
+  const double centre = 0.5 * (a + b), half = 0.5 * (b - a);
+  std::array<Values, 21> samples{};
+  for (std::size_t i = 0; i < kKronrodNodes.size(); ++i) {
+    f(centre - half * kKronrodNodes[i], samples[i].data());
+    if (i + 1 < kKronrodNodes.size()) f(centre + half * kKronrodNodes[i], samples[20 - i].data());
+  }
+  Estimate e;
+  for (int c = 0; c < count; ++c) {
+    const auto k = static_cast<std::size_t>(c);
+    double sum = kKronrodWeights[10] * samples[10][k], gauss = 0.0, absolute = kKronrodWeights[10] * std::abs(samples[10][k]);
+    for (std::size_t i = 0; i < 10; ++i) {
+      const double pair = samples[i][k] + samples[20 - i][k];
+      sum += kKronrodWeights[i] * pair;
+      absolute += kKronrodWeights[i] * (std::abs(samples[i][k]) + std::abs(samples[20 - i][k]));
+      if (i % 2 == 1) gauss += kGaussWeights[i / 2] * pair;
+    }
+    const double mean = 0.5 * sum;
+    double variation = kKronrodWeights[10] * std::abs(samples[10][k] - mean);
+    for (std::size_t i = 0; i < 10; ++i) {
+      variation += kKronrodWeights[i] * (std::abs(samples[i][k] - mean) + std::abs(samples[20 - i][k] - mean));
+    }
+    e.value[k] = sum * half;
+    e.magnitude[k] = absolute * std::abs(half);
+    e.error[k] = kronrod_error((sum - gauss) * half, variation * std::abs(half));
+  }
+  return e;
 }
 
 double largest(const Values& x, int count) {
@@ -63,17 +95,14 @@ Values add(const Values& x, const Values& y, int count) {
 // so that integrands whose parts cancel do not ask for digits that rounding already took.
 Values adaptive(const std::function<void(double, double*)>& f, int count, double a, double b, const Estimate& whole,
                 double tol, int depth, int& budget) {
-  const double m = 0.5 * (a + b);
-  const Estimate left = gauss(f, count, a, m);
-  const Estimate right = gauss(f, count, m, b);
-  const Values sum = add(left.value, right.value, count);
   // Below some hundreds of ulps of the magnitude no bisection can help: rounding in the
   // integrand (high-degree rational evaluation loses that much) limits there.
   constexpr double kRoundingUlps = 1024.0;
-  const double floor =
-      kRoundingUlps * std::numeric_limits<double>::epsilon() * largest(add(left.magnitude, right.magnitude, count), count);
-  if (depth <= 0 || budget <= 0 || largest_difference(sum, whole.value, count) <= std::max(tol, floor)) return sum;
+  const double floor = kRoundingUlps * std::numeric_limits<double>::epsilon() * largest(whole.magnitude, count);
+  if (depth <= 0 || budget <= 0 || largest(whole.error, count) <= std::max(tol, floor)) return whole.value;
   --budget;
+  const double m = 0.5 * (a + b);
+  const Estimate left = kronrod(f, count, a, m), right = kronrod(f, count, m, b);
   return add(adaptive(f, count, a, m, left, 0.5 * tol, depth - 1, budget),
              adaptive(f, count, m, b, right, 0.5 * tol, depth - 1, budget), count);
 }
@@ -85,7 +114,7 @@ void integrate(const std::function<void(double, double*)>& f, int count, double 
   if (count < 1 || count > kMaxComponents) {
     throw Error(ErrorCode::kInvalidArgument, fmt::format("integrate: {} components outside [1, {}]", count, kMaxComponents));
   }
-  const Estimate whole = gauss(f, count, a, b);
+  const Estimate whole = kronrod(f, count, a, b);
   const double tol = std::max(options.absolute_tolerance, options.relative_tolerance * largest(whole.magnitude, count));
   int budget = options.max_bisections;
   const Values result = adaptive(f, count, a, b, whole, tol, options.max_depth, budget);

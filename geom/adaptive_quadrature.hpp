@@ -13,8 +13,10 @@ struct QuadratureOptions {
   int max_bisections = 1000;   // bisections of one call in all (nested calls multiply)
 };
 
-// The integral of f over [a, b]: 16-point Gauss-Legendre on each interval, bisected until the
-// halves agree with the whole. Exact for polynomials of degree 31 without any bisection.
+// The integral of f over [a, b]: the 21-point Gauss-Kronrod rule on each interval, bisected
+// until its error estimate (against the embedded 10-point Gauss rule, as QUADPACK judges it)
+// is within tolerance. Exact for polynomials of degree 31; accepted without bisection for
+// degree 19 and for smooth functions.
 double integrate(const std::function<double(double)>& f, double a, double b, const QuadratureOptions& options = {});
 
 // The same for a function with several components computed together (out has `count` slots);

@@ -28,15 +28,22 @@ double cone_width(const NormalCone& c) { return c.valid ? c.angle : 4.0; }
 }  // namespace
 
 int samples_on(const geom::BezierPatch& piece, const geom::NurbsSurface& target, double tol) {
-  int on = 0;
+  const auto on = [&](int i, int j) {
+    const double u = piece.u0() + 0.5 * i * (piece.u1() - piece.u0());
+    const double v = piece.v0() + 0.5 * j * (piece.v1() - piece.v0());
+    return geom::closest_point(target, piece.evaluate(u, v)).distance <= tol;
+  };
+  // Every 2 x 2 block of the grid holds the centre: off the surface there, the piece neither
+  // lies on it nor shares a region with it, whatever the other samples say. Most pieces of
+  // nearly flat pairs are off, and each projection decomposes the whole target surface.
+  if (!on(1, 1)) return 0;
+  int samples = 1 << 4;
   for (int i = 0; i <= 2; ++i) {
     for (int j = 0; j <= 2; ++j) {
-      const double u = piece.u0() + 0.5 * i * (piece.u1() - piece.u0());
-      const double v = piece.v0() + 0.5 * j * (piece.v1() - piece.v0());
-      if (geom::closest_point(target, piece.evaluate(u, v)).distance <= tol) on |= 1 << (3 * i + j);
+      if ((i != 1 || j != 1) && on(i, j)) samples |= 1 << (3 * i + j);
     }
   }
-  return on;
+  return samples;
 }
 
 bool covers_block(int samples) {

@@ -29,7 +29,8 @@ struct PairSearch {
 PairSearch search_pairs(const SurfacePair& surfaces, PieceTree& a, PieceTree& b, bool coplanar = false);
 
 // Which of the piece's samples on a 3 x 3 grid lie within `tol` of the surface: bit 3 i + j
-// for sample (i, j). All nine: the piece lies on it.
+// for sample (i, j). All nine: the piece lies on it. None where the centre does not (no
+// block of samples can then be on it).
 int samples_on(const geom::BezierPatch& piece, const geom::NurbsSurface& surface, double tol);
 // Whether the samples on the surface cover a 2 x 2 block of the grid: a region in common, not
 // a tangent curve (which only ever meets a line of samples).

@@ -2,7 +2,7 @@ include(GoogleTest)
 
 # Shared test helpers: random NURBS entities and shape comparisons.
 add_library(brep_test_support STATIC support/analytic_surfaces.cpp support/random_nurbs.cpp support/shape_compare.cpp
-            support/mesh_readers.cpp)
+            support/mesh_readers.cpp support/coaxial_volumes.cpp)
 target_include_directories(brep_test_support PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(brep_test_support PUBLIC brep::geom GTest::gtest)
 target_compile_options(brep_test_support PRIVATE ${BREP_WARNINGS})
@@ -32,7 +32,7 @@ brep_add_test(geom_test SOURCES
   geom/joining_test.cpp
   geom/curve_intersection_test.cpp
   geom/fitting_test.cpp
-  geom/arc_length_test.cpp
+  geom/arc_length_test.cpp geom/adaptive_quadrature_test.cpp
   geom/coordinate_map_test.cpp
   DEPS fmt::fmt)
 

@@ -272,6 +272,45 @@ TEST(Cli, BooleanDrillsABoxAndReportsEmptyResults) {
   EXPECT_EQ(run_cli("boolean union " + pair).exit_code, 2);
 }
 
+std::string file_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+// --threads: the same file from one thread as from two; a negative count is a usage error.
+TEST(Cli, BooleanWritesTheSameBitsOnAnyNumberOfThreads) {
+  ASSERT_EQ(run_cli("make torus --major 0.8 --minor 0.3 -o " + temp("thr_torus.btx")).exit_code, 0);
+  ASSERT_EQ(run_cli("make sphere --radius 0.6 --center 0.7,0.2,0.1 -o " + temp("thr_ball.btx")).exit_code, 0);
+  const std::string pair = temp("thr_torus.btx") + " " + temp("thr_ball.btx");
+  ASSERT_EQ(run_cli("boolean union " + pair + " -o " + temp("thr_1.btx") + " --threads 1").exit_code, 0);
+  ASSERT_EQ(run_cli("boolean union " + pair + " -o " + temp("thr_2.btx") + " --threads 2").exit_code, 0);
+  const std::string one = file_bytes(temp("thr_1.btx"));
+  EXPECT_GT(one.size(), 1000u);
+  EXPECT_EQ(one, file_bytes(temp("thr_2.btx")));
+  const CliRun bad = run_cli("boolean union " + pair + " -o " + temp("thr_bad.btx") + " --threads -1");
+  EXPECT_EQ(bad.exit_code, 2) << bad.output;
+  EXPECT_NE(bad.output.find("--threads"), std::string::npos) << bad.output;
+}
+
+// The README's main job (scripts/demo.sh) on the bundled solids: the blob drilled, written as
+// STEP, checked, meshed to a closed STL and ray-traced to a PNG.
+TEST(Cli, TheMainJobDrillsTheBundledBlobToStepStlAndPng) {
+  const std::string data = BREP_EXAMPLES_DATA;
+  const std::string step = temp("main_drilled_blob.step");
+  const CliRun cut = run_cli("boolean difference " + data + "/blob.btx " + data + "/drill.btx -o " + step);
+  ASSERT_EQ(cut.exit_code, 0) << cut.output;
+  EXPECT_NE(cut.output.find("valid: yes"), std::string::npos) << cut.output;
+  const CliRun check = run_cli("check " + step);
+  EXPECT_EQ(check.exit_code, 0) << check.output;
+  const CliRun mesh = run_cli("mesh " + step + " -o " + temp("main_drilled_blob.stl") + " --json");
+  ASSERT_EQ(mesh.exit_code, 0) << mesh.output;
+  EXPECT_NE(mesh.output.find("\"closed\":true"), std::string::npos) << mesh.output;
+  const CliRun render = run_cli("render " + step + " -o " + temp("main_drilled_blob.png") + " --size 64x48 --colors-from " +
+                                data + "/blob.btx");
+  ASSERT_EQ(render.exit_code, 0) << render.output;
+  EXPECT_EQ(file_bytes(temp("main_drilled_blob.png")).substr(1, 3), "PNG");
+}
+
 // Boxes a micrometre apart: two solids at the default tolerance, one with --fuzzy 1e-5.
 TEST(Cli, BooleanFuzzyMergesNearCoincidentFaces) {
   ASSERT_EQ(run_cli("make box -o " + temp("fuzzy_a.btx")).exit_code, 0);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <sstream>
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
@@ -11,6 +12,7 @@
 #include "boolean/boolean.hpp"
 #include "brep/mass_properties.hpp"
 #include "brep/primitives.hpp"
+#include "brep/text_format.hpp"
 #include "base/error.hpp"
 #include "brep/validity.hpp"
 #include "geom/line_segment.hpp"
@@ -449,6 +451,9 @@ TEST(Boolean, TricylinderFromARepeatedBoolean) {
   const Model d = combine(Operation::kDifference, bi.solids[0], third);
   expect_valid(d);
   EXPECT_NEAR(volume(d), 16.0 / 3.0 - tri, 3e-9 * tri);
+  const Model u = combine(Operation::kUnion, bi.solids[0], third);
+  expect_valid(u);
+  EXPECT_NEAR(volume(u), 16.0 / 3.0 + 4.0 * std::numbers::pi - tri, 3e-9 * tri);
 }
 
 TEST(Boolean, SameBitsOnOneThreadAndOnAll) {
@@ -457,8 +462,15 @@ TEST(Boolean, SameBitsOnOneThreadAndOnAll) {
   BooleanOptions one, all;
   one.threads = 1;
   all.threads = 0;
+  const auto bits = [](const Model& m) {
+    std::ostringstream out;
+    write_text(out, m);
+    return out.str();
+  };
   for (Operation op : {Operation::kUnion, Operation::kIntersection, Operation::kDifference}) {
-    EXPECT_EQ(volume(combine(op, a, b, one)), volume(combine(op, a, b, all))) << to_string(op);
+    const std::string first = bits(combine(op, a, b, one));
+    EXPECT_EQ(first, bits(combine(op, a, b, all))) << to_string(op) << ": one thread and all";
+    EXPECT_EQ(first, bits(combine(op, a, b, one))) << to_string(op) << ": a rerun";
   }
 }
 
@@ -552,6 +564,34 @@ TEST(Arrangement, ACutEndingInsideAnotherSplitsItThere) {
       }
     }
   }
+}
+
+// Two cuts that overlap on a stretch (two faces of the other solid meeting along an edge that
+// lies in this face: each meets the face along that edge and further on) and a third ending on
+// the overlap (`brep stress` seed 6 case 10, ten Booleans of boxes). Split at each other's
+// ends, the two shared the stretch; the walk round it left a curve unclosed ("no point found
+// inside a face": a face of one segment). The stretch is one edge: three faces, as for a T.
+TEST(Arrangement, CutsOverlappingOnAStretchAreOneCurveThere) {
+  const Solid box = make_box(Vec3(1, 1, 1));
+  const TrimmedPatch& face = box.patch(0);
+  const double u0 = face.surface.first_u(), u1 = face.surface.last_u(), v0 = face.surface.first_v(),
+               v1 = face.surface.last_v();
+  const auto at = [&](double s, double t) { return geom::Vec2(u0 + s * (u1 - u0), v0 + t * (v1 - v0)); };
+  const std::vector<geom::NurbsCurve2> cuts{geom::line_segment<2>(at(0.5, 1.0), at(0.5, 0.6)),
+                                            geom::line_segment<2>(at(0.5, 0.6), at(0.0, 0.6)),
+                                            geom::line_segment<2>(at(0.25, 0.6), at(1.0, 0.6))};
+  const double ptol = 1e-9;
+  const std::vector<Cycle> cycles = arrange(face, cuts, {}, ptol, 1e-9);
+  std::vector<double> areas;
+  for (const Cycle& c : cycles) {
+    EXPECT_LE((c.loop.segments().back().end() - c.loop.segments().front().start()).norm(), ptol) << "not closed";
+    areas.push_back(c.loop.signed_area() / ((u1 - u0) * (v1 - v0)));
+  }
+  std::sort(areas.begin(), areas.end());
+  ASSERT_EQ(areas.size(), 3u);
+  EXPECT_NEAR(areas[0], 0.2, 1e-12);
+  EXPECT_NEAR(areas[1], 0.2, 1e-12);
+  EXPECT_NEAR(areas[2], 0.6, 1e-12);
 }
 
 }  // namespace

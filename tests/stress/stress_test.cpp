@@ -402,6 +402,21 @@ TEST(StressRegressions, ABoxChainWithFacesOnFacesOverlappingInACorner) {
   expect_passes(5, 32, "ten Booleans of boxes on a quarter-unit grid");
 }
 
+// Ten Booleans of boxes: two faces of the running result met along an edge lying in a face of
+// the next box, and both cut that face along the edge and on beyond it; a third cut ended on
+// the shared stretch, and the arrangement's walk left a curve unclosed
+// (Arrangement.CutsOverlappingOnAStretchAreOneCurveThere).
+TEST(StressRegressions, ABoxChainWithTwoCutsAlongOneEdge) {
+  expect_passes(6, 10, "ten Booleans of boxes on a quarter-unit grid");
+}
+
+// A sphere inscribed in a cylinder: the circle of tangent contact was fitted 3.8e-7 from the
+// surfaces, past the vertex reach (3e-7). A branch that cannot be fitted within the reach
+// makes the operation run again at twice the tolerance, like any result not valid at it.
+TEST(StressRegressions, ASphereInscribedInACylinderFittedAtTwiceTheTolerance) {
+  expect_passes(6, 90, "a sphere inscribed in a cylinder (a circle of contact)");
+}
+
 // Spheres overlapping by 1.3e-6: OCCT's intersection ran 106 s past its 10 s limit (it checks
 // its deadline only at progress points), and the case was killed as if the engine had hung.
 // OCCT runs in a process of its own now, stopped after 1.5 times its limit and recorded.
