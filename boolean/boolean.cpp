@@ -161,6 +161,8 @@ constexpr double kSliverRatio = 0.95;
 // The first crossing of a segment's normal with another curve is found to this fraction of the
 // parametric tolerance.
 constexpr double kMidwayPrecision = 1e-3;
+// The winding number's tolerance at that midway point, as a fraction of the parametric one.
+constexpr double kMidwayWinding = 0.25;
 
 // A point of the face to the left of the cycle, well inside it: next to the middle of one of its
 // segments (a cut one where there is one), as far to the left as stays clear of every curve.
@@ -209,9 +211,9 @@ std::optional<geom::Vec2> face_point(const TrimmedPatch& patch, const Cycle& cyc
   // On the cycle's left, not across a thin part of its face (a lens near a pole is far
   // thinner in one parameter than the other): inside a counter-clockwise cycle, outside a
   // clockwise one.
-  const auto on_left = [&](const geom::Vec2& q) {
+  const auto on_left = [&](const geom::Vec2& q, double within) {
     const std::optional<int> winding =
-        cycle_box.contains(q, ptol) ? TrimLoop::winding_number(cycle_pieces, q, ptol) : std::optional<int>(0);
+        cycle_box.contains(q, within) ? TrimLoop::winding_number(cycle_pieces, q, within) : std::optional<int>(0);
     return winding && (*winding != 0) == ccw;
   };
   const double good = kClearFacePoint * domain.diagonal();
@@ -237,7 +239,7 @@ std::optional<geom::Vec2> face_point(const TrimmedPatch& patch, const Cycle& cyc
       for (double delta = from; delta > 2.0 * ptol && delta > best_delta; delta *= ratio) {
         const geom::Vec2 q = p + delta * left;
         if (region.classify(q, ptol) != Containment::kIn) continue;
-        if (!on_left(q)) continue;
+        if (!on_left(q, ptol)) continue;
         if (!clear_of(q, 0.5 * delta) || !reached(p, left, delta)) continue;
         if (delta >= good) return q;
         best = q;
@@ -267,7 +269,10 @@ std::optional<geom::Vec2> face_point(const TrimmedPatch& patch, const Cycle& cyc
         }
       }
       const geom::Vec2 q = p + 0.5 * nearest * left;
-      if (0.5 * nearest > ptol && region.classify(q, ptol) == Containment::kIn && on_left(q) && clear_of(q, ptol)) {
+      // The winding number calls points within about twice its tolerance of the cycle "on" it:
+      // a point a ring's half width (a few ptol) from both sides is judged at a quarter of it.
+      if (0.5 * nearest > ptol && region.classify(q, ptol) == Containment::kIn && on_left(q, kMidwayWinding * ptol) &&
+          clear_of(q, ptol)) {
         return q;
       }
     }
@@ -526,8 +531,8 @@ Model combine_at(Operation op, const Solid& first, const Solid& second, double t
     tbb::parallel_for(std::size_t{0}, pairs.size(), [&](std::size_t k) {
       const auto [i, j] = pairs[k];
       try {
-        found[k] = cut_curves(a.patch(i), b.patch(j), tol, budget, &across_a[static_cast<std::size_t>(i)],
-                              &across_b[static_cast<std::size_t>(j)]);
+        found[k] = cut_curves(a.patch(i), b.patch(j), tol, options.fit_tolerance, budget,
+                              &across_a[static_cast<std::size_t>(i)], &across_b[static_cast<std::size_t>(j)]);
       } catch (const Error& e) {
         failed[k].emplace(e.code(), fmt::format("boolean: patch {} of A with patch {} of B: {}", i, j, e.what()));
       }
@@ -609,6 +614,10 @@ Model combine_within(Operation op, const Solid& first, const Solid& second, cons
                 fmt::format("boolean: the tolerance ({}) must be positive and finite, and its growth ({}) finite and "
                             "at least 1",
                             options.tolerance, options.max_tolerance_growth));
+  }
+  if (!(options.fit_tolerance > 0.0 && options.fit_tolerance < 1.0)) {
+    throw Error(ErrorCode::kInvalidArgument,
+                fmt::format("boolean: the fit tolerance ({}) must lie in (0, 1)", options.fit_tolerance));
   }
   // Growth by powers of two (exact): at most log2(max_tolerance_growth) retries.
   for (double growth = 1.0;; growth *= kToleranceGrowth) {

@@ -237,7 +237,7 @@ std::optional<geom::NurbsCurve2> into_domain(const geom::NurbsCurve2& c, const g
 
 }  // namespace
 
-PatchCuts cut_curves(const TrimmedPatch& a, const TrimmedPatch& b, double tol, const Budget& budget,
+PatchCuts cut_curves(const TrimmedPatch& a, const TrimmedPatch& b, double tol, double fit, const Budget& budget,
                      const TrimNeighbours* across_a, const TrimNeighbours* across_b) {
   PatchCuts out;
   ssi::SsiOptions options;
@@ -249,7 +249,7 @@ PatchCuts cut_curves(const TrimmedPatch& a, const TrimmedPatch& b, double tol, c
   both.extend(geom::tight_box(b.surface));
   const double size = std::max(both.diagonal(), 1e-300);
   options.point_tolerance = std::min(options.point_tolerance, kPointShare * tol / size);
-  options.fit_tolerance = std::min(options.fit_tolerance, kFitShare * tol / size);
+  options.fit_tolerance = std::min(fit, kFitShare * tol / size);
   // Surfaces closer than the tolerance everywhere are one face (concentric spheres 1e-8 apart).
   options.coincidence_distance = tol;
   // Parallel surfaces farther apart than this are two faces: clear of the vertex reach, so the

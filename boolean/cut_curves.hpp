@@ -44,9 +44,11 @@ inline constexpr double kOffsetReach = 4.0;
 // edge shared with another patch; null elsewhere (a seam, an unlinked trim).
 using TrimNeighbours = std::vector<std::vector<const geom::NurbsSurface*>>;
 
-// `tol`: linear tolerance (model units). The neighbours, where given, place the ends of the
-// cuts on the trims as the common points of three surfaces; else on the trims' own images.
-PatchCuts cut_curves(const TrimmedPatch& a, const TrimmedPatch& b, double tol, const Budget& budget = {},
+// `tol`: linear tolerance (model units); `fit`: how close the fitted curves keep to the
+// surfaces, as a fraction of the pair's size (BooleanOptions::fit_tolerance). The neighbours,
+// where given, place the ends of the cuts on the trims as the common points of three
+// surfaces; else on the trims' own images.
+PatchCuts cut_curves(const TrimmedPatch& a, const TrimmedPatch& b, double tol, double fit, const Budget& budget = {},
                      const TrimNeighbours* across_a = nullptr, const TrimNeighbours* across_b = nullptr);
 
 }  // namespace brep::boolean

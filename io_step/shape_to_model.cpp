@@ -31,6 +31,8 @@
 #include <TopTools_DataMapOfShapeShape.hxx>
 #include <TopTools_IndexedMapOfShape.hxx>
 #include <TopoDS.hxx>
+#include <TopoDS_Iterator.hxx>
+#include <TopoDS_Vertex.hxx>
 #include <TopoDS_Face.hxx>
 #include <TopoDS_Wire.hxx>
 #include <fmt/format.h>
@@ -196,6 +198,50 @@ void store_plane_pcurves(const TopoDS_Face& face) {
   }
 }
 
+std::vector<TopoDS_Edge> explored_edges(const TopoDS_Wire& wire, const TopoDS_Face& face) {
+  std::vector<TopoDS_Edge> out;
+  for (BRepTools_WireExplorer e(wire, face); e.More(); e.Next()) out.push_back(e.Current());
+  return out;
+}
+
+// The wire's edges in the order they are traversed, chained by their vertices where each
+// edge's end is the start of exactly one other: OCCT's wire explorer, which also weighs the
+// pcurves where a vertex is ambiguous (a seam's, a pole's), costs a tenth of the import of a
+// .brep file (it computes the face's parameter bounds for every wire); it is left the wires
+// with such vertices.
+std::vector<TopoDS_Edge> wire_edges(const TopoDS_Wire& wire, const TopoDS_Face& face) {
+  std::vector<TopoDS_Edge> stored;
+  for (TopoDS_Iterator it(wire); it.More(); it.Next()) {
+    if (it.Value().ShapeType() != TopAbs_EDGE) return explored_edges(wire, face);
+    stored.push_back(TopoDS::Edge(it.Value()));
+  }
+  if (stored.empty()) return stored;
+  std::vector<TopoDS_Vertex> first, last;
+  for (const TopoDS_Edge& e : stored) {
+    first.push_back(TopExp::FirstVertex(e, true));
+    last.push_back(TopExp::LastVertex(e, true));
+    if (first.back().IsNull() || last.back().IsNull()) return explored_edges(wire, face);
+  }
+  std::vector<bool> used(stored.size(), false);
+  std::vector<TopoDS_Edge> out{stored.front()};
+  used.front() = true;
+  std::size_t at = 0;
+  while (out.size() < stored.size()) {
+    std::size_t next = stored.size();
+    for (std::size_t k = 0; k < stored.size(); ++k) {
+      if (used[k] || !first[k].IsSame(last[at])) continue;
+      if (next != stored.size()) return explored_edges(wire, face);  // two ways on
+      next = k;
+    }
+    if (next == stored.size()) return explored_edges(wire, face);
+    used[next] = true;
+    out.push_back(stored[next]);
+    at = next;
+  }
+  if (!last[at].IsSame(first.front())) return explored_edges(wire, face);
+  return out;
+}
+
 // The face's wires as loops of its pcurves, in its surface's parameters; `original` gives the
 // edges of the imported shape the face's edges stand for (EdgeIds refer to those). With
 // `trusted` > 0, pcurves are checked against their edges (see pcurve).
@@ -205,8 +251,7 @@ std::vector<TrimLoop> wire_loops(const TopoDS_Face& face, const TopTools_DataMap
   std::vector<TrimLoop> loops;
   for (TopExp_Explorer w(face, TopAbs_WIRE); w.More(); w.Next()) {
     std::vector<TrimSegment> segments;
-    for (BRepTools_WireExplorer e(TopoDS::Wire(w.Current()), face); e.More(); e.Next()) {
-      const TopoDS_Edge& edge = e.Current();
+    for (const TopoDS_Edge& edge : wire_edges(TopoDS::Wire(w.Current()), face)) {
       const TopoDS_Shape* from = original.Seek(edge);
       segments.push_back({pcurve(edge, face, surface.get(), trusted), EdgeId{edges.FindIndex(from ? *from : edge) - 1}});
     }

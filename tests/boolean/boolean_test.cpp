@@ -88,7 +88,7 @@ TEST(Boolean, SphereThroughEverySideOfABox) {
   const double caps = 6.0 * kPi * h * h * (3.0 * 1.2 - h) / 3.0;
   const double common = ball - caps;
   // Six fitted cut circles, each within the 1e-9 fit tolerance: 1.6e-9 absolute on the
-  // difference's 1.6 (tightening the fit for Booleans is open work, issue 7).
+  // difference's 1.6 (BooleanOptions::fit_tolerance).
   check_all(box, sphere, {8.0 + caps, common, 8.0 - common}, 2e-9);
 }
 
@@ -454,6 +454,16 @@ TEST(Boolean, TricylinderFromARepeatedBoolean) {
   const Model u = combine(Operation::kUnion, bi.solids[0], third);
   expect_valid(u);
   EXPECT_NEAR(volume(u), 16.0 / 3.0 + 4.0 * std::numbers::pi - tri, 3e-9 * tri);
+  // Fitted ten times tighter, the intersection is ten times closer (measured 2.9e-10).
+  BooleanOptions tight;
+  tight.fit_tolerance = 1e-10;
+  const Model close = combine(Operation::kIntersection, combine(Operation::kIntersection,
+      make_cylinder(1.0, 4.0, Placement{Vec3(0, 0, -2)}),
+      make_cylinder(1.0, 4.0, Placement{Vec3(-2, 0, 0), Vec3::UnitX(), Vec3::UnitY()}), tight).solids.at(0), third, tight);
+  expect_valid(close);
+  EXPECT_NEAR(volume(close), tri, 1e-9 * tri);
+  tight.fit_tolerance = 0.0;
+  EXPECT_THROW(combine(Operation::kIntersection, bi.solids[0], third, tight), Error);
 }
 
 TEST(Boolean, SameBitsOnOneThreadAndOnAll) {
