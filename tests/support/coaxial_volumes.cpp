@@ -4,6 +4,8 @@
 #include <array>
 #include <cmath>
 
+#include "geom/gauss_legendre.hpp"
+
 namespace brep::test {
 
 namespace {
@@ -18,17 +20,14 @@ double common_area(const std::optional<RadialSpan>& a, const std::optional<Radia
   return hi > lo ? kPi * (hi * hi - lo * lo) : 0.0;
 }
 
-// 10-point Gauss-Legendre on [a, b].
+// The engine's 10-point Gauss-Legendre rule on [a, b] (a rule checked by its own tests; the
+// adaptive integrator under test is not used for the reference).
 template <class F>
 double gauss(const F& f, double a, double b) {
-  static constexpr std::array<double, 5> x{0.1488743389816312, 0.4333953941292472, 0.6794095682990244,
-                                           0.8650633666889845, 0.9739065285171717};
-  static constexpr std::array<double, 5> w{0.2955242247147529, 0.2692667193099963, 0.2190863625159820,
-                                           0.1494513491505806, 0.0666713443086881};
-  const double m = 0.5 * (a + b), h = 0.5 * (b - a);
+  const geom::QuadratureRule rule = geom::gauss_legendre(10);
   double sum = 0.0;
-  for (std::size_t i = 0; i < x.size(); ++i) sum += w[i] * (f(m - h * x[i]) + f(m + h * x[i]));
-  return sum * h;
+  for (std::size_t i = 0; i < rule.nodes.size(); ++i) sum += rule.weights[i] * f(a + (b - a) * rule.nodes[i]);
+  return sum * (b - a);
 }
 
 // Halving until the halves agree with the whole; sections with square-root ends (a torus's
