@@ -4,10 +4,12 @@
 #include <map>
 #include <cmath>
 #include <numbers>
+#include <optional>
 
 #include <fmt/format.h>
 
 #include "base/error.hpp"
+#include "geom/bounds.hpp"
 #include "geom/closest_point.hpp"
 #include "geom/reparametrization.hpp"
 #include "geom/splitting.hpp"
@@ -79,8 +81,12 @@ Vec2 end_direction(const NurbsCurve2& c, bool at_start, bool cut) {
 std::vector<NurbsCurve2> split_at(const NurbsCurve2& c, const std::vector<Vec2>& ends, double ptol) {
   std::vector<double> at;
   const double span = c.last_param() - c.first_param();
+  const geom::Box2 box = geom::control_box(c);
+  std::optional<geom::CurveProjector<2>> projector;
   for (const Vec2& p : ends) {
-    const geom::CurveProjection<2> q = geom::closest_point(c, p);
+    if (box.squared_distance(p) > ptol * ptol) continue;
+    if (!projector) projector.emplace(c);
+    const geom::CurveProjection<2> q = projector->closest_point(p);
     if (q.distance > ptol) continue;
     if (q.u <= c.first_param() + 1e-12 * span || q.u >= c.last_param() - 1e-12 * span) continue;
     at.push_back(q.u);

@@ -188,12 +188,17 @@ std::optional<geom::Vec2> face_point(const TrimmedPatch& patch, const Cycle& cyc
   // A curve's control box holds it: a point that far from the box is that far from the curve.
   std::vector<geom::Box2> boxes;
   for (const geom::NurbsCurve2& c : curves) boxes.push_back(geom::control_box(c));
+  std::vector<std::optional<geom::CurveProjector<2>>> projectors(curves.size());
+  const auto near = [&](std::size_t at, const geom::Vec2& q, double radius) {
+    if (!projectors[at]) projectors[at].emplace(curves[at]);
+    return projectors[at]->within(q, radius);
+  };
   // A point a hair from a curve may be classified from the wrong side where the solids touch
   // (next to a tangent line the other surface is within the tolerance): the first point clear
   // by a good margin is taken, else the clearest one found.
   const auto clear_of = [&](const geom::Vec2& q, double radius) {
     for (std::size_t at = 0; at < curves.size(); ++at) {
-      if (boxes[at].squared_distance(q) < radius * radius && geom::closest_point(curves[at], q).distance < radius) {
+      if (boxes[at].squared_distance(q) < radius * radius && near(at, q, radius)) {
         return false;
       }
     }

@@ -26,11 +26,9 @@ struct BooleanOptions {
   // to this many times the given one (1: never); the result's Model::tolerance says which held.
   double max_tolerance_growth = 4.0;
   // Intersection curves are fitted within this fraction of each patch pair's size (and within
-  // a tenth of the tolerance). At 1e-9 some volumes are up to 3e-9 off their closed forms (the
-  // tricylinder, a ball through every side of a box); 1e-10 would bring them within 3e-10, but
-  // a closed branch through a sphere's seam then stops 7e-6 short of it (the equator of a ball
-  // centred on a box face): not the default until SSI closes such branches whatever the fit.
-  double fit_tolerance = 1e-9;
+  // a tenth of the tolerance). At 1e-9 some volumes were up to 3e-9 off their closed forms (the
+  // tricylinder, a ball through every side of a box); at 1e-10 they are within 3e-10.
+  double fit_tolerance = 1e-10;
   int threads = 0;          // surface pairs in parallel; 0: all cores
   // Seconds the operation may take before it gives up with a brep::Error; 0: no limit.
   double time_limit = 0.0;

@@ -140,37 +140,68 @@ SurfaceProjection newton_surface(const NurbsSurface& s, const Vec3& p, double u,
   return {u, v, q, (q - p).norm()};
 }
 
+// The local minima of the distance from p to c, whose Bezier pieces are given, in parameter
+// order: pieces farther than the best distance found so far are pruned, those nearly straight
+// get Newton from their ends and middle, the others are halved. Pieces farther than `bound` are
+// not searched (none found: an empty result), and the search stops at a point nearer than
+// `enough`.
+template <int Dim>
+std::vector<CurveProjection<Dim>> minima_on_pieces(const NurbsCurve<Dim>& c, const std::vector<BezierPolygon<Dim>>& pieces,
+                                                   const typename NurbsCurve<Dim>::Point& p, const ProjectionOptions& options,
+                                                   double bound = std::numeric_limits<double>::infinity(),
+                                                   double enough = 0.0) {
+  constexpr double kStraight = 0.7;  // legs within ~45 degrees of each other
+  const double size = std::max(control_box(c).diagonal(), std::numeric_limits<double>::min());
+  const double step_tol = options.relative_tolerance * size;
+  std::vector<CurveProjection<Dim>> found;
+  double best = bound;
+  std::vector<std::pair<BezierPolygon<Dim>, int>> stack;
+  for (const BezierPolygon<Dim>& whole : pieces) {
+    if (best < enough) break;
+    if (std::sqrt(whole.box().squared_distance(p)) > best + step_tol) continue;
+    stack.push_back({whole, 0});
+    while (!stack.empty() && !(best < enough)) {
+      auto [piece, depth] = std::move(stack.back());
+      stack.pop_back();
+      const double lower = std::sqrt(piece.box().squared_distance(p));
+      if (lower > best + step_tol) continue;
+      if (depth < options.max_depth && polygon_straightness(piece) < kStraight) {
+        auto [left, right] = piece.halves();
+        stack.push_back({std::move(right), depth + 1});
+        stack.push_back({std::move(left), depth + 1});
+        continue;
+      }
+      for (double start : {piece.first, 0.5 * (piece.first + piece.last), piece.last}) {
+        const auto r = newton_curve(c, p, start, step_tol, options.max_newton_iterations);
+        best = std::min(best, r.distance);
+        found.push_back(r);
+      }
+    }
+  }
+  return distinct_nearest_first(std::move(found), std::max(1e3 * step_tol, 1e-9 * size));
+}
+
 }  // namespace
+
+template <int Dim>
+CurveProjector<Dim>::CurveProjector(const NurbsCurve<Dim>& c, const ProjectionOptions& options)
+    : curve_(c), options_(options), pieces_(bezier_polygons(c)) {}
+
+template <int Dim>
+std::vector<CurveProjection<Dim>> CurveProjector<Dim>::local_minima(const Point& p) const {
+  return minima_on_pieces(curve_, pieces_, p, options_);
+}
+
+template <int Dim>
+bool CurveProjector<Dim>::within(const Point& p, double radius) const {
+  const std::vector<CurveProjection<Dim>> near = minima_on_pieces(curve_, pieces_, p, options_, radius, radius);
+  return !near.empty() && near.front().distance < radius;
+}
 
 template <int Dim>
 std::vector<CurveProjection<Dim>> local_minima(const NurbsCurve<Dim>& c, const typename NurbsCurve<Dim>::Point& p,
                                                const ProjectionOptions& options) {
-  const double size = std::max(control_box(c).diagonal(), std::numeric_limits<double>::min());
-  const double step_tol = options.relative_tolerance * size;
-  constexpr double kStraight = 0.7;  // legs within ~45 degrees of each other
-  std::vector<CurveProjection<Dim>> found;
-  double best = std::numeric_limits<double>::infinity();
-  std::vector<std::pair<BezierPolygon<Dim>, int>> stack;
-  for (auto& piece : bezier_polygons(c)) stack.push_back({std::move(piece), 0});
-  std::reverse(stack.begin(), stack.end());
-  while (!stack.empty()) {
-    auto [piece, depth] = std::move(stack.back());
-    stack.pop_back();
-    const double lower = std::sqrt(piece.box().squared_distance(p));
-    if (lower > best + step_tol) continue;
-    if (depth < options.max_depth && polygon_straightness(piece) < kStraight) {
-      auto [left, right] = piece.halves();
-      stack.push_back({std::move(right), depth + 1});
-      stack.push_back({std::move(left), depth + 1});
-      continue;
-    }
-    for (double start : {piece.first, 0.5 * (piece.first + piece.last), piece.last}) {
-      const auto r = newton_curve(c, p, start, step_tol, options.max_newton_iterations);
-      best = std::min(best, r.distance);
-      found.push_back(r);
-    }
-  }
-  return distinct_nearest_first(std::move(found), std::max(1e3 * step_tol, 1e-9 * size));
+  return minima_on_pieces(c, bezier_polygons(c), p, options);
 }
 
 template <int Dim>
@@ -222,6 +253,8 @@ SurfaceProjection closest_point(const NurbsSurface& s, const Vec3& p, const Proj
   return local_minima(s, p, options).front();
 }
 
+template class CurveProjector<2>;
+template class CurveProjector<3>;
 template std::vector<CurveProjection<2>> local_minima(const NurbsCurve<2>&, const NurbsCurve<2>::Point&,
                                                       const ProjectionOptions&);
 template std::vector<CurveProjection<3>> local_minima(const NurbsCurve<3>&, const NurbsCurve<3>::Point&,

@@ -6,6 +6,7 @@
 
 #include <vector>
 
+#include "geom/bezier_polygon.hpp"
 #include "geom/nurbs_curve.hpp"
 #include "geom/nurbs_surface.hpp"
 
@@ -32,6 +33,29 @@ struct SurfaceProjection {
   Vec3 point;
   double distance = 0.0;
 };
+
+// One curve's Bezier pieces, made once for many projections onto it (the functions below
+// make them on every call: most of the cost where a curve has many spans).
+template <int Dim>
+class CurveProjector {
+ public:
+  using Point = typename NurbsCurve<Dim>::Point;
+  explicit CurveProjector(const NurbsCurve<Dim>& c, const ProjectionOptions& options = {});
+  const NurbsCurve<Dim>& curve() const { return curve_; }
+  // As local_minima and closest_point below.
+  std::vector<CurveProjection<Dim>> local_minima(const Point& p) const;
+  CurveProjection<Dim> closest_point(const Point& p) const { return local_minima(p).front(); }
+  // Whether some point of the curve is nearer to p than radius (a search that stops there).
+  bool within(const Point& p, double radius) const;
+
+ private:
+  NurbsCurve<Dim> curve_;
+  ProjectionOptions options_;
+  std::vector<BezierPolygon<Dim>> pieces_;
+};
+
+extern template class CurveProjector<2>;
+extern template class CurveProjector<3>;
 
 template <int Dim>
 CurveProjection<Dim> closest_point(const NurbsCurve<Dim>& c, const typename NurbsCurve<Dim>::Point& p,

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -114,16 +116,9 @@ class Marcher {
           y = s_.correct(predicted, step_plane);
         }
         if (!s_.inside(predicted)) {
-          const Exit exit = exit_point(x, rate, h, along_edge, speed);
-          if (exit.fraction <= 0.0) return half;  // leaving the domain at once: nothing to add
-          Constraint c;
-          c.kind = Constraint::Kind::kParameter;
-          c.index = exit.index;
-          c.value = exit.bound;
-          std::optional<State> y_end = s_.correct(x + exit.fraction * h * rate, c);
-          if (!y_end && s_.degenerate(exit.index, exit.bound == s_.high()[exit.index])) {
-            y_end = pole_end(x + exit.fraction * h * rate, exit);
-          }
+          const std::vector<Exit> exits = exit_points(x, rate, h, along_edge, speed);
+          if (exits.front().fraction <= 0.0) return half;  // leaving the domain at once: nothing to add
+          const std::optional<State> y_end = end_on_bound(x, rate, h, exits);
           if (!y_end) continue;
           const PairFrame g = s_.frame(*y_end);
           const Vec3 q = 0.5 * (g.a.point + g.b.point);
@@ -193,30 +188,64 @@ class Marcher {
     return false;
   }
 
-  // Where the step first leaves the domains; parameters that only round across an edge the
-  // branch runs along (`along_edge`) do not leave (two planes meeting along a box edge).
-  Exit exit_point(const State& x, const State& rate, double h, const bool (&along_edge)[4],
-                  const double (&speed)[4]) const {
-    // A bound the step runs nearly along (the curve touches that edge) is a poor place to end:
-    // the corrector onto it is ill-conditioned. The first bound the same step crosses steeply
-    // is taken instead where there is one (a cylinder's seam where the curve also touches a
-    // plane's edge).
-    Exit e, steep;
-    e.fraction = steep.fraction = kInfinity;
+  // The bounds the step leaves the domains by, in the order to end on them: the bounds it
+  // crosses steeply first, each set by where the step reaches them. A bound the step runs
+  // nearly along (the curve touches that edge) is a poor place to end: the corrector onto it is
+  // ill-conditioned (a cylinder's seam where the curve also touches a plane's edge).
+  // Parameters that only round across an edge the branch runs along (`along_edge`) do not
+  // leave (two planes meeting along a box edge).
+  std::vector<Exit> exit_points(const State& x, const State& rate, double h, const bool (&along_edge)[4],
+                                const double (&speed)[4]) const {
+    std::vector<std::pair<bool, Exit>> found;  // (shallow, exit)
     for (int k = 0; k < 4; ++k) {
       const double d = h * rate[k];
       if (d == 0.0 || along_edge[k]) continue;
       if (x[k] + d <= s_.high()[k] && x[k] + d >= s_.low()[k]) continue;
       const double bound = d > 0.0 ? s_.high()[k] : s_.low()[k];
-      const double fr = std::max(0.0, (bound - x[k]) / d);
-      if (fr < e.fraction) e = {k, bound, fr};
-      if (std::abs(d) * speed[k] >= kShallowExit * h && fr < steep.fraction) steep = {k, bound, fr};
+      found.push_back({std::abs(d) * speed[k] < kShallowExit * h, {k, bound, std::max(0.0, (bound - x[k]) / d)}});
     }
-    if (steep.fraction != kInfinity) e = steep;
-    if (e.fraction == kInfinity) e.fraction = 1.0;
+    std::sort(found.begin(), found.end(), [](const auto& a, const auto& b) {
+      return a.first != b.first ? b.first : a.second.fraction < b.second.fraction;
+    });
+    std::vector<Exit> exits;
+    for (const auto& [shallow, e] : found) exits.push_back(e);
+    if (exits.empty()) exits.push_back(Exit{});
     // A parameter already on its bound and moving out: the step leaves at once.
+    Exit& e = exits.front();
     if (e.fraction * h * std::abs(rate[e.index]) <= 1e-14 * (s_.high()[e.index] - s_.low()[e.index])) e.fraction = 0.0;
-    return e;
+    return exits;
+  }
+
+  // The branch's end on the first of `exits` it crosses there: an end where the curve runs
+  // along the bound only touches it (Newton lands a square root of the tolerance off the
+  // point of contact), and the next bound is tried (a plane's edge touched where a sphere's
+  // seam crosses; the branch ends on the seam). With none crossed, the first end found.
+  std::optional<State> end_on_bound(const State& x, const State& rate, double h, const std::vector<Exit>& exits) const {
+    std::optional<State> first;
+    for (const Exit& exit : exits) {
+      const State from = x + exit.fraction * h * rate;
+      Constraint c;
+      c.kind = Constraint::Kind::kParameter;
+      c.index = exit.index;
+      c.value = exit.bound;
+      std::optional<State> end = s_.correct(from, c);
+      const bool pole = s_.degenerate(exit.index, exit.bound == s_.high()[exit.index]);
+      if (!end && pole) end = pole_end(from, exit);
+      if (!end) continue;
+      if (pole || crosses(*end, exit.index)) return end;
+      if (!first) first = end;
+    }
+    return first;
+  }
+
+  // Whether the intersection curve at x crosses the iso-line of parameter `index` rather than
+  // running along it.
+  bool crosses(const State& x, int index) const {
+    const PairFrame f = s_.frame(x);
+    const State r = s_.parameter_rates(f, f.tangent);
+    const geom::SurfaceD2& on = index < 2 ? f.a : f.b;
+    const double speed = (index % 2 == 0 ? on.du : on.dv).norm();
+    return speed * std::abs(r[index]) >= kShallowExit;
   }
 
   // The branch reaches a pole: the corrector is singular there (one parameter is free), so the

@@ -87,9 +87,9 @@ TEST(Boolean, SphereThroughEverySideOfABox) {
   const double h = 0.2;  // each cap's height
   const double caps = 6.0 * kPi * h * h * (3.0 * 1.2 - h) / 3.0;
   const double common = ball - caps;
-  // Six fitted cut circles, each within the 1e-9 fit tolerance: 1.6e-9 absolute on the
-  // difference's 1.6 (BooleanOptions::fit_tolerance).
-  check_all(box, sphere, {8.0 + caps, common, 8.0 - common}, 2e-9);
+  // Six fitted cut circles, each within the fit tolerance (BooleanOptions::fit_tolerance):
+  // at 1e-9 the difference was 1.6e-9 off its 1.6.
+  check_all(box, sphere, {8.0 + caps, common, 8.0 - common});
 }
 
 TEST(Boolean, TwoSpheresMakeALens) {
@@ -260,10 +260,10 @@ TEST(Boolean, BoxFacesOnTheSeamAndThroughThePoles) {
   const double vs = 4.0 / 3.0 * kPi, half = vs / 2;
   check_all(ball, make_box(Vec3(4, 2, 4), Placement{Vec3(-2, 0, -2)}), {vs + 32.0 - half, half, half});
   check_all(ball, make_box(Vec3(2, 4, 4), Placement{Vec3(0, -2, -2)}), {vs + 32.0 - half, half, half});
-  // A cap off the poles: height 0.7. The cut circle is fitted to 1e-9 of the model's size (the
-  // box's diagonal, 6): the cap's volume to about 1.5e-9.
+  // A cap off the poles: height 0.7. The cut circle is fitted to 1e-10 of the model's size
+  // (the box's diagonal, 6); at 1e-9 the cap's volume was 1.5e-9 off.
   const double cap = kPi * 0.49 * (3.0 - 0.7) / 3.0;
-  check_all(ball, make_box(Vec3(2, 4, 4), Placement{Vec3(0.3, -2, -2)}), {vs + 32.0 - cap, cap, vs - cap}, 3e-9);
+  check_all(ball, make_box(Vec3(2, 4, 4), Placement{Vec3(0.3, -2, -2)}), {vs + 32.0 - cap, cap, vs - cap});
 }
 
 // Near-coincident faces: B stands on A's top face, its bottom `offset` into A (or above it,
@@ -446,24 +446,26 @@ TEST(Boolean, TricylinderFromARepeatedBoolean) {
   const double tri = 8.0 * (2.0 - std::sqrt(2.0));
   const Model m = combine(Operation::kIntersection, bi.solids[0], third);
   expect_valid(m);
-  // Two fits in a row (each within 1e-9 of the model's size): 3e-9.
-  EXPECT_NEAR(volume(m), tri, 3e-9 * tri);
+  // Two fits in a row, each within 1e-10 of the model's size: measured 2.9e-10.
+  EXPECT_NEAR(volume(m), tri, 1e-9 * tri);
   const Model d = combine(Operation::kDifference, bi.solids[0], third);
   expect_valid(d);
-  EXPECT_NEAR(volume(d), 16.0 / 3.0 - tri, 3e-9 * tri);
+  EXPECT_NEAR(volume(d), 16.0 / 3.0 - tri, 1e-9 * tri);
   const Model u = combine(Operation::kUnion, bi.solids[0], third);
   expect_valid(u);
-  EXPECT_NEAR(volume(u), 16.0 / 3.0 + 4.0 * std::numbers::pi - tri, 3e-9 * tri);
-  // Fitted ten times tighter, the intersection is ten times closer (measured 2.9e-10).
-  BooleanOptions tight;
-  tight.fit_tolerance = 1e-10;
-  const Model close = combine(Operation::kIntersection, combine(Operation::kIntersection,
+  EXPECT_NEAR(volume(u), 16.0 / 3.0 + 4.0 * std::numbers::pi - tri, 1e-9 * tri);
+  // Fitted ten times looser, the intersection is about ten times farther (2.9e-9): the fit is
+  // what bounds the error.
+  BooleanOptions loose;
+  loose.fit_tolerance = 1e-9;
+  const Model far = combine(Operation::kIntersection, combine(Operation::kIntersection,
       make_cylinder(1.0, 4.0, Placement{Vec3(0, 0, -2)}),
-      make_cylinder(1.0, 4.0, Placement{Vec3(-2, 0, 0), Vec3::UnitX(), Vec3::UnitY()}), tight).solids.at(0), third, tight);
-  expect_valid(close);
-  EXPECT_NEAR(volume(close), tri, 1e-9 * tri);
-  tight.fit_tolerance = 0.0;
-  EXPECT_THROW(combine(Operation::kIntersection, bi.solids[0], third, tight), Error);
+      make_cylinder(1.0, 4.0, Placement{Vec3(-2, 0, 0), Vec3::UnitX(), Vec3::UnitY()}), loose).solids.at(0), third, loose);
+  expect_valid(far);
+  EXPECT_NEAR(volume(far), tri, 4e-9 * tri);
+  EXPECT_GT(std::abs(volume(far) - tri), std::abs(volume(m) - tri));
+  loose.fit_tolerance = 0.0;
+  EXPECT_THROW(combine(Operation::kIntersection, bi.solids[0], third, loose), Error);
 }
 
 TEST(Boolean, SameBitsOnOneThreadAndOnAll) {

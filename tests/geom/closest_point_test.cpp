@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <random>
 
 #include <gtest/gtest.h>
 
@@ -115,6 +116,33 @@ TEST(ClosestPoint, CurveWithSeveralLocalMinima) {
     const Vec2 t = c.tangent(m.u);
     EXPECT_NEAR(t.dot((m.point - p).normalized()), 0.0, 1e-8);
   }
+}
+
+// A projector (the curve's pieces made once) answers as the functions do, to the bit, and its
+// clearance test as the distance does, on both sides of each radius.
+TEST(ClosestPoint, ProjectorAgreesWithTheFunctionsAndItsClearanceWithTheDistance) {
+  std::vector<Vec2> pts;
+  for (int i = 0; i <= 60; ++i) pts.emplace_back(i / 60.0, 0.2 * std::sin(6 * std::numbers::pi * i / 60.0));
+  const NurbsCurve2 c = interpolate_cubic<2>(pts, false);
+  const CurveProjector<2> projector(c);
+  test::Rng rng(4);
+  std::uniform_real_distribution<double> coordinate(-0.5, 1.5);
+  int near = 0, far = 0;
+  for (int k = 0; k < 200; ++k) {
+    const Vec2 p(coordinate(rng), coordinate(rng));
+    const CurveProjection<2> once = projector.closest_point(p), each = closest_point(c, p);
+    EXPECT_EQ(once.u, each.u);
+    EXPECT_EQ(once.distance, each.distance);
+    EXPECT_EQ(projector.local_minima(p).size(), local_minima(c, p).size());
+    for (double factor : {0.9, 1.1}) {
+      const double radius = factor * each.distance;
+      const bool within = projector.within(p, radius);
+      EXPECT_EQ(within, each.distance < radius) << "at (" << p.x() << ", " << p.y() << "), radius " << radius;
+      (within ? near : far)++;
+    }
+  }
+  EXPECT_EQ(near, 200);
+  EXPECT_EQ(far, 200);
 }
 
 TEST(ClosestPoint, CircleFromItsCenterIsAnyPointAtTheRadius) {

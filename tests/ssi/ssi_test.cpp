@@ -447,6 +447,33 @@ TEST(SsiTest, APlaneThroughASpheresSeamAndPolesGivesTwoMeridians) {
   EXPECT_TRUE(std::abs(longitudes[0] - std::numbers::pi) < 1e-6 || std::abs(longitudes[1] - std::numbers::pi) < 1e-6);
 }
 
+// A plane square with a ball's equator inscribed in it, the ball's seam through one of the
+// points where the circle touches the square's edge: the step there crosses the seam and,
+// by its prediction, the edge. Ended on the edge, Newton landed 7e-6 along the circle from the
+// seam (where the curve is within the tolerance of the edge), and the branch did not join
+// itself across the seam; at a fit of 1e-10 (smaller steps) it did so every time. It ends on
+// the seam now, both ends at the point of contact, joined.
+TEST(SsiTest, AnEquatorTouchingAPlanesEdgeOnTheSeamEndsOnTheSeam) {
+  const auto sphere = geom::sphere_surface(Vec3(1, 1, 2), 1.0);
+  const auto plane = plane_surface(Vec3(0, 0, 2), Vec3(2, 0, 0), Vec3(0, 2, 0));
+  for (double fit : {1e-9, 1e-10}) {
+    SCOPED_TRACE(fmt::format("fit {}", fit));
+    ssi::SsiOptions options;
+    options.fit_tolerance = fit;
+    const ssi::SsiResult r = ssi::intersect(plane, sphere, options);
+    expect_valid(plane, sphere, r, options);
+    ASSERT_EQ(r.branches.size(), 1u);
+    const ssi::SsiBranch& b = r.branches[0];
+    EXPECT_EQ(b.start_joins, 0);
+    EXPECT_EQ(b.end_joins, 0);
+    for (const ssi::SsiPoint* p : {&b.points.front(), &b.points.back()}) {
+      EXPECT_LE((p->point - Vec3(2, 1, 2)).norm(), 1e-9);
+      EXPECT_NEAR(std::min(p->uv_b[0], 2 * std::numbers::pi - p->uv_b[0]), 0.0, 1e-9);
+    }
+    EXPECT_NEAR(loop_lengths(r).at(0), 2 * std::numbers::pi, 1e-3);  // chords
+  }
+}
+
 // Parallel cylinders touching along a line that lies on A's seam, from B's bottom to A's top:
 // the tangent branch must end on both boundaries exactly (it stopped 3e-7 and 5e-7 short: at
 // B's end the correction started beyond B's domain, at A's end A's seam edge, along which the
