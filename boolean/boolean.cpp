@@ -14,6 +14,7 @@
 #include "base/error.hpp"
 #include "boolean/arrangement.hpp"
 #include "boolean/cut_curves.hpp"
+#include "boolean/collinear_edges.hpp"
 #include "boolean/face_merging.hpp"
 #include "boolean/repeated_curves.hpp"
 #include "boolean/result_solids.hpp"
@@ -596,7 +597,9 @@ Model combine_at(Operation op, const Solid& first, const Solid& second, double t
   result.tolerance = tol;
   result.solids = assemble_solids(std::move(patches), kVertexReach * tol, tol);
   if (options.merge_coplanar_faces) {
-    for (Solid& solid : result.solids) solid = merge_coplanar_faces(solid, tol, kVertexReach * tol);
+    for (Solid& solid : result.solids) {
+      solid = join_collinear_edges(merge_coplanar_faces(solid, tol, kVertexReach * tol), tol, kVertexReach * tol);
+    }
   }
   require_closed(result);
   require_joined(result, tol);

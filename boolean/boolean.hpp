@@ -36,7 +36,9 @@ struct BooleanOptions {
   // (The growth of the whole process: see base/budget.hpp.)
   std::size_t memory_limit = 0;
   // Faces of the result in one plane, facing the same way and meeting along an edge (the
-  // tops of two boxes side by side, united) become one face (boolean/face_merging.hpp).
+  // tops of two boxes side by side, united) become one face (boolean/face_merging.hpp), and
+  // straight edges continuing each other through a vertex nothing else meets become one edge
+  // (boolean/collinear_edges.hpp).
   bool merge_coplanar_faces = true;
 };
 

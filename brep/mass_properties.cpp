@@ -84,6 +84,19 @@ double domain_magnitude(const geom::NurbsSurface& s, const Integrand& f, int cou
   return total;
 }
 
+// A trim segment whose v varies in all by less than this fraction of the domain's v range adds
+// at most about that fraction of the patch's integral: |int F dv| <= max |F| TV(v), and F is
+// bounded by the integral of |f| across the domain.
+constexpr double kFlatSegment = 1e-10;
+
+// A bound on the total variation of v along the curve: its control polygon's (B-splines
+// diminish variation).
+double v_variation(const geom::NurbsCurve2& c) {
+  double sum = 0.0;
+  for (int i = 0; i + 1 < c.size(); ++i) sum += std::abs(c.control_point(i + 1).y() - c.control_point(i).y());
+  return sum;
+}
+
 // int_R f du dv over the patch's trimmed region, by Green's theorem on its loops.
 void region_integral(const TrimmedPatch& patch, const Integrand& f, int count, double* out,
                      const geom::QuadratureOptions& options) {
@@ -101,15 +114,17 @@ void region_integral(const TrimmedPatch& patch, const Integrand& f, int count, d
   constexpr int kOuterBisections = 200;
   local.max_bisections = std::min(options.max_bisections, kOuterBisections);
   inner_options.max_bisections = std::min(options.max_bisections, kInnerBisections);
-  const double flat_v = 1e-13 * (s.last_v() - s.first_v());
+  const double flat_v = kFlatSegment * (s.last_v() - s.first_v());
   double piece[16];
   for (const CsgNode& node : patch.region.nodes()) {
     for (const TrimSegment& seg : node.loop.segments()) {
       const geom::NurbsCurve2& c = seg.curve;
       // A segment along which v does not change adds nothing (dv = 0); imported pcurves of
-      // such segments wobble by rounding, which is noise to skip, not to integrate.
-      const geom::Box2 box = geom::control_box(c);
-      if (box.max.y() - box.min.y() <= flat_v) continue;
+      // such segments wobble by rounding, which is noise to skip, not to integrate (noise
+      // never meets the tolerance: a trim of occ/Top.brep 1.3e-13 of the domain tall took
+      // the whole bisection budget of its outer and inner rules, 6.7 s of one face's area;
+      // written to STEP and read back, 1.1e-12 tall and of degree 9, 23 s).
+      if (v_variation(c) <= flat_v) continue;
       const std::vector<double> t = outer_cuts(c, s);
       for (std::size_t i = 0; i + 1 < t.size(); ++i) {
         geom::integrate(

@@ -198,6 +198,8 @@ TEST(Boolean, BoxesSharingAWholeFaceUniteIntoOneBoxOfSixFaces) {
     expect_valid(one);
     ASSERT_EQ(one.solids.size(), 1u);
     EXPECT_EQ(one.solids[0].patches().size(), 6u);
+    // The edges of the shared face's rim, each continued by its neighbour, are one edge each.
+    EXPECT_EQ(one.solids[0].edges().size(), 12u);
     const MassProperties m = mass_properties(one.solids[0]);
     EXPECT_NEAR(m.volume, 2.0, 1e-12);
     EXPECT_NEAR(m.area, 10.0, 1e-12);
@@ -211,6 +213,20 @@ TEST(Boolean, BoxesSharingAWholeFaceUniteIntoOneBoxOfSixFaces) {
   }
 }
 
+// A cube against a box twice as deep, sharing half of the deep box's side: an L-shaped prism
+// of eight faces and eighteen edges (the front edges of both, in one line, are one edge each,
+// and the side face's edge where the cube stood is gone).
+TEST(Boolean, BoxesOfTwoDepthsUniteIntoAnLShapedPrism) {
+  const Model u = combine(Operation::kUnion, make_box(Vec3(1, 1, 1)), make_box(Vec3(1, 2, 1), Placement{Vec3(1, 0, 0)}));
+  expect_valid(u);
+  ASSERT_EQ(u.solids.size(), 1u);
+  EXPECT_EQ(u.solids[0].patches().size(), 8u);
+  EXPECT_EQ(u.solids[0].edges().size(), 18u);
+  const MassProperties m = mass_properties(u.solids[0]);
+  EXPECT_NEAR(m.volume, 3.0, 1e-12);
+  EXPECT_NEAR(m.area, 14.0, 1e-12);
+}
+
 // Boxes overlapping in a corner with their tops and bottoms in one plane: each of those is one
 // face of eight corners (with the eight sides, ten faces), and the union is valid with the area of
 // the closed form.
@@ -219,6 +235,7 @@ TEST(Boolean, CoplanarOverlappingFacesUniteIntoOneFace) {
   expect_valid(u);
   ASSERT_EQ(u.solids.size(), 1u);
   EXPECT_EQ(u.solids[0].patches().size(), 10u);
+  EXPECT_EQ(u.solids[0].edges().size(), 24u);
   const MassProperties m = mass_properties(u.solids[0]);
   EXPECT_NEAR(m.volume, 7.0, 1e-12);
   EXPECT_NEAR(m.area, 2 * 7.0 + 12.0, 1e-12);
