@@ -216,29 +216,29 @@ TEST(Boolean, BoxesSharingAWholeFaceUniteIntoOneBoxOfSixFaces) {
 // A cube against a box twice as deep, sharing half of the deep box's side: an L-shaped prism
 // of eight faces and eighteen edges (the front edges of both, in one line, are one edge each,
 // and the side face's edge where the cube stood is gone).
-TEST(Boolean, BoxesOfTwoDepthsUniteIntoAnLShapedPrism) {
-  const Model u = combine(Operation::kUnion, make_box(Vec3(1, 1, 1)), make_box(Vec3(1, 2, 1), Placement{Vec3(1, 0, 0)}));
+// The union of two boxes as one valid solid of the given faces, edges, volume and area.
+void expect_united_box_shape(const Solid& a, const Solid& b, std::size_t faces, std::size_t edges, double volume,
+                             double area) {
+  const Model u = combine(Operation::kUnion, a, b);
   expect_valid(u);
   ASSERT_EQ(u.solids.size(), 1u);
-  EXPECT_EQ(u.solids[0].patches().size(), 8u);
-  EXPECT_EQ(u.solids[0].edges().size(), 18u);
+  EXPECT_EQ(u.solids[0].patches().size(), faces);
+  EXPECT_EQ(u.solids[0].edges().size(), edges);
   const MassProperties m = mass_properties(u.solids[0]);
-  EXPECT_NEAR(m.volume, 3.0, 1e-12);
-  EXPECT_NEAR(m.area, 14.0, 1e-12);
+  EXPECT_NEAR(m.volume, volume, 1e-12);
+  EXPECT_NEAR(m.area, area, 1e-12);
+}
+
+TEST(Boolean, BoxesOfTwoDepthsUniteIntoAnLShapedPrism) {
+  expect_united_box_shape(make_box(Vec3(1, 1, 1)), make_box(Vec3(1, 2, 1), Placement{Vec3(1, 0, 0)}), 8, 18, 3.0, 14.0);
 }
 
 // Boxes overlapping in a corner with their tops and bottoms in one plane: each of those is one
 // face of eight corners (with the eight sides, ten faces), and the union is valid with the area of
 // the closed form.
 TEST(Boolean, CoplanarOverlappingFacesUniteIntoOneFace) {
-  const Model u = combine(Operation::kUnion, make_box(Vec3(2, 2, 1)), make_box(Vec3(2, 2, 1), Placement{Vec3(1, 1, 0)}));
-  expect_valid(u);
-  ASSERT_EQ(u.solids.size(), 1u);
-  EXPECT_EQ(u.solids[0].patches().size(), 10u);
-  EXPECT_EQ(u.solids[0].edges().size(), 24u);
-  const MassProperties m = mass_properties(u.solids[0]);
-  EXPECT_NEAR(m.volume, 7.0, 1e-12);
-  EXPECT_NEAR(m.area, 2 * 7.0 + 12.0, 1e-12);
+  expect_united_box_shape(make_box(Vec3(2, 2, 1)), make_box(Vec3(2, 2, 1), Placement{Vec3(1, 1, 0)}), 10, 24, 7.0,
+                          2 * 7.0 + 12.0);
 }
 
 TEST(Boolean, IdenticalSolids) {
