@@ -6,6 +6,7 @@
 
 #include "brep/validity.hpp"
 #include "geom/line_segment.hpp"
+#include "geom/segment_distance.hpp"
 
 namespace brep::boolean {
 
@@ -21,18 +22,6 @@ struct Corner {
   bool straight = false;  // both segments there are one straight line in 2D and in 3D
   bool joinable = false;  // and no other edge meets there
 };
-
-double distance_to_line(const Vec3& p, const Vec3& a, const Vec3& b) {
-  const Vec3 d = b - a;
-  const double t = std::clamp((p - a).dot(d) / d.squaredNorm(), 0.0, 1.0);
-  return (a + t * d - p).norm();
-}
-
-double distance_to_line(const Vec2& p, const Vec2& a, const Vec2& b) {
-  const Vec2 d = b - a;
-  const double t = std::clamp((p - a).dot(d) / d.squaredNorm(), 0.0, 1.0);
-  return (a + t * d - p).norm();
-}
 
 bool is_line(const geom::NurbsCurve2& c) { return c.degree() == 1 && c.knots().size() == 4; }
 
@@ -50,11 +39,11 @@ bool on_one_line(const TrimmedPatch& patch, const std::vector<const TrimSegment*
     if (!is_line(s->curve) || (s->end() - s->start()).dot(b - a) <= 0.0) return false;
     const Vec2 middle = 0.5 * (s->start() + s->end());
     for (const Vec2& q : {s->start(), middle, s->end()}) {
-      if (distance_to_line(q, a, b) > ptol || distance_to_line(image(patch, q), pa, pb) > tol) return false;
+      if (geom::distance_to_segment(q, a, b) > ptol || geom::distance_to_segment(image(patch, q), pa, pb) > tol) return false;
     }
   }
   for (double f : {0.25, 0.5, 0.75}) {
-    if (distance_to_line(image(patch, a + f * (b - a)), pa, pb) > tol) return false;
+    if (geom::distance_to_segment(image(patch, a + f * (b - a)), pa, pb) > tol) return false;
   }
   return true;
 }

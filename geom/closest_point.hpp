@@ -41,7 +41,6 @@ class CurveProjector {
  public:
   using Point = typename NurbsCurve<Dim>::Point;
   explicit CurveProjector(const NurbsCurve<Dim>& c, const ProjectionOptions& options = {});
-  const NurbsCurve<Dim>& curve() const { return curve_; }
   // As local_minima and closest_point below.
   std::vector<CurveProjection<Dim>> local_minima(const Point& p) const;
   CurveProjection<Dim> closest_point(const Point& p) const { return local_minima(p).front(); }

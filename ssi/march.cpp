@@ -219,7 +219,9 @@ class Marcher {
   // The branch's end on the first of `exits` it crosses there: an end where the curve runs
   // along the bound only touches it (Newton lands a square root of the tolerance off the
   // point of contact), and the next bound is tried (a plane's edge touched where a sphere's
-  // seam crosses; the branch ends on the seam). With none crossed, the first end found.
+  // seam crosses; the branch ends on the seam). With none crossed, or where a later bound
+  // gives no end, the first end found (none where the first bound gives none: the step is
+  // halved).
   std::optional<State> end_on_bound(const State& x, const State& rate, double h, const std::vector<Exit>& exits) const {
     std::optional<State> first;
     for (const Exit& exit : exits) {
@@ -231,7 +233,7 @@ class Marcher {
       std::optional<State> end = s_.correct(from, c);
       const bool pole = s_.degenerate(exit.index, exit.bound == s_.high()[exit.index]);
       if (!end && pole) end = pole_end(from, exit);
-      if (!end) continue;
+      if (!end) return first;
       if (pole || crosses(*end, exit.index)) return end;
       if (!first) first = end;
     }
