@@ -97,6 +97,16 @@ double v_variation(const geom::NurbsCurve2& c) {
   return sum;
 }
 
+// The curve moved by -offset: dv/dt of control points far from the domain's origin loses digits
+// to cancellation, and a segment along which v hardly changes is then all rounding noise that no
+// quadrature converges on (occ/Top.brep written to STEP and read back: a degree-9 trim 5e-10
+// tall took 29000 outer nodes, 15 s, for one face's area); near the origin it stays smooth.
+geom::NurbsCurve2 moved_by(const geom::NurbsCurve2& c, const Vec2& offset) {
+  std::vector<geom::NurbsCurve2::HPoint> net = c.homogeneous_points();
+  for (geom::NurbsCurve2::HPoint& h : net) h.head<2>() -= h[2] * offset;
+  return geom::NurbsCurve2::from_homogeneous(c.degree(), c.knots(), std::move(net));
+}
+
 // int_R f du dv over the patch's trimmed region, by Green's theorem on its loops.
 void region_integral(const TrimmedPatch& patch, const Integrand& f, int count, double* out,
                      const geom::QuadratureOptions& options) {
@@ -122,15 +132,17 @@ void region_integral(const TrimmedPatch& patch, const Integrand& f, int count, d
       // A segment along which v does not change adds nothing (dv = 0); imported pcurves of
       // such segments wobble by rounding, which is noise to skip, not to integrate (noise
       // never meets the tolerance: a trim of occ/Top.brep 1.3e-13 of the domain tall took
-      // the whole bisection budget of its outer and inner rules, 6.7 s of one face's area;
-      // written to STEP and read back, 1.1e-12 tall and of degree 9, 23 s).
+      // the whole bisection budget of its outer and inner rules, 6.7 s of one face's area).
       if (v_variation(c) <= flat_v) continue;
       const std::vector<double> t = outer_cuts(c, s);
+      const Vec2 origin = c.control_point(0);
+      const geom::NurbsCurve2 near = moved_by(c, origin);
       for (std::size_t i = 0; i + 1 < t.size(); ++i) {
         geom::integrate(
             [&](double x, double* y) {
               Vec2 d[2];
-              c.derivatives(x, 1, d);
+              near.derivatives(x, 1, d);
+              d[0] += origin;
               inner(s, f, count, d[0].x(), d[0].y(), y, inner_options);
               for (int k = 0; k < count; ++k) y[k] *= d[1].y();
             },

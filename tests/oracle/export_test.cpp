@@ -196,6 +196,8 @@ TEST_P(SampleRoundTrip, ValidSameFacesSameVolumes) {
   if (!sample.model) GTEST_SKIP() << sample.skip_reason;
   Model& model = *sample.model;
   const std::vector<io::OracleSolid> original = io::oracle_solids(test::kSampleData + name);
+  std::vector<MassProperties> before;
+  for (const Solid& s : model.solids) before.push_back(mass_properties(s));
   // Files whose gaps exceed the precision OCCT's readers assume are healed on reading: their
   // trims may move within the file's tolerance, anywhere on the surface.
   for (const char* ext : {".step", ".igs"}) {
@@ -220,9 +222,10 @@ TEST_P(SampleRoundTrip, ValidSameFacesSameVolumes) {
     ASSERT_EQ(back.solids.size(), model.solids.size()) << what;
     for (std::size_t i = 0; i < model.solids.size(); ++i) {
       EXPECT_EQ(back.solids[i].patches().size(), model.solids[i].patches().size()) << what << " solid " << i;
-      const MassProperties before = mass_properties(model.solids[i]), after = mass_properties(back.solids[i]);
-      const double healing = model.tolerance > kCleanTolerance ? model.tolerance * before.area : 0.0;
-      EXPECT_NEAR(after.volume, before.volume, 1e-9 * std::abs(before.volume) + healing) << what << " solid " << i;
+      const MassProperties after = mass_properties(back.solids[i]);
+      const double healing = model.tolerance > kCleanTolerance ? model.tolerance * before[i].area : 0.0;
+      EXPECT_NEAR(after.volume, before[i].volume, 1e-9 * std::abs(before[i].volume) + healing)
+          << what << " solid " << i;
     }
   }
 }
