@@ -177,7 +177,7 @@ class Search {
 
  private:
   // Newton on a(ta) = b(tb) from the pieces' middles; the crossing is kept when it lies in both
-  // pieces. False when Newton did not settle (the caller splits).
+  // pieces. False when Newton did not settle there (the caller splits).
   bool newton_crossing(const Piece& p, const Piece& q) {
     double ta = 0.5 * (p.t0 + p.t1), tb = 0.5 * (q.t0 + q.t1);
     for (int k = 0; k < kNewtonIterations; ++k) {
@@ -190,9 +190,11 @@ class Search {
         // the pair is split on until touch() finds it by the distance's minimum instead.
         if (sine(da[1], db[1]) < kTouchSine) return false;
         const double slack_a = 1e-12 * (p.t1 - p.t0 + 1.0), slack_b = 1e-12 * (q.t1 - q.t0 + 1.0);
-        if (ta >= p.t0 - slack_a && ta <= p.t1 + slack_a && tb >= q.t0 - slack_b && tb <= q.t1 + slack_b) {
-          add_crossing(ta, tb, da[1], db[1]);
-        }
+        // A crossing outside the pieces says nothing of theirs: the one they may hold (the cones
+        // allow one) is left to their halves (a plane cap's arc missed a torus curve's second
+        // crossing 0.1 along it, Newton having gone to the first).
+        if (ta < p.t0 - slack_a || ta > p.t1 + slack_a || tb < q.t0 - slack_b || tb > q.t1 + slack_b) return false;
+        add_crossing(ta, tb, da[1], db[1]);
         return true;
       }
       Eigen::Matrix2d j;

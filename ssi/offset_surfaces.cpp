@@ -87,6 +87,10 @@ Samples sample(const geom::NurbsSurface& from, const geom::NurbsSurface& to, dou
             beyond_min = std::min(beyond_min, d);
             continue;
           }
+          // Offset and coincident surfaces have parallel normals where they face; a facing
+          // sample across the other's tangent plane is where they cross or will (a box's face
+          // that crosses a plane near its edge, facing it at one sample only, is not apart).
+          if (n.cross(from.normal(u, v)).norm() > kFootSine) return {};
           feet.extend(geom::Vec2(foot.u, foot.v));
           if (d <= coincidence && inside_domain(to, foot.u, foot.v)) inside_foot = true;
           if (d > coincidence) {

@@ -152,6 +152,33 @@ TEST(CurveIntersection, CrossingsOnKnotsAreFoundOnce) {
   EXPECT_FALSE(r.crossings[0].tangent);
 }
 
+// Newton from the middles of a pair of pieces may settle on a crossing outside them; the one
+// the pair holds must still be found (found among random cubics: this one lost its middle
+// crossing; a plane cap's arc lost a torus curve's second crossing the same way).
+TEST(CurveIntersection, ACrossingNewtonLeavesThePairForIsNotLost) {
+  const NurbsCurve2 line = line_segment<2>(Vec2(-1.5, -0.14543030561923409), Vec2(1.5, -0.012984026799491621));
+  const std::vector<Vec2> points{{-0.82687552467631109, 0.73900798180804506}, {-0.67010626058275335, -0.89299893340434833},
+                                 {-0.072241704037780727, 0.17144916667191135}, {0.27130814064205699, 0.19384811696250637},
+                                 {0.52317084620561816, 0.4659796369474829},    {0.89467717630960353, -0.66063544981571454}};
+  const NurbsCurve2 cubic(3, {0, 0, 0, 0, 1.0 / 3, 2.0 / 3, 1, 1, 1, 1}, points);
+  // The cubic's side of the line changes sign this often along it.
+  const Vec2 o = line.evaluate(line.first_param()), d = (line.evaluate(line.last_param()) - o).normalized();
+  int changes = 0;
+  double previous = 0.0;
+  for (int i = 0; i <= 20000; ++i) {
+    const Vec2 p = cubic.evaluate(i / 20000.0) - o;
+    const double side = d.x() * p.y() - d.y() * p.x();
+    if (i > 0 && (side > 0) != (previous > 0)) ++changes;
+    previous = side;
+  }
+  ASSERT_EQ(changes, 3);
+  for (bool swapped : {false, true}) {
+    const CurveIntersections r = swapped ? intersect(cubic, line) : intersect(line, cubic);
+    EXPECT_EQ(r.crossings.size(), 3u) << swapped;
+    swapped ? expect_on_both(cubic, line, r) : expect_on_both(line, cubic, r);
+  }
+}
+
 TEST(CurveIntersection, CollinearSegmentsOverlapEitherWay) {
   const NurbsCurve2 a = line_segment<2>(Vec2(0, 0), Vec2(2, 0));
   for (bool reversed : {false, true}) {

@@ -421,6 +421,29 @@ TEST(SsiTest, SurfacesThatAreNoOffsetsAreSearched) {
   expect_valid(a, b, r, options);
 }
 
+// A face that crosses a plane near the plane's edge, facing it at one sample only (the rest of
+// it lies past that edge), is no offset: a box's face cutting a plane cap in a short line was
+// taken for a face 1.5e-3 away and its cut was lost (stress seed 10, case 21, step 10).
+TEST(SsiTest, AFaceCrossingAPlaneNearItsEdgeIsNoOffset) {
+  ssi::SsiOptions options;
+  options.coincidence_distance = 1e-7;
+  options.apart_distance = 4e-7;
+  const auto plane = plane_surface(Vec3::Zero(), Vec3::UnitX(), Vec3::UnitY());
+  // Its corner 1.5e-3 below the plane and inside it; its sides run past the plane's edge y = 1.
+  const auto face = plane_surface(Vec3(0.5, 0.99, -0.0015), Vec3(0, 1, 0), Vec3(0, 0.7, 0.7));
+  const ssi::SsiResult r = ssi::intersect(plane, face, options);
+  EXPECT_EQ(r.ambiguous_offset, 0.0);
+  EXPECT_TRUE(r.regions.empty());
+  ASSERT_EQ(r.branches.size(), 1u);
+  expect_valid(plane, face, r, options);
+  // The line x = 0.5 from y = 0.9915 (where the face's side crosses the plane) to the edge.
+  std::vector<double> ys{r.branches[0].points.front().uv_a.y(), r.branches[0].points.back().uv_a.y()};
+  std::sort(ys.begin(), ys.end());
+  EXPECT_NEAR(ys[0], 0.99 + 0.0015, 1e-9);
+  EXPECT_NEAR(ys[1], 1.0, 1e-9);
+  for (const ssi::SsiPoint& p : r.branches[0].points) EXPECT_NEAR(p.uv_a.x(), 0.5, 1e-9);
+}
+
 // A plane through a sphere's axis and its seam meets it in two meridians, the seam and the one
 // opposite, pole to pole. Seam points came out on either copy of the seam and pole points with
 // any longitude: the pcurves jumped across the domain and the fit strayed 0.05. Each meridian's

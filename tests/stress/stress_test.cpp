@@ -218,11 +218,12 @@ TEST(StressIsolation, ACrashOrAHangEndsTheChildNotTheCaller) {
 // The verdict of case (seed, index), which must be `variant`, and its problems; `message`, when
 // given, must be part of one of them (the error that ends the case names what went wrong).
 void expect_verdict(std::uint64_t seed, int index, const std::string& variant, Verdict expected,
-                    const std::string& message = {}) {
+                    const std::string& message = {}, bool with_occt = true) {
   const StressCase c = generate_case(seed, index);
   ASSERT_EQ(c.what, variant) << "the generator changed: find the variant again with brep stress";
   RunOptions options;
   options.time_limit = 60.0;
+  options.compare_with_occt = with_occt;
   const CaseReport r = run_case(c, options);
   StressOptions run;
   run.seed = seed;
@@ -237,6 +238,12 @@ void expect_verdict(std::uint64_t seed, int index, const std::string& variant, V
 
 void expect_passes(std::uint64_t seed, int index, const std::string& variant) {
   expect_verdict(seed, index, variant, Verdict::kPassed);
+}
+
+// The same by the engine's own checks (closed forms, validity, inclusion-exclusion), for a long
+// chain whose OCCT Booleans and checks would take most of a minute.
+void expect_passes_without_occt(std::uint64_t seed, int index, const std::string& variant) {
+  expect_verdict(seed, index, variant, Verdict::kPassed, {}, false);
 }
 
 // A cut a hair longer than the tangent line it ends (it crossed the cap circle 7e-9 from its
@@ -486,6 +493,16 @@ TEST(StressRegressions, FacesOneToleranceApartMakeAResultAtTwiceTheTolerance) {
 TEST(StressRegressions, CoaxialCylindersOfOneRadius) {
   expect_passes(2, 14, "coaxial cylinders of one radius");
   expect_passes(2, 102, "coaxial cylinders of one radius");
+}
+
+// Ten Booleans of primitives of every kind. Step 6: a torus curve crosses the rim of a plane
+// cap twice, 0.1 apart along the rim, and the second crossing was lost (Newton from a pair of
+// pieces settled on the first, outside them): a face of one segment with no point inside
+// (CurveIntersection.ACrossingNewtonLeavesThePairForIsNotLost). Step 10: a box's face crossing
+// a face of the running result near that face's edge, facing it at one sample only, was taken
+// for an offset 1.5e-3 away and its cut lost (SsiTest.AFaceCrossingAPlaneNearItsEdgeIsNoOffset).
+TEST(StressRegressions, ATorusCurveCrossingACapsRimTwiceAndAFaceCrossingNearAnEdge) {
+  expect_passes_without_occt(10, 21, "ten Booleans of primitives of every kind");
 }
 
 // The run CI makes: seed 1, three cases per family, against the verdicts recorded when the
