@@ -110,6 +110,12 @@ std::vector<TrimNeighbours> trim_neighbours(const Solid& solid) {
   return out;
 }
 
+// A result whose pieces did not meet within the tolerance: the operation at a larger one may
+// still make a valid solid (see BooleanOptions::max_tolerance_growth).
+struct InvalidResult : Error {
+  explicit InvalidResult(const std::string& why) : Error(ErrorCode::kNotConverged, why) {}
+};
+
 enum class Fate { kDrop, kKeep, kFlip };
 
 // Where a piece of one operand's boundary lies against the other solid; on its boundary, with
@@ -135,16 +141,45 @@ Fate fate(Operation op, bool first, Where where) {
   return Fate::kDrop;
 }
 
+// Normals closer to parallel than this sine are those of one face or of offset faces.
+constexpr double kFenceSine = 1e-6;
+
+// A point the classifier puts inside or outside that lies within kOffsetReach tolerances of a
+// face of the other solid parallel to its own is on the fence between one face and two: the
+// distance is about the tolerance, and rounding decides each point's side (concentric spheres a
+// tolerance apart: one sphere's point came out on the other, the other's point outside the
+// first, and the union kept both spheres). The operation runs again at a larger tolerance.
+void require_off_the_fence(const geom::Vec3& p, const geom::Vec3& n, const Solid& other,
+                           const std::vector<geom::Box3>& boxes, double tol) {
+  const double reach = kOffsetReach * tol;
+  for (std::size_t k = 0; k < other.patches().size(); ++k) {
+    const TrimmedPatch& q = other.patches()[k];
+    if (!boxes[k].contains(p, reach)) continue;
+    const geom::SurfaceProjection foot = geom::closest_point(q.surface, p);
+    if (foot.distance > reach) continue;
+    if (q.region.classify(geom::Vec2(foot.u, foot.v), parametric_tolerance(q.surface, tol)) != Containment::kIn) continue;
+    const geom::Vec3 m = q.outward_normal(foot.u, foot.v);
+    if (!(n.cross(m).norm() <= kFenceSine * n.norm() * m.norm())) continue;
+    throw InvalidResult(fmt::format("boolean: a face lies {:.3g} from a parallel face of the other solid (patch {}), "
+                                    "about the tolerance ({:.3g}): neither one face nor two",
+                                    foot.distance, k, tol));
+  }
+}
+
 // Where the point p of a face with outward normal n lies against the other solid: inside,
 // outside, or on a patch of its boundary, comparing the normals there. Nothing when p is on the
 // other's boundary but on no patch's interior (an edge): a face cannot be decided from there.
+// (`boxes`: the other's patches' tight boxes.)
 std::optional<Where> locate(const geom::Vec3& p, const geom::Vec3& n, const Solid& other,
-                            const pmc::SolidClassifier& classifier, double tol) {
+                            const pmc::SolidClassifier& classifier, const std::vector<geom::Box3>& boxes, double tol) {
   const Containment c = classifier.classify(p);
-  if (c == Containment::kIn) return Where::kIn;
-  if (c == Containment::kOut) return Where::kOut;
-  for (const TrimmedPatch& q : other.patches()) {
-    if (!geom::tight_box(q.surface).contains(p, kVertexReach * tol)) continue;
+  if (c != Containment::kOn) {
+    require_off_the_fence(p, n, other, boxes, tol);
+    return c == Containment::kIn ? Where::kIn : Where::kOut;
+  }
+  for (std::size_t k = 0; k < other.patches().size(); ++k) {
+    const TrimmedPatch& q = other.patches()[k];
+    if (!boxes[k].contains(p, kVertexReach * tol)) continue;
     const geom::SurfaceProjection foot = geom::closest_point(q.surface, p);
     if (foot.distance > kVertexReach * tol) continue;
     if (q.region.classify(geom::Vec2(foot.u, foot.v), parametric_tolerance(q.surface, tol)) != Containment::kIn) continue;
@@ -293,7 +328,8 @@ std::optional<geom::Vec2> face_point(const TrimmedPatch& patch, const Cycle& cyc
 // The fate of every face of the split domain, each classified by one point inside it.
 std::vector<Fate> classify_faces(Operation op, bool first, const TrimmedPatch& patch, int index,
                                  const std::vector<Cycle>& cycles, const std::vector<geom::NurbsCurve2>& curves,
-                                 const Solid& other_solid, const pmc::SolidClassifier& other, double tol, double ptol) {
+                                 const Solid& other_solid, const pmc::SolidClassifier& other,
+                                 const std::vector<geom::Box3>& other_boxes, double tol, double ptol) {
   std::vector<Fate> fates;
   for (const Cycle& cycle : cycles) {
     const std::optional<geom::Vec2> q = face_point(patch, cycle, curves, ptol);
@@ -306,7 +342,7 @@ std::vector<Fate> classify_faces(Operation op, bool first, const TrimmedPatch& p
                               box.min.y(), box.max.y()));
     }
     const geom::Vec3 point = patch.surface.evaluate((*q)[0], (*q)[1]);
-    const std::optional<Where> where = locate(point, patch.outward_normal((*q)[0], (*q)[1]), other_solid, other, tol);
+    const std::optional<Where> where = locate(point, patch.outward_normal((*q)[0], (*q)[1]), other_solid, other, other_boxes, tol);
     if (!where) {
       throw Error(ErrorCode::kUnsupported,
                   fmt::format("boolean: patch {} of {} touches the other solid along an edge at ({:.9g}, {:.9g}, "
@@ -345,7 +381,8 @@ std::vector<bool> separating(std::size_t cuts, const std::vector<Cycle>& cycles,
 void keep_pieces(Operation op, bool first, const TrimmedPatch& patch, int index,
                  const std::vector<geom::NurbsCurve2>& cuts, const std::vector<geom::NurbsCurve2>& along,
                  const std::vector<geom::Vec2>& extra_splits, const Solid& other_solid,
-                 const pmc::SolidClassifier& other, double tol, std::vector<TrimmedPatch>& out) {
+                 const pmc::SolidClassifier& other, const std::vector<geom::Box3>& other_boxes, double tol,
+                 std::vector<TrimmedPatch>& out) {
   const double ptol = parametric_tolerance(patch.surface, kVertexReach * tol);
   // Curves along the trims split them where they end (there an edge of the other patch starts).
   std::vector<geom::Vec2> splits = extra_splits;
@@ -363,7 +400,7 @@ void keep_pieces(Operation op, bool first, const TrimmedPatch& patch, int index,
     return all;
   };
   std::vector<Cycle> cycles = arrange(patch, cuts, splits, ptol, kVertexReach * tol);
-  std::vector<Fate> fates = classify_faces(op, first, patch, index, cycles, with_trims(cuts), other_solid, other, tol, ptol);
+  std::vector<Fate> fates = classify_faces(op, first, patch, index, cycles, with_trims(cuts), other_solid, other, other_boxes, tol, ptol);
   const std::vector<bool> needed = separating(cuts.size(), cycles, fates);
   if (std::find(needed.begin(), needed.end(), false) != needed.end()) {
     std::vector<geom::NurbsCurve2> kept;
@@ -376,7 +413,7 @@ void keep_pieces(Operation op, bool first, const TrimmedPatch& patch, int index,
       }
     }
     cycles = arrange(patch, kept, splits, ptol, kVertexReach * tol);
-    fates = classify_faces(op, first, patch, index, cycles, with_trims(kept), other_solid, other, tol, ptol);
+    fates = classify_faces(op, first, patch, index, cycles, with_trims(kept), other_solid, other, other_boxes, tol, ptol);
   }
   std::vector<TrimLoop> keep_straight, keep_flipped;
   for (std::size_t i = 0; i < cycles.size(); ++i) {
@@ -451,12 +488,6 @@ std::string_view to_string(Operation op) {
 }
 
 namespace {
-
-// A result whose pieces did not meet within the tolerance: the operation at a larger one may
-// still make a valid solid (see BooleanOptions::max_tolerance_growth).
-struct InvalidResult : Error {
-  explicit InvalidResult(const std::string& why) : Error(ErrorCode::kNotConverged, why) {}
-};
 
 // A result with an edge that only one face uses is open there: the pieces did not meet (a
 // sliver the cuts missed, a cut a tolerance off its twin). A clear error, not a wrong solid.
@@ -585,12 +616,12 @@ Model combine_at(Operation op, const Solid& first, const Solid& second, double t
   std::vector<TrimmedPatch> patches;
   for (std::size_t i = 0; i < a.patches().size(); ++i) {
     budget.check("boolean: classifying the pieces");
-    keep_pieces(op, true, a.patches()[i], static_cast<int>(i), sa.cuts[i], sa.along[i], sa.splits[i], b, in_b, tol,
+    keep_pieces(op, true, a.patches()[i], static_cast<int>(i), sa.cuts[i], sa.along[i], sa.splits[i], b, in_b, boxes_b, tol,
                 patches);
   }
   for (std::size_t j = 0; j < b.patches().size(); ++j) {
     budget.check("boolean: classifying the pieces");
-    keep_pieces(op, false, b.patches()[j], static_cast<int>(j), sb.cuts[j], sb.along[j], sb.splits[j], a, in_a, tol,
+    keep_pieces(op, false, b.patches()[j], static_cast<int>(j), sb.cuts[j], sb.along[j], sb.splits[j], a, in_a, boxes_a, tol,
                 patches);
   }
   Model result;

@@ -340,6 +340,16 @@ TEST(StressRegressions, ATangentLineAndAnInnerContactNeedTheSharpenedFoot) {
   expect_passes(2, 45, "a sphere touching the inside of a sphere at a point");
 }
 
+// Concentric spheres 1e-7 apart at a tolerance of 1e-7 (radii 9.9999999995e-8 apart): SSI
+// called them one surface, and each sphere's face point fell on its own side of the fence by
+// rounding: the small one's "on" the large one (kept, A's), the large one's "outside" the small
+// one (kept too). The union was both spheres, twice the volume, a result valid but wrong. A
+// face point off the other solid yet within the offset reach of a parallel face of it is on the
+// fence now, and the operation runs again at twice the tolerance.
+TEST(StressRegressions, ConcentricSpheresOneToleranceApart) {
+  expect_passes(14, 60, "concentric spheres, radii 1x the tolerance apart");
+}
+
 // Concentric spheres 1e-8 apart: SSI marched along the coincidence until the time ran out.
 // Surfaces within the tolerance of each other everywhere are one now (Boolean.ConcentricSpheres...).
 TEST(StressRegressions, ConcentricSpheresATenthOfTheToleranceApart) {
