@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <functional>
 #include <map>
 #include <optional>
 
@@ -141,6 +142,30 @@ Fate fate(Operation op, bool first, Where where) {
   return Fate::kDrop;
 }
 
+// A point of the other solid's boundary near p: the patch, the distance, the outward normal.
+struct FaceFoot {
+  std::size_t patch = 0;
+  double distance = 0.0;
+  geom::Vec3 normal;
+};
+
+// The first patch of `other` (`boxes`: its patches' tight boxes) with a point of its trimmed
+// region within `reach` of p where `accept` takes its outward normal.
+std::optional<FaceFoot> foot_on_boundary(const geom::Vec3& p, const Solid& other, const std::vector<geom::Box3>& boxes,
+                                         double reach, double tol,
+                                         const std::function<bool(const geom::Vec3&)>& accept) {
+  for (std::size_t k = 0; k < other.patches().size(); ++k) {
+    const TrimmedPatch& q = other.patches()[k];
+    if (!boxes[k].contains(p, reach)) continue;
+    const geom::SurfaceProjection foot = geom::closest_point(q.surface, p);
+    if (foot.distance > reach) continue;
+    if (q.region.classify(geom::Vec2(foot.u, foot.v), parametric_tolerance(q.surface, tol)) != Containment::kIn) continue;
+    const geom::Vec3 m = q.outward_normal(foot.u, foot.v);
+    if (accept(m)) return FaceFoot{k, foot.distance, m};
+  }
+  return std::nullopt;
+}
+
 // Normals closer to parallel than this sine are those of one face or of offset faces.
 constexpr double kFenceSine = 1e-6;
 
@@ -151,18 +176,11 @@ constexpr double kFenceSine = 1e-6;
 // first, and the union kept both spheres). The operation runs again at a larger tolerance.
 void require_off_the_fence(const geom::Vec3& p, const geom::Vec3& n, const Solid& other,
                            const std::vector<geom::Box3>& boxes, double tol) {
-  const double reach = kOffsetReach * tol;
-  for (std::size_t k = 0; k < other.patches().size(); ++k) {
-    const TrimmedPatch& q = other.patches()[k];
-    if (!boxes[k].contains(p, reach)) continue;
-    const geom::SurfaceProjection foot = geom::closest_point(q.surface, p);
-    if (foot.distance > reach) continue;
-    if (q.region.classify(geom::Vec2(foot.u, foot.v), parametric_tolerance(q.surface, tol)) != Containment::kIn) continue;
-    const geom::Vec3 m = q.outward_normal(foot.u, foot.v);
-    if (!(n.cross(m).norm() <= kFenceSine * n.norm() * m.norm())) continue;
+  const auto parallel = [&](const geom::Vec3& m) { return n.cross(m).norm() <= kFenceSine * n.norm() * m.norm(); };
+  if (const auto f = foot_on_boundary(p, other, boxes, kOffsetReach * tol, tol, parallel)) {
     throw InvalidResult(fmt::format("boolean: a face lies {:.3g} from a parallel face of the other solid (patch {}), "
                                     "about the tolerance ({:.3g}): neither one face nor two",
-                                    foot.distance, k, tol));
+                                    f->distance, f->patch, tol));
   }
 }
 
@@ -177,15 +195,10 @@ std::optional<Where> locate(const geom::Vec3& p, const geom::Vec3& n, const Soli
     require_off_the_fence(p, n, other, boxes, tol);
     return c == Containment::kIn ? Where::kIn : Where::kOut;
   }
-  for (std::size_t k = 0; k < other.patches().size(); ++k) {
-    const TrimmedPatch& q = other.patches()[k];
-    if (!boxes[k].contains(p, kVertexReach * tol)) continue;
-    const geom::SurfaceProjection foot = geom::closest_point(q.surface, p);
-    if (foot.distance > kVertexReach * tol) continue;
-    if (q.region.classify(geom::Vec2(foot.u, foot.v), parametric_tolerance(q.surface, tol)) != Containment::kIn) continue;
-    return n.dot(q.outward_normal(foot.u, foot.v)) > 0.0 ? Where::kOnSame : Where::kOnOpposite;
-  }
-  return std::nullopt;
+  const auto any = [](const geom::Vec3&) { return true; };
+  const auto f = foot_on_boundary(p, other, boxes, kVertexReach * tol, tol, any);
+  if (!f) return std::nullopt;
+  return n.dot(f->normal) > 0.0 ? Where::kOnSame : Where::kOnOpposite;
 }
 
 // Face points this far from every curve (x the domain's diagonal) are taken at once.
