@@ -79,4 +79,24 @@ std::optional<NurbsCurve3> exact_image(const NurbsSurface& s, const NurbsCurve2&
   return reparametrized(image, c.first_param(), c.last_param());
 }
 
+std::optional<NurbsCurve2> affine_preimage(const NurbsSurface& s, const NurbsCurve3& c) {
+  if (!is_affine(s, 0.0)) return std::nullopt;
+  const Vec3 p00 = s.control_point(0, 0);
+  const Vec3 a = (s.control_point(1, 0) - p00) / (s.last_u() - s.first_u());
+  const Vec3 b = (s.control_point(0, 1) - p00) / (s.last_v() - s.first_v());
+  // The normal equations of q = p00 + a (u - u0) + b (v - v0), solved by Cramer's rule.
+  const double aa = a.dot(a), ab = a.dot(b), bb = b.dot(b);
+  const double det = aa * bb - ab * ab;
+  if (!(det > 0.0)) return std::nullopt;
+  std::vector<Vec3> points;
+  for (const Vec4& h : c.homogeneous_points()) {
+    const double w = h[3];
+    const Vec3 d = h.head<3>() / w - p00;
+    const double u = s.first_u() + (bb * a.dot(d) - ab * b.dot(d)) / det;
+    const double v = s.first_v() + (aa * b.dot(d) - ab * a.dot(d)) / det;
+    points.emplace_back(w * u, w * v, w);
+  }
+  return NurbsCurve2::from_homogeneous(c.degree(), c.knots(), std::move(points));
+}
+
 }  // namespace brep::geom

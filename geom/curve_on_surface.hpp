@@ -18,6 +18,11 @@ NurbsCurve3 isoparametric_curve(const NurbsSurface& s, Direction fixed, double t
 // with constant u or v; or s affine); nullopt otherwise.
 std::optional<NurbsCurve3> exact_image(const NurbsSurface& s, const NurbsCurve2& c);
 
+// The curve in S's parameters whose image is c, for an affine S (nullopt otherwise): each
+// homogeneous control point's foot in the plane, weights and knots kept. Exact when c lies in
+// the plane (the image of the result is then c at every parameter, not only as a point set).
+std::optional<NurbsCurve2> affine_preimage(const NurbsSurface& s, const NurbsCurve3& c);
+
 // Whether S is affine: degree 1 x 1, polynomial, with a parallelogram net.
 bool is_affine(const NurbsSurface& s, double tolerance);
 

@@ -35,6 +35,7 @@
 #include "geom/reparametrization.hpp"
 #include "io_step/loop_separation.hpp"
 #include "io_step/pinched_loops.hpp"
+#include "io_step/same_parameter_edges.hpp"
 #include "io_step/occt_geometry.hpp"
 #include "io_step/occt_shape.hpp"
 
@@ -84,16 +85,13 @@ class UnionFind {
   std::vector<int> parent_;
 };
 
-Vec3 image(const Solid& solid, const SegmentUse& u, bool at_end) {
-  const geom::NurbsCurve2& c = solid.segment(u).curve;
+Vec3 image(const geom::NurbsSurface& s, const geom::NurbsCurve2& c, bool at_end) {
   const Vec2 uv = c.evaluate(at_end ? c.last_param() : c.first_param());
-  return solid.patch(u.patch).surface.evaluate(uv.x(), uv.y());
+  return s.evaluate(uv.x(), uv.y());
 }
 
-// A use runs the same way as the edge's first use when their patches' orientation flags
-// differ: twins run in opposite directions as the solid's outward orientation traverses them.
-bool runs_like_first(const Solid& solid, const Edge& e, const SegmentUse& u) {
-  return solid.patch(e.uses.front().patch).reversed != solid.patch(u.patch).reversed;
+Vec3 image(const Solid& solid, const SegmentUse& u, bool at_end) {
+  return image(solid.patch(u.patch).surface, solid.segment(u).curve, at_end);
 }
 
 // The shared vertices: segment ends joined along loops (one segment's end is the next one's
@@ -111,7 +109,7 @@ std::vector<int> vertex_classes(const Solid& solid, const SegmentIndex& index) {
     if (e.degenerate) classes.join(2 * first, 2 * first + 1);
     for (std::size_t i = 1; i < e.uses.size(); ++i) {
       const int other = index.of(e.uses[i]);
-      const bool same = runs_like_first(solid, e, e.uses[i]);
+      const bool same = runs_like_first_use(solid, e, e.uses[i]);
       classes.join(2 * first, 2 * other + (same ? 0 : 1));
       classes.join(2 * first + 1, 2 * other + (same ? 1 : 0));
     }
@@ -121,11 +119,14 @@ std::vector<int> vertex_classes(const Solid& solid, const SegmentIndex& index) {
   return out;
 }
 
+// `trim(u)`: the pcurve the use is written with.
+template <class Trim>
 std::map<int, TopoDS_Vertex> make_vertices(const Solid& solid, const SegmentIndex& index,
-                                           const std::vector<int>& classes, double tol) {
+                                           const std::vector<int>& classes, double tol, const Trim& trim) {
   std::map<int, std::vector<Vec3>> points;
   for (int i = 0; i < 2 * index.count(); ++i) {
-    points[classes[static_cast<std::size_t>(i)]].push_back(image(solid, index.use(i / 2), i % 2 == 1));
+    const SegmentUse& u = index.use(i / 2);
+    points[classes[static_cast<std::size_t>(i)]].push_back(image(solid.patch(u.patch).surface, trim(u), i % 2 == 1));
   }
   BRep_Builder builder;
   std::map<int, TopoDS_Vertex> out;
@@ -175,10 +176,14 @@ class SolidBuilder {
 
   // One shell per set of patches linked by edges (a solid with voids has several).
   std::vector<TopoDS_Shell> build() {
+    std::vector<std::optional<geom::NurbsCurve3>> curves;
+    for (const Edge& e : solid_.edges()) curves.push_back(oriented_curve(solid_, e));
+    exact_ = same_parameter_edges(solid_, curves, tol_);
+    for (const auto& [edge, exact] : exact_) curves[static_cast<std::size_t>(edge)] = exact.curve;
     classes_ = vertex_classes(solid_, index_);
-    vertices_ = make_vertices(solid_, index_, classes_, tol_);
+    vertices_ = make_vertices(solid_, index_, classes_, tol_, [&](const SegmentUse& u) -> const geom::NurbsCurve2& { return trim(u); });
     const auto vertex_at = [&](const SegmentUse& u, bool end) { return vertices_.at(vertex_class(u, end)); };
-    for (const Edge& e : solid_.edges()) edges_.push_back(make_edge(e, vertex_at));
+    for (std::size_t i = 0; i < curves.size(); ++i) edges_.push_back(make_edge(solid_.edges()[i], curves[i], vertex_at));
     std::vector<TopoDS_Shell> shells;
     for (const std::vector<int>& component : shell_components(solid_)) {
       TopoDS_Shell shell;
@@ -192,18 +197,27 @@ class SolidBuilder {
   }
 
  private:
+  // The pcurve a use is written with: the model's, or its exact same-parameter replacement.
+  const geom::NurbsCurve2& trim(const SegmentUse& u) const {
+    const TrimSegment& seg = solid_.segment(u);
+    if (seg.edge.valid()) {
+      if (const auto it = exact_.find(seg.edge.index); it != exact_.end()) return it->second.pcurves.at(u);
+    }
+    return seg.curve;
+  }
+
+  // `curve`: the edge's 3D curve oriented like its first use, if it has one.
   template <class VertexAt>
-  ShapeEdge make_edge(const Edge& e, const VertexAt& vertex_at) {
+  ShapeEdge make_edge(const Edge& e, const std::optional<geom::NurbsCurve3>& curve, const VertexAt& vertex_at) {
     ShapeEdge out;
     if (e.uses.empty()) return out;
     const SegmentUse& first = e.uses.front();
-    const std::optional<geom::NurbsCurve3> curve = oriented_curve(solid_, e);
     if (curve) {
       builder_.MakeEdge(out.edge, to_occt(*curve), tol_);
       out.first = curve->first_param(), out.last = curve->last_param();
     } else {
       builder_.MakeEdge(out.edge);
-      const geom::NurbsCurve2& p = solid_.segment(first).curve;
+      const geom::NurbsCurve2& p = trim(first);
       out.first = p.first_param(), out.last = p.last_param();
     }
     builder_.Add(out.edge, vertex_at(first, false).Oriented(TopAbs_FORWARD));
@@ -225,14 +239,14 @@ class SolidBuilder {
     if (seg.edge.valid()) return seg.edge.index;
     Edge lone;
     lone.uses.push_back(u);
-    edges_.push_back(make_edge(lone, vertex_at));
+    edges_.push_back(make_edge(lone, std::nullopt, vertex_at));
     return static_cast<int>(edges_.size()) - 1;
   }
 
   bool forward_in_edge(int edge, const SegmentUse& u) const {
     if (edge >= static_cast<int>(solid_.edges().size())) return true;  // a lone edge
     const Edge& e = solid_.edges()[static_cast<std::size_t>(edge)];
-    return e.uses.front() == u || runs_like_first(solid_, e, u);
+    return e.uses.front() == u || runs_like_first_use(solid_, e, u);
   }
 
   template <class VertexAt>
@@ -252,7 +266,8 @@ class SolidBuilder {
       std::vector<std::vector<const geom::NurbsCurve2*>> trims;
       for (int l : loops) {
         auto& loop = trims.emplace_back();
-        for (const TrimSegment& seg : patch.region.loop(l).segments()) loop.push_back(&seg.curve);
+        const int n = static_cast<int>(patch.region.loop(l).segments().size());
+        for (int s = 0; s < n; ++s) loop.push_back(&trim({p, l, s}));
       }
       const double ptol = parametric_tolerance(patch.surface, tol_);
       const std::vector<std::vector<geom::NurbsCurve2>> pcurves = separated_loops(trims, ptol);
@@ -323,6 +338,7 @@ class SolidBuilder {
   int number_;
   BRep_Builder builder_;
   std::map<int, TopoDS_Vertex> vertices_;
+  std::map<int, SameParameterEdge> exact_;  // by edge index
   std::vector<ShapeEdge> edges_;
 };
 

@@ -4,6 +4,7 @@
 #include "base/error.hpp"
 #include "geom/circle.hpp"
 #include "geom/clamping.hpp"
+#include "geom/curve_on_surface.hpp"
 #include "geom/extrusion.hpp"
 #include "geom/degree_elevation.hpp"
 #include "geom/knot_insertion.hpp"
@@ -147,6 +148,33 @@ TEST(Extrusion, ACircleExtrudedIsACylinderAtEveryDegreeAndSpanCountAcross) {
   }
   EXPECT_THROW(extrusion(c, Vec3::Zero()), Error);
   EXPECT_THROW(extrusion(c, d, 0), Error);
+}
+
+// A rational circle in a tilted parallelogram, on a plane patch of domain [2, 5] x [-1, 3]:
+// its preimage traces it at every parameter, and its image is the circle again.
+TEST(CurveOnSurface, APlanarCurvesPreimageTracesItAtTheSameParameter) {
+  const Vec3 origin(0.5, -1.0, 2.0), du(0.3, 0.4, 0.0), dv(-0.1, 0.2, 0.7);
+  const NurbsSurface plane(1, 1, {2, 2, 5, 5}, {-1, -1, 3, 3}, 2, 2,
+                           {origin, origin + 4.0 * dv, origin + 3.0 * du, origin + 3.0 * du + 4.0 * dv});
+  const Vec3 x = du.normalized(), y = (dv - dv.dot(x) * x).normalized();
+  const NurbsCurve3 c = circle<3>(origin + 1.5 * du + 2.0 * dv, x, y, 0.2);
+  const std::optional<NurbsCurve2> p = affine_preimage(plane, c);
+  ASSERT_TRUE(p.has_value());
+  EXPECT_EQ(p->knots(), c.knots());
+  for (int i = 0; i <= 200; ++i) {
+    const double t = c.first_param() + (c.last_param() - c.first_param()) * i / 200;
+    const Vec2 uv = p->evaluate(t);
+    EXPECT_LE((plane.evaluate(uv.x(), uv.y()) - c.evaluate(t)).norm(), 1e-14) << t;
+  }
+  const std::optional<NurbsCurve3> back = exact_image(plane, *p);
+  ASSERT_TRUE(back.has_value());
+  for (std::size_t k = 0; k < c.homogeneous_points().size(); ++k) {
+    EXPECT_LE((back->homogeneous_points()[k] - c.homogeneous_points()[k]).norm(), 1e-14);
+  }
+  // A curved surface has no such preimage.
+  const NurbsSurface bent(1, 1, {2, 2, 5, 5}, {-1, -1, 3, 3}, 2, 2,
+                          {origin, origin + 4.0 * dv, origin + 3.0 * du, origin + 3.0 * du + 4.0 * dv + Vec3(0, 0, 0.1)});
+  EXPECT_FALSE(affine_preimage(bent, c).has_value());
 }
 
 }  // namespace

@@ -9,6 +9,13 @@
 #include <iostream>
 #include <map>
 
+#include <BRep_Tool.hxx>
+#include <Geom2d_BSplineCurve.hxx>
+#include <Geom_Surface.hxx>
+#include <TopExp_Explorer.hxx>
+#include <TopLoc_Location.hxx>
+#include <TopoDS.hxx>
+#include <TopoDS_Edge.hxx>
 #include <gtest/gtest.h>
 
 #include "base/error.hpp"
@@ -19,6 +26,7 @@
 #include "io_step/export.hpp"
 #include "io_step/import.hpp"
 #include "io_step/loop_separation.hpp"
+#include "io_step/occt_shape.hpp"
 #include "io_step/oracle.hpp"
 #include "io_step/pinched_loops.hpp"
 #include "tests/oracle/samples.hpp"
@@ -232,6 +240,53 @@ TEST_P(SampleRoundTrip, ValidSameFacesSameVolumes) {
 
 INSTANTIATE_TEST_SUITE_P(OcctSamples, SampleRoundTrip, ::testing::ValuesIn(test::sample_files()),
                          [](const auto& param_info) { return test::test_name(param_info.param); });
+
+// occ/Axis_of_bearing.brep: imported planes and cylinders meet in circles whose 3D curve (OCCT's
+// rational parametrisation) and cylinder pcurve (the engine's) trace the circle at different
+// parameters. The export makes them agree exactly (the 3D curve the image of the iso-line, the
+// plane's pcurve its preimage) instead of leaving OCCT to re-approximate the pcurves (degree
+// 11, 480 to 690 poles): no pcurve goes out of higher degree than the model's trims or with
+// more poles than its largest trim or surface net (a plane's preimage of a cylinder's iso-line
+// has that line's poles), and every edge keeps the model's tolerance.
+TEST(Export, ImportedEdgesGoOutSameParameterWithoutReapproximation) {
+  test::SampleModel sample = test::load_sample("occ/Axis_of_bearing.brep");
+  ASSERT_TRUE(sample.model) << sample.skip_reason;
+  const Model& model = *sample.model;
+  int poles = 0, degree = 0;
+  for (const Solid& s : model.solids) {
+    for (const TrimmedPatch& p : s.patches()) {
+      poles = std::max({poles, p.surface.count_u(), p.surface.count_v()});
+      for (int l = 0; l < p.region.size(); ++l) {
+        for (const TrimSegment& seg : p.region.loop(l).segments()) {
+          poles = std::max(poles, static_cast<int>(seg.curve.homogeneous_points().size()));
+          degree = std::max(degree, seg.curve.degree());
+        }
+      }
+    }
+  }
+  const TopoDS_Shape shape = io::model_to_shape(model);
+  int edges = 0, larger = 0, looser = 0;
+  for (TopExp_Explorer x(shape, TopAbs_EDGE); x.More(); x.Next()) {
+    const TopoDS_Edge& edge = TopoDS::Edge(x.Current());
+    ++edges;
+    if (BRep_Tool::Tolerance(edge) > model.tolerance) ++looser;
+    TopLoc_Location location;
+    for (int k = 1;; ++k) {
+      Handle(Geom2d_Curve) pcurve;
+      Handle(Geom_Surface) surface;
+      Standard_Real f, l;
+      BRep_Tool::CurveOnSurface(edge, pcurve, surface, location, f, l, k);
+      if (pcurve.IsNull()) break;
+      const Handle(Geom2d_BSplineCurve) bs = Handle(Geom2d_BSplineCurve)::DownCast(pcurve);
+      ASSERT_FALSE(bs.IsNull());
+      if (bs->NbPoles() > poles || bs->Degree() > degree) ++larger;
+    }
+  }
+  EXPECT_GT(edges, 100);
+  EXPECT_EQ(larger, 0) << "pcurves re-approximated, of " << edges << " edges";
+  EXPECT_EQ(looser, 0) << "edges looser than the model's tolerance " << model.tolerance;
+  expect_valid_without_free_edges(io::oracle_check(model), "occ/Axis_of_bearing.brep exported");
+}
 
 // Loops of one face that run close are exported on finer spans, the same curves; loops far
 // apart keep theirs.
