@@ -26,41 +26,6 @@ double parameter_deviation(const geom::NurbsSurface& s, const geom::NurbsCurve2&
   return worst;
 }
 
-namespace {
-
-// The use's pcurve in the edge's direction.
-geom::NurbsCurve2 along_edge(const Solid& solid, const Edge& e, const SegmentUse& u) {
-  const geom::NurbsCurve2& p = solid.segment(u).curve;
-  return u == e.uses.front() || runs_like_first_use(solid, e, u) ? p : geom::reversed(p);
-}
-
-bool traces(const Solid& solid, const Edge& e, const geom::NurbsCurve3& c, double tolerance) {
-  for (const SegmentUse& u : e.uses) {
-    if (parameter_deviation(solid.patch(u.patch).surface, along_edge(solid, e, u), c) > tolerance) return false;
-  }
-  return true;
-}
-
-// The exact image of one of the edge's pcurves, in the edge's direction: an iso-line on a
-// curved surface first (a plane's pcurve can follow any curve, a curved surface's only some),
-// else any pcurve on a plane.
-std::optional<geom::NurbsCurve3> exact_curve(const Solid& solid, const Edge& e) {
-  for (const bool on_plane : {false, true}) {
-    for (const SegmentUse& u : e.uses) {
-      const geom::NurbsSurface& s = solid.patch(u.patch).surface;
-      if (geom::is_affine(s, 0.0) != on_plane) continue;
-      if (std::optional<geom::NurbsCurve3> c = geom::exact_image(s, along_edge(solid, e, u))) return c;
-    }
-  }
-  return std::nullopt;
-}
-
-// A straight pcurve (degree 1, two control points) whose image is the conic arc c in another
-// rational quadratic parametrisation: two such parametrisations of one arc differ by a
-// linear-fractional map of the parameter on each piece between their knots, and a straight
-// pcurve composed with a piecewise linear-fractional map is a degree-1 rational curve. Its
-// control points are the line at the pieces' ends, its weights chained so that each piece's
-// middle lands where c's does. Checked by the caller.
 std::optional<geom::NurbsCurve2> line_following(const geom::NurbsSurface& s, const geom::NurbsCurve2& line,
                                                 const geom::NurbsCurve3& c) {
   if (line.degree() != 1 || line.size() != 2 || line.is_rational()) return std::nullopt;
@@ -98,6 +63,35 @@ std::optional<geom::NurbsCurve2> line_following(const geom::NurbsSurface& s, con
   knots.insert(knots.end(), t.begin(), t.end());
   knots.push_back(t.back());
   return geom::NurbsCurve2::from_homogeneous(1, std::move(knots), std::move(points));
+}
+
+namespace {
+
+// The use's pcurve in the edge's direction.
+geom::NurbsCurve2 along_edge(const Solid& solid, const Edge& e, const SegmentUse& u) {
+  const geom::NurbsCurve2& p = solid.segment(u).curve;
+  return u == e.uses.front() || runs_like_first_use(solid, e, u) ? p : geom::reversed(p);
+}
+
+bool traces(const Solid& solid, const Edge& e, const geom::NurbsCurve3& c, double tolerance) {
+  for (const SegmentUse& u : e.uses) {
+    if (parameter_deviation(solid.patch(u.patch).surface, along_edge(solid, e, u), c) > tolerance) return false;
+  }
+  return true;
+}
+
+// The exact image of one of the edge's pcurves, in the edge's direction: an iso-line on a
+// curved surface first (a plane's pcurve can follow any curve, a curved surface's only some),
+// else any pcurve on a plane.
+std::optional<geom::NurbsCurve3> exact_curve(const Solid& solid, const Edge& e) {
+  for (const bool on_plane : {false, true}) {
+    for (const SegmentUse& u : e.uses) {
+      const geom::NurbsSurface& s = solid.patch(u.patch).surface;
+      if (geom::is_affine(s, 0.0) != on_plane) continue;
+      if (std::optional<geom::NurbsCurve3> c = geom::exact_image(s, along_edge(solid, e, u))) return c;
+    }
+  }
+  return std::nullopt;
 }
 
 // The pcurve of use `u` made to trace c: its own where it does, a plane's preimage, or a

@@ -35,6 +35,17 @@ std::map<int, SameParameterEdge> same_parameter_edges(const Solid& solid,
                                                       const std::vector<std::optional<geom::NurbsCurve3>>& curves,
                                                       double tolerance);
 
+// A straight pcurve (degree 1, two control points) of S remade to trace c at c's parameters,
+// where S maps it onto the conic arc c in another rational quadratic parametrisation: two such
+// parametrisations of one arc differ by a linear-fractional map of the parameter on each
+// piece between their knots, and a straight pcurve composed with a piecewise
+// linear-fractional map is a degree-1 rational curve (control points on the line at the
+// pieces' ends, weights chained so that each piece's middle lands where c's does). nullopt
+// where the line is not straight or not monotone along c; the caller checks the result (c
+// may not be a conic).
+std::optional<geom::NurbsCurve2> line_following(const geom::NurbsSurface& s, const geom::NurbsCurve2& line,
+                                                const geom::NurbsCurve3& c);
+
 // The largest distance between S(p(t)) and c(t), sampled, with p mapped affinely onto c's
 // parameter range.
 double parameter_deviation(const geom::NurbsSurface& s, const geom::NurbsCurve2& p, const geom::NurbsCurve3& c);

@@ -29,6 +29,8 @@
 #include "io_step/occt_shape.hpp"
 #include "io_step/oracle.hpp"
 #include "io_step/pinched_loops.hpp"
+#include "io_step/same_parameter_edges.hpp"
+#include "geom/extrusion.hpp"
 #include "tests/oracle/samples.hpp"
 
 namespace brep {
@@ -286,6 +288,31 @@ TEST(Export, ImportedEdgesGoOutSameParameterWithoutReapproximation) {
   EXPECT_EQ(larger, 0) << "pcurves re-approximated, of " << edges << " edges";
   EXPECT_EQ(looser, 0) << "edges looser than the model's tolerance " << model.tolerance;
   expect_valid_without_free_edges(io::oracle_check(model), "occ/Axis_of_bearing.brep exported");
+}
+
+// A cylinder's iso-line traces the circle in the cylinder's own rational parametrisation
+// (knots at quarter turns); an arc of that circle built on its own (three pieces from 0.5 to
+// 5.0 radians) runs at other parameters between the same ends. The line remade to follow the arc traces it at every
+// parameter, to rounding.
+TEST(SameParameterEdges, AStraightPcurveFollowsAConicInAnotherParametrisation) {
+  const Vec3 x(0.6, 0.8, 0.0), y(-0.8, 0.6, 0.0), centre(1.0, -2.0, 0.5), height(0.0, 0.0, 3.0);
+  const double r = 1.7, v = 0.4, a = 0.5, b = 5.0;
+  const geom::NurbsSurface cylinder = geom::extrusion(geom::circle<3>(centre, x, y, r), height);
+  const double pi = std::acos(-1.0);
+  const double ua = geom::unit_arc_parameter(0.0, 2.0 * pi, a), ub = geom::unit_arc_parameter(0.0, 2.0 * pi, b);
+  const geom::NurbsCurve2 line(1, {a, a, b, b}, {geom::Vec2(ua, v), geom::Vec2(ub, v)});
+  const geom::NurbsCurve3 arc = geom::circle_arc<3>(centre + v * height, x, y, r, a, b);
+  ASSERT_GT(io::parameter_deviation(cylinder, line, arc), 1e-3);  // the parametrisations differ
+  const std::optional<geom::NurbsCurve2> followed = io::line_following(cylinder, line, arc);
+  ASSERT_TRUE(followed.has_value());
+  EXPECT_EQ(followed->degree(), 1);
+  EXPECT_LE(io::parameter_deviation(cylinder, *followed, arc), 1e-13);
+  for (int i = 0; i <= 500; ++i) {
+    const double t = a + (b - a) * i / 500;
+    const geom::Vec2 uv = followed->evaluate(t);
+    EXPECT_NEAR(uv.y(), v, 1e-15);
+    EXPECT_LE((cylinder.evaluate(uv.x(), uv.y()) - arc.evaluate(t)).norm(), 1e-13) << t;
+  }
 }
 
 // Loops of one face that run close are exported on finer spans, the same curves; loops far
