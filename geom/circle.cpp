@@ -16,9 +16,9 @@ namespace {
 int arc_pieces(double start, double end) {
   constexpr double kTurn = 2.0 * std::numbers::pi;
   const double sweep = end - start;
-  if (!(std::isfinite(start) && std::isfinite(end) && sweep > 0.0 && sweep <= kTurn * (1.0 + 1e-15))) {
+  if (!(std::isfinite(start) && std::isfinite(end) && sweep > 0.0 && sweep <= kMaxArcTurns * kTurn * (1.0 + 1e-15))) {
     throw Error(ErrorCode::kInvalidArgument,
-                fmt::format("circle arc: sweep from {} to {} is not in (0, 2 pi]", start, end));
+                fmt::format("circle arc: sweep from {} to {} is not in (0, {} turns]", start, end, kMaxArcTurns));
   }
   return std::max(1, static_cast<int>(std::ceil(sweep / (0.5 * std::numbers::pi) - 1e-12)));
 }

@@ -7,8 +7,13 @@
 
 namespace brep::geom {
 
-// An arc of the unit circle from angle `start` to `end` (radians, end > start, at most one
-// turn) as rational quadratic pieces of at most a quarter turn each: control point k is
+// The most turns an arc may make: a thread's helical strip lies on a cylinder over a few
+// turns; the bound keeps the piece count finite.
+inline constexpr int kMaxArcTurns = 64;
+
+// An arc of the unit circle from angle `start` to `end` (radians, end > start, at most
+// kMaxArcTurns turns; past one turn it covers the circle again) as rational quadratic pieces
+// of at most a quarter turn each: control point k is
 // (cos_k, sin_k) with weight w_k, the curve's parameter runs over [start, end] and agrees
 // with the angle at the knots.
 struct UnitArc {

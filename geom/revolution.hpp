@@ -6,7 +6,8 @@
 
 namespace brep::geom {
 
-// The profile turned about the axis (origin, unit direction) by `angle` in (0, 2 pi],
+// The profile turned about the axis (origin, unit direction) by `angle` in (0, 2 pi] (or up to
+// kMaxArcTurns turns, the surface then covering itself),
 // counter-clockwise seen from the axis' tip. u runs along the circles over [0, angle], v
 // along the profile; Su x Sv points away from the axis where the profile climbs along the
 // axis direction. Profile points on the axis give degenerate (pole) edges.

@@ -124,14 +124,17 @@ std::optional<ElementarySurface> elementary_surface(const Handle(Geom_Surface)& 
   }
   const bool angular_v = type == GeomAbs_Sphere || type == GeomAbs_Torus;
   const double period_v = type == GeomAbs_Torus ? kTurn : 0.0;
-  // A face over more than a turn (a thread's helical strip) is not one patch of the surface.
-  if (u1 - u0 > kTurn * (1.0 + kWhole) || (period_v > 0.0 && v1 - v0 > kTurn * (1.0 + kWhole))) return std::nullopt;
-  // Whole turns start where the face does, so that its loops lie inside.
-  face_range(kTurn, u0, u0 + kTurn, u0, u1);
+  // A face over more than a turn (a thread's helical strip) lies on a patch that covers the
+  // surface more than once, over the face's own range; whole turns start where the face does,
+  // so that its loops lie inside.
+  const auto turns = [](double& a, double& b) {
+    if (b - a <= kTurn * (1.0 + kWhole)) face_range(kTurn, a, a + kTurn, a, b);
+  };
+  turns(u0, u1);
   if (type == GeomAbs_Sphere) {
     face_range(0.0, -0.5 * std::numbers::pi, 0.5 * std::numbers::pi, v0, v1);
   } else if (type == GeomAbs_Torus) {
-    face_range(kTurn, v0, v0 + kTurn, v0, v1);
+    turns(v0, v1);
   }
   if (!(u1 > u0) || !(v1 > v0) || !std::isfinite(v0) || !std::isfinite(v1)) return std::nullopt;
   std::optional<geom::NurbsSurface> surface = revolved_surface(adaptor, u0, u1, v0, v1);

@@ -16,8 +16,10 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
+// Past one turn too (occ/bottle.brep's thread lies on a cylinder from 0.12 to 12.45 radians).
 TEST(UnitArcParameter, TheArcAtTheParameterIsAtTheAngle) {
-  for (const auto& [start, end] : {std::pair{0.0, 2 * kPi}, {-1.0, 0.3}, {0.5, 0.5 + 1e-4}, {-kPi, 0.9 * kPi}}) {
+  for (const auto& [start, end] :
+       {std::pair{0.0, 2 * kPi}, {-1.0, 0.3}, {0.5, 0.5 + 1e-4}, {-kPi, 0.9 * kPi}, {0.12, 12.45}, {-3.0, 5.5 * kPi}}) {
     const NurbsCurve2 arc = circle_arc<2>(Vec2::Zero(), Vec2::UnitX(), Vec2::UnitY(), 1.0, start, end);
     double previous = -1e300;
     for (int k = 0; k <= 1000; ++k) {
@@ -33,6 +35,8 @@ TEST(UnitArcParameter, TheArcAtTheParameterIsAtTheAngle) {
     }
     for (double knot : interior_breaks(arc.knots(), 2)) EXPECT_NEAR(unit_arc_parameter(start, end, knot), knot, 1e-14);
   }
+  EXPECT_THROW(unit_arc(0.0, (kMaxArcTurns + 0.5) * 2 * kPi), Error);
+  EXPECT_THROW(unit_arc(1.0, 1.0), Error);
 }
 
 // The composed curve at parameter t, exactly.

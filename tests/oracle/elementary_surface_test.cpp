@@ -1,6 +1,6 @@
 // The engine's own NURBS form of OCCT's cylinders, cones, spheres and tori (import's fast
 // path) against OCCT's evaluation: the same points and normals at OCCT's parameters carried
-// through the maps, in right- and left-handed frames, over partial and whole turns.
+// through the maps, in right- and left-handed frames, over partial, whole and several turns.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -47,6 +47,10 @@ std::vector<Case> cases() {
     out.push_back({"torus", new Geom_ToroidalSurface(a, 4.0, 1.0), 0.0, 2 * kPi, 0.0, 2 * kPi});
     out.push_back({"torus part", new Geom_ToroidalSurface(a, 4.0, 1.0), 2.0, 3.0, -2.5, 1.0});
     out.push_back({"apple torus, outer part", new Geom_ToroidalSurface(a, 1.0, 1.5), 0.0, 2 * kPi, -1.0, 1.0});
+    // A thread's helical strip (occ/bottle.brep's lies on a cylinder from 0.12 to 12.45).
+    out.push_back({"cylinder over two turns", new Geom_CylindricalSurface(a, 2.5), 0.12, 12.45, 1.27, 3.73});
+    out.push_back({"torus over three turns of its tube", new Geom_ToroidalSurface(a, 4.0, 1.0), 0.5, 1.5, -1.0,
+                   -1.0 + 6 * kPi});
   }
   return out;
 }
@@ -77,10 +81,8 @@ TEST(ElementarySurface, PointsAndNormalsAgreeWithOcctAtTheMappedParameters) {
   }
 }
 
-TEST(ElementarySurface, AFaceOverMoreThanATurnOrAcrossTheAxisIsLeftToOcct) {
+TEST(ElementarySurface, AFaceAcrossTheAxisIsLeftToOcct) {
   const gp_Ax3 a = frame(true);
-  EXPECT_FALSE(io::elementary_surface(new Geom_CylindricalSurface(a, 1.0), 0.0, 4 * kPi, 0.0, 1.0))
-      << "a thread's strip wraps twice";
   EXPECT_FALSE(io::elementary_surface(new Geom_ConicalSurface(a, 0.4, 1.0), 0.0, 1.0, -5.0, 5.0)) << "both nappes";
   EXPECT_FALSE(io::elementary_surface(new Geom_ToroidalSurface(a, 1.0, 1.5), 0.0, 1.0, 0.0, 2 * kPi))
       << "an apple torus's whole tube crosses the axis";

@@ -11,7 +11,6 @@ namespace brep::test {
 
 const std::map<std::string, std::string>& known_bad_samples() {
   static const std::map<std::string, std::string> known = {
-      {"occ/bottle.brep", "face 5's pcurves leave its converted B-spline surface; volume off by 6e-4"},
       {"step/linkrods.step", "passes (volume within 1e-6 since the engine converts its own cylinders and tori), "
                              "but faces 25 and 26 (rational, degree 6 x 8) take 90 s to integrate"},
   };
