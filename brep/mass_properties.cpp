@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "geom/bounds.hpp"
 #include "geom/coordinate_crossings.hpp"
@@ -29,11 +30,76 @@ std::vector<double> cuts(const std::vector<double>& knots, int degree, double a,
   return out;
 }
 
-// F(u, v) = int_{u0}^{u} f(s, v) ds, span by span.
-void inner(const geom::NurbsSurface& s, const Integrand& f, int count, double u, double v, double* out,
+// Bisections that place a fold (to 2^-44 of its span: the kink then left inside a piece is
+// far below any quadrature tolerance).
+constexpr int kFoldBisections = 44;
+
+Vec3 normal_at(const geom::NurbsSurface& s, double u, double v) {
+  const geom::SurfaceD1 d = s.evaluate_d1(u, v);
+  return d.du.cross(d.dv);
+}
+
+// Where the surface folds over along u between a and b at this v (Sv vanishes and the normal
+// turns over: step/linkrods.step's faces 25 and 26 do, inside their domains), |Su x Sv| has a
+// kink that adaptive quadrature can only bisect towards, and it did at every outer node (face
+// 25's area: 25830 outer nodes of 500 evaluations each). Normals at a and b that point apart
+// mark one fold (on a surface known to fold: a span may also turn its normal that far);
+// bisection on n(u) . n(a) places it.
+std::optional<double> fold(const geom::NurbsSurface& s, double v, double a, double b, const Vec3& na, const Vec3& nb) {
+  if (!(na.dot(nb) < 0.0)) return std::nullopt;
+  for (int i = 0; i < kFoldBisections; ++i) {
+    const double m = 0.5 * (a + b);
+    (normal_at(s, m, v).dot(na) < 0.0 ? b : a) = m;
+  }
+  return 0.5 * (a + b);
+}
+
+// Samples per knot span and direction of the fold test below: neighbours then lie a quarter
+// span apart, across which no unfolded patch turns its normal by a right angle.
+constexpr int kFoldSamples = 4;
+
+// Whether the surface may fold: neighbouring normals of a grid (kFoldSamples per span) that
+// point apart. Only such surfaces pay for the search for folds in every inner integral.
+bool may_fold(const geom::NurbsSurface& s) {
+  const auto grid = [](const std::vector<double>& c) {
+    std::vector<double> out;
+    for (std::size_t i = 0; i + 1 < c.size(); ++i) {
+      for (int k = 0; k < kFoldSamples; ++k) out.push_back(c[i] + (c[i + 1] - c[i]) * k / kFoldSamples);
+    }
+    out.push_back(c.back());
+    return out;
+  };
+  const std::vector<double> us = grid(cuts(s.knots_u(), s.degree_u(), s.first_u(), s.last_u()));
+  const std::vector<double> vs = grid(cuts(s.knots_v(), s.degree_v(), s.first_v(), s.last_v()));
+  std::vector<Vec3> below;
+  for (const double v : vs) {
+    std::vector<Vec3> row;
+    for (const double u : us) row.push_back(normal_at(s, u, v));
+    for (std::size_t i = 0; i < row.size(); ++i) {
+      if (i > 0 && row[i].dot(row[i - 1]) < 0.0) return true;
+      if (!below.empty() && row[i].dot(below[i]) < 0.0) return true;
+    }
+    below = std::move(row);
+  }
+  return false;
+}
+
+// F(u, v) = int_{u0}^{u} f(s, v) ds, span by span; with `folds`, cut where the surface folds.
+void inner(const geom::NurbsSurface& s, const Integrand& f, int count, double u, double v, bool folds, double* out,
            const geom::QuadratureOptions& options) {
   std::fill(out, out + count, 0.0);
-  const std::vector<double> c = cuts(s.knots_u(), s.degree_u(), s.first_u(), u);
+  const std::vector<double> spans = cuts(s.knots_u(), s.degree_u(), s.first_u(), u);
+  std::vector<double> c = spans;
+  if (folds) {
+    c.resize(1);
+    Vec3 previous = normal_at(s, spans.front(), v);
+    for (std::size_t i = 1; i < spans.size(); ++i) {
+      const Vec3 n = normal_at(s, spans[i], v);
+      if (const std::optional<double> at = fold(s, v, spans[i - 1], spans[i], previous, n)) c.push_back(*at);
+      c.push_back(spans[i]);
+      previous = n;
+    }
+  }
   double piece[16];
   for (std::size_t i = 0; i + 1 < c.size(); ++i) {
     geom::integrate([&](double x, double* y) { f(s.evaluate_d1(x, v), y); }, count, c[i], c[i + 1], piece, options);
@@ -125,6 +191,7 @@ void region_integral(const TrimmedPatch& patch, const Integrand& f, int count, d
   local.max_bisections = std::min(options.max_bisections, kOuterBisections);
   inner_options.max_bisections = std::min(options.max_bisections, kInnerBisections);
   const double flat_v = kFlatSegment * (s.last_v() - s.first_v());
+  const bool folds = may_fold(s);
   double piece[16];
   for (const CsgNode& node : patch.region.nodes()) {
     for (const TrimSegment& seg : node.loop.segments()) {
@@ -143,7 +210,7 @@ void region_integral(const TrimmedPatch& patch, const Integrand& f, int count, d
               Vec2 d[2];
               near.derivatives(x, 1, d);
               d[0] += origin;
-              inner(s, f, count, d[0].x(), d[0].y(), y, inner_options);
+              inner(s, f, count, d[0].x(), d[0].y(), folds, y, inner_options);
               for (int k = 0; k < count; ++k) y[k] *= d[1].y();
             },
             count, t[i], t[i + 1], piece, local);

@@ -40,6 +40,22 @@ TEST(MassProperties, PlaneWithCircularLakes) {
   EXPECT_NEAR(patch_area(patch) / (12 - kPi * (0.25 + 0.5625)), 1.0, 1e-13);
 }
 
+// S(u, v) = (u^2, v, 0) over [-1, 2] x [0, 1.5] folds over at u = 0 (Su vanishes, the normal
+// turns over), as some imported faces do inside their domains (step/linkrods.step's 25 and 26):
+// the area counts both sheets, 1.5 (1 + 4), where the signed integral would give 1.5 (4 - 1).
+TEST(MassProperties, AFoldedSurfaceCountsBothSheets) {
+  const geom::NurbsSurface folded(2, 1, {-1, -1, -1, 2, 2, 2}, {0, 0, 1.5, 1.5}, 3, 2,
+                                  {Vec3(1, 0, 0), Vec3(1, 1.5, 0), Vec3(-2, 0, 0), Vec3(-2, 1.5, 0), Vec3(4, 0, 0),
+                                   Vec3(4, 1.5, 0)});
+  ASSERT_NEAR(folded.evaluate(0.3, 0.7).x(), 0.09, 1e-15);
+  const TrimmedPatch patch{folded, CsgTree2D::from_handedness({rectangle(-1, 2, 0, 1.5)}, 1e-9), false};
+  EXPECT_NEAR(patch_area(patch), 7.5, 1e-12);
+  // A lake across the fold: [-0.5, 1] x [0.5, 1] removes 0.5 (0.25 + 1).
+  std::vector<TrimLoop> loops{rectangle(-1, 2, 0, 1.5), rectangle(-0.5, 1, 0.5, 1).reversed()};
+  const TrimmedPatch holed{folded, CsgTree2D::from_handedness(loops, 1e-9), false};
+  EXPECT_NEAR(patch_area(holed), 7.5 - 0.625, 1e-12);
+}
+
 TEST(MassProperties, SphereOctantAndBandFromSubRectangles) {
   const double r = 1.25;
   const geom::NurbsSurface sphere = geom::sphere_surface(Vec3(0.3, 0.2, 0.1), r);

@@ -10,10 +10,8 @@
 namespace brep::test {
 
 const std::map<std::string, std::string>& known_bad_samples() {
-  static const std::map<std::string, std::string> known = {
-      {"step/linkrods.step", "passes (volume within 1e-6 since the engine converts its own cylinders and tori), "
-                             "but faces 25 and 26 (rational, degree 6 x 8) take 90 s to integrate"},
-  };
+  // None at present; entries name the file and the reason.
+  static const std::map<std::string, std::string> known = {};
   return known;
 }
 
