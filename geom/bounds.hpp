@@ -25,4 +25,9 @@ template <int Dim>
 Box<Dim> tight_box(const NurbsCurve<Dim>& c);
 Box3 tight_box(const NurbsSurface& s);
 
+// The box of the curve's own points (not of its control points): each coordinate's extremes,
+// sampled on every Bezier piece and refined by golden-section search, to rounding.
+template <int Dim>
+Box<Dim> extent_box(const NurbsCurve<Dim>& c);
+
 }  // namespace brep::geom

@@ -47,16 +47,22 @@ UnitArc unit_arc(double start, double end) {
 }
 
 double unit_arc_parameter(double start, double end, double angle) {
+  return unit_arc_parameter_jet(start, end, angle, angle)[0];
+}
+
+std::array<double, 4> unit_arc_parameter_jet(double start, double end, double angle, double inside) {
   const int arcs = arc_pieces(start, end);
   const double step = (end - start) / arcs;
   // A rational quadratic arc with end weights 1 is the stereographic (tangent half-angle)
   // parametrisation of its piece: tan((angle - mid) / 2) runs linearly from -tan(step / 4)
   // to tan(step / 4). Angles just outside the arc extend its first or last piece.
-  const int i = std::clamp(static_cast<int>(std::floor((angle - start) / step)), 0, arcs - 1);
+  const int i = std::clamp(static_cast<int>(std::floor((inside - start) / step)), 0, arcs - 1);
   const double piece_start = i == 0 ? start : start + i * step;
   const double mid = start + (i + 0.5) * step;
-  const double s = 0.5 * (1.0 + std::tan(0.5 * (angle - mid)) / std::tan(0.25 * step));
-  return piece_start + s * step;
+  const double t = std::tan(0.5 * (angle - mid)), scale = 1.0 / std::tan(0.25 * step);
+  // d tan(x / 2) / dx = (1 + tan^2) / 2.
+  const double slope = 0.25 * step * scale * (1.0 + t * t);
+  return {piece_start + 0.5 * (1.0 + t * scale) * step, slope, slope * t, 0.5 * slope * (3.0 * t * t + 1.0)};
 }
 
 template <int Dim>

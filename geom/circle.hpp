@@ -1,6 +1,7 @@
 #pragma once
 // Exact rational quadratic circles and arcs (The NURBS Book, A7.1).
 
+#include <array>
 #include <vector>
 
 #include "geom/nurbs_curve.hpp"
@@ -25,6 +26,10 @@ UnitArc unit_arc(double start, double end);
 // The parameter of unit_arc(start, end) at which the arc is at `angle` (the inverse of its
 // parametrisation; exact to rounding, monotone, and the identity at the knots).
 double unit_arc_parameter(double start, double end, double angle);
+// The same with its first three derivatives along the angle, on the piece of the arc that
+// holds the angle `inside` (at a knot between pieces the map is only C1: the piece decides
+// the higher derivatives).
+std::array<double, 4> unit_arc_parameter_jet(double start, double end, double angle, double inside);
 
 // The arc center + r (cos a * x_axis + sin a * y_axis), a in [start, end]; x_axis and
 // y_axis orthonormal (checked).

@@ -1,22 +1,27 @@
 #include "geom/coordinate_map.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <optional>
 #include <utility>
 
-#include <Eigen/Dense>
 #include <fmt/format.h>
 
 #include "base/error.hpp"
 #include "geom/circle.hpp"
 #include "geom/coordinate_crossings.hpp"
-#include "geom/fitting.hpp"
 #include "geom/joining.hpp"
 #include "geom/knot_vector.hpp"
 #include "geom/line_segment.hpp"
+#include "geom/splitting.hpp"
 
 namespace brep::geom {
+
+std::array<double, 4> CoordinateMap::jet(double x, double inside) const {
+  if (!arc_) return {x, 1.0, 0.0, 0.0};
+  return unit_arc_parameter_jet(start_, end_, x, inside);
+}
 
 CoordinateMap CoordinateMap::arc(double start, double end) {
   CoordinateMap map;
@@ -34,9 +39,9 @@ namespace {
 
 // Spans shorter than this (relative to the stretch) are merged into their neighbours.
 constexpr double kShortestSpan = 1e-6;
-// Quintic: the composed curves are smooth between their breaks, and a quintic fit needs far
-// fewer control points there than a cubic one.
-constexpr int kDegree = 5;
+// Degree 7: the composed curves are smooth between their breaks, and a Hermite fit of degree
+// 7 (C3, interpolating values and three derivatives) needs far fewer spans than a quintic.
+constexpr int kDegree = 7;
 
 // The range of coordinate `axis` over the control points (which bounds the curve's).
 std::pair<double, double> range(const NurbsCurve2& c, int axis) {
@@ -79,12 +84,30 @@ bool is_monotone(const NurbsCurve2& c, int axis) {
   return up || down;
 }
 
+// The composed curve t -> (u(c(t).x), v(c(t).y)) with its first three derivatives, on the
+// side of the maps' breaks where `inside` lies.
+using Jet = std::array<Vec2, 4>;
 class MappedCurve {
  public:
   MappedCurve(const NurbsCurve2& c, const CoordinateMap& u, const CoordinateMap& v) : c_(c), u_(u), v_(v) {}
-  Eigen::Vector2d operator()(double t) const {
-    const Eigen::Vector2d p = c_.evaluate(t);
+  Vec2 operator()(double t) const {
+    const Vec2 p = c_.evaluate(t);
     return {u_(p.x()), v_(p.y())};
+  }
+  Jet jet(double t, const Vec2& inside) const {
+    Vec2 d[4];
+    c_.derivatives(t, 3, d);
+    const std::array<double, 4> m[2] = {u_.jet(d[0].x(), inside.x()), v_.jet(d[0].y(), inside.y())};
+    Jet out;
+    for (int axis = 0; axis < 2; ++axis) {
+      const double c1 = d[1][axis], c2 = d[2][axis], c3 = d[3][axis];
+      // The chain rule (Faa di Bruno) up to the third derivative.
+      out[0][axis] = m[axis][0];
+      out[1][axis] = m[axis][1] * c1;
+      out[2][axis] = m[axis][2] * c1 * c1 + m[axis][1] * c2;
+      out[3][axis] = m[axis][3] * c1 * c1 * c1 + 3.0 * m[axis][2] * c1 * c2 + m[axis][1] * c3;
+    }
+    return out;
   }
 
  private:
@@ -93,71 +116,114 @@ class MappedCurve {
   const CoordinateMap& v_;
 };
 
-// The least-squares fit of f over the stretch [a, b] of c, of degree max(kDegree, c's) on
-// c's knots there (multiplicities raised with the degree, so the fit is as smooth as c),
-// halving every span where the fit strays by more than half the tolerance (checked at the
-// samples and halfway between them; the margin covers the error between those). Nothing when
-// `spans` runs out first; it is decreased by the spans used.
+using Bezier = std::array<Vec2, kDegree + 1>;
+
+// The Bezier over [a, a + h] with the values and first three derivatives ja, jb at its ends
+// (Hermite interpolation of degree 7: the k-th derivative at an end fixes the k-th forward
+// difference there).
+Bezier hermite_bezier(const Jet& ja, const Jet& jb, double h) {
+  Bezier p;
+  p[0] = ja[0];
+  p[1] = p[0] + h / 7.0 * ja[1];
+  p[2] = 2.0 * p[1] - p[0] + h * h / 42.0 * ja[2];
+  p[3] = 3.0 * p[2] - 3.0 * p[1] + p[0] + h * h * h / 210.0 * ja[3];
+  p[7] = jb[0];
+  p[6] = p[7] - h / 7.0 * jb[1];
+  p[5] = 2.0 * p[6] - p[7] + h * h / 42.0 * jb[2];
+  p[4] = 3.0 * p[5] - 3.0 * p[6] + p[7] - h * h * h / 210.0 * jb[3];
+  return p;
+}
+
+Vec2 bezier_point(Bezier p, double s) {
+  for (int r = kDegree; r > 0; --r) {
+    for (int i = 0; i < r; ++i) p[i] = (1.0 - s) * p[i] + s * p[i + 1];
+  }
+  return p[0];
+}
+
+// Whether the Hermite Bezier between two knots of the fit stays within `tolerance` of f:
+// checked at the quarters, where its error (that of Hermite interpolation, ~ (s (1 - s))^4)
+// is near its largest; the margin of two in the caller covers the rest.
+bool hermite_fits(const MappedCurve& f, double a, const Jet& ja, double b, const Jet& jb, double tolerance) {
+  const Bezier bezier = hermite_bezier(ja, jb, b - a);
+  for (double s : {0.25, 0.5, 0.75}) {
+    if (!((bezier_point(bezier, s) - f(a + s * (b - a))).norm() <= tolerance)) return false;
+  }
+  return true;
+}
+
+// The B-spline of the Hermite Beziers between the knots x, span k from the jet right[k] at
+// x[k] to left[k + 1] at x[k + 1]. Where the two jets at a knot agree the spans join C3 and
+// the knot is fourfold (its middle control points are blossoms with the neighbouring knots,
+// extended from either side); elsewhere they join C0 (sevenfold, each span's own points).
+NurbsCurve2 hermite_spline(const std::vector<double>& x, const std::vector<Jet>& left, const std::vector<Jet>& right) {
+  const std::size_t n = x.size() - 1;
+  std::vector<Bezier> spans;
+  for (std::size_t k = 0; k < n; ++k) spans.push_back(hermite_bezier(right[k], left[k + 1], x[k + 1] - x[k]));
+  std::vector<double> knots(kDegree + 1, x.front());
+  std::vector<Vec2> points(spans.front().begin(), spans.front().begin() + 4);
+  for (std::size_t k = 1; k < n; ++k) {
+    const Bezier& l = spans[k - 1];
+    const Bezier& r = spans[k];
+    if (left[k] == right[k]) {
+      const double hl = x[k] - x[k - 1], hr = x[k + 1] - x[k];
+      points.insert(points.end(), {l[4], l[4] + (hl + hr) / hl * (l[5] - l[4]), r[2] - hl / hr * (r[3] - r[2]), r[3]});
+      knots.insert(knots.end(), 4, x[k]);
+    } else {
+      points.insert(points.end(), {l[4], l[5], l[6], l[7], r[1], r[2], r[3]});
+      knots.insert(knots.end(), kDegree, x[k]);
+    }
+  }
+  points.insert(points.end(), spans.back().begin() + 4, spans.back().end());
+  knots.insert(knots.end(), kDegree + 1, x.back());
+  return NurbsCurve2(kDegree, std::move(knots), std::move(points));
+}
+
+// The fit of f over the stretch [a, b] of c: Hermite quintics between c's knots there, each
+// halved until it stays within half the tolerance. A span too short to halve that still
+// strays (the last span of an approximated pcurve, a hook shorter than the shortest span
+// whose derivatives are far off the rest) gets its chord instead, joined C0. Nothing when
+// `spans` runs out first (or the chord strays too); it is decreased by the spans used.
 std::optional<NurbsCurve2> fit(const MappedCurve& f, const NurbsCurve2& c, double a, double b, double tolerance,
                                int& spans) {
-  const int p = c.degree(), q = std::max(kDegree, p);
-  // Distinct knots inside (a, b) with their multiplicities. Knots a hair apart (or from the
-  // ends: a crossing next to a knot) would make spans no sample can pin down, whose control
-  // points then fly off (a spike 1e-14 long that the Green integrals of mass properties see).
+  // Knots a hair apart (or from the ends: a crossing next to a knot) would only make spans
+  // too short to matter.
   const double shortest = kShortestSpan * (b - a);
-  std::vector<std::pair<double, int>> inner;
-  for (double k : interior_breaks(c.knots(), p)) {
-    if (k - (inner.empty() ? a : inner.back().first) > shortest && b - k > shortest) {
-      inner.emplace_back(k, multiplicity(c.knots(), k) + q - p);
+  std::vector<double> breaks{a};
+  for (double k : interior_breaks(c.knots(), c.degree())) {
+    if (k - breaks.back() > shortest && b - k > shortest) breaks.push_back(k);
+  }
+  breaks.push_back(b);
+  const Vec2 inside = c.evaluate(0.5 * (a + b));
+  std::vector<double> x{a};
+  std::vector<Jet> left{f.jet(a, inside)}, right;
+  for (std::size_t s = 1; s < breaks.size(); ++s) {
+    // The span from x.back() to the last pending end is fitted or halved, left to right.
+    std::vector<std::pair<double, Jet>> pending{{breaks[s], f.jet(breaks[s], inside)}};
+    while (!pending.empty()) {
+      const double lo = x.back(), hi = pending.back().first;
+      Jet from = left.back(), to = pending.back().second;
+      bool fits = hermite_fits(f, lo, from, hi, to, 0.5 * tolerance);
+      const double mid = 0.5 * (lo + hi);
+      if (!fits && !(hi - lo > shortest && mid > lo && mid < hi)) {
+        const Vec2 slope = (to[0] - from[0]) / (hi - lo);
+        from = {from[0], slope, Vec2::Zero(), Vec2::Zero()};
+        to = {to[0], slope, Vec2::Zero(), Vec2::Zero()};
+        if (!hermite_fits(f, lo, from, hi, to, 0.5 * tolerance)) return std::nullopt;
+        fits = true;
+      }
+      if (fits) {
+        if (--spans < 0) return std::nullopt;
+        right.push_back(from);
+        x.push_back(hi);
+        left.push_back(to);
+        pending.pop_back();
+        continue;
+      }
+      pending.emplace_back(mid, f.jet(mid, inside));
     }
   }
-  constexpr int kSamplesPerSpan = 2 * (kDegree + 1);
-  for (;;) {
-    if (static_cast<int>(inner.size()) + 1 > spans) return std::nullopt;
-    std::vector<double> knots(static_cast<std::size_t>(q + 1), a), breaks{a};
-    for (const auto& [k, mult] : inner) {
-      knots.insert(knots.end(), static_cast<std::size_t>(mult), k);
-      breaks.push_back(k);
-    }
-    knots.insert(knots.end(), static_cast<std::size_t>(q + 1), b);
-    breaks.push_back(b);
-    std::vector<double> t;
-    for (std::size_t s = 0; s + 1 < breaks.size(); ++s) {
-      for (int i = 0; i < kSamplesPerSpan; ++i) t.push_back(breaks[s] + (breaks[s + 1] - breaks[s]) * i / kSamplesPerSpan);
-    }
-    t.push_back(b);
-    std::vector<Eigen::Vector2d> points;
-    for (double x : t) points.push_back(f(x));
-    std::optional<NurbsCurve2> fitted;
-    try {
-      fitted = least_squares_on_knots<2>(points, q, std::move(knots), t);
-    } catch (const Error& e) {
-      if (e.code() != ErrorCode::kSingular) throw;
-      return std::nullopt;
-    }
-    const NurbsCurve2& curve = *fitted;
-    std::vector<std::pair<double, int>> refined;
-    bool fits = true;
-    for (std::size_t s = 0; s + 1 < breaks.size(); ++s) {
-      double error = 0.0;
-      for (int i = 0; i < kSamplesPerSpan && error <= 0.5 * tolerance; ++i) {
-        const std::size_t k = s * kSamplesPerSpan + static_cast<std::size_t>(i);
-        const double mid = 0.5 * (t[k] + t[k + 1]);
-        error = std::max({error, (curve.evaluate(t[k]) - points[k]).norm(), (curve.evaluate(mid) - f(mid)).norm()});
-      }
-      if (s > 0) refined.push_back(inner[s - 1]);
-      if (error > 0.5 * tolerance) {
-        fits = false;
-        refined.emplace_back(0.5 * (breaks[s] + breaks[s + 1]), 1);
-        if (!(refined.back().first > breaks[s] && refined.back().first < breaks[s + 1])) return std::nullopt;
-      }
-    }
-    if (fits) {
-      spans -= static_cast<int>(inner.size()) + 1;
-      return fitted;
-    }
-    inner = std::move(refined);
-  }
+  return hermite_spline(x, left, right);
 }
 
 // c's knots where it is C1 or less and the parameters where it crosses a break of either map:
@@ -215,7 +281,10 @@ NurbsCurve2 mapped_curve(const NurbsCurve2& c, const CoordinateMap& u, const Coo
   const std::vector<double> cuts = smooth_stretches(c, u, v);
   int spans = max_spans;
   for (std::size_t s = 0; s + 1 < cuts.size(); ++s) {
-    std::optional<NurbsCurve2> piece = fit(f, c, cuts[s], cuts[s + 1], tolerance, spans);
+    // Each stretch on its own, so that its ends' derivatives are those of its own side of a
+    // corner.
+    const NurbsCurve2 stretch = cuts.size() == 2 ? c : segment(c, cuts[s], cuts[s + 1]);
+    std::optional<NurbsCurve2> piece = fit(MappedCurve(stretch, u, v), stretch, cuts[s], cuts[s + 1], tolerance, spans);
     if (!piece) {
       throw Error(ErrorCode::kNotConverged,
                   fmt::format("mapped_curve: {} knot spans do not reach the tolerance {}", max_spans, tolerance));

@@ -84,16 +84,21 @@ std::optional<NurbsCurve2> affine_preimage(const NurbsSurface& s, const NurbsCur
   const Vec3 p00 = s.control_point(0, 0);
   const Vec3 a = (s.control_point(1, 0) - p00) / (s.last_u() - s.first_u());
   const Vec3 b = (s.control_point(0, 1) - p00) / (s.last_v() - s.first_v());
-  // The normal equations of q = p00 + a (u - u0) + b (v - v0), solved by Cramer's rule.
+  return affine_preimage(p00, a, b, Vec2(s.first_u(), s.first_v()), c);
+}
+
+std::optional<NurbsCurve2> affine_preimage(const Vec3& origin, const Vec3& a, const Vec3& b, const Vec2& uv0,
+                                           const NurbsCurve3& c) {
+  // The normal equations of q = origin + a (u - u0) + b (v - v0), solved by Cramer's rule.
   const double aa = a.dot(a), ab = a.dot(b), bb = b.dot(b);
   const double det = aa * bb - ab * ab;
   if (!(det > 0.0)) return std::nullopt;
   std::vector<Vec3> points;
   for (const Vec4& h : c.homogeneous_points()) {
     const double w = h[3];
-    const Vec3 d = h.head<3>() / w - p00;
-    const double u = s.first_u() + (bb * a.dot(d) - ab * b.dot(d)) / det;
-    const double v = s.first_v() + (aa * b.dot(d) - ab * a.dot(d)) / det;
+    const Vec3 d = h.head<3>() / w - origin;
+    const double u = uv0.x() + (bb * a.dot(d) - ab * b.dot(d)) / det;
+    const double v = uv0.y() + (aa * b.dot(d) - ab * a.dot(d)) / det;
     points.emplace_back(w * u, w * v, w);
   }
   return NurbsCurve2::from_homogeneous(c.degree(), c.knots(), std::move(points));

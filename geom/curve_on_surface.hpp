@@ -22,6 +22,10 @@ std::optional<NurbsCurve3> exact_image(const NurbsSurface& s, const NurbsCurve2&
 // homogeneous control point's foot in the plane, weights and knots kept. Exact when c lies in
 // the plane (the image of the result is then c at every parameter, not only as a point set).
 std::optional<NurbsCurve2> affine_preimage(const NurbsSurface& s, const NurbsCurve3& c);
+// The same for the plane q(u, v) = origin + a (u - uv0.x) + b (v - uv0.y); nullopt where a
+// and b are parallel.
+std::optional<NurbsCurve2> affine_preimage(const Vec3& origin, const Vec3& a, const Vec3& b, const Vec2& uv0,
+                                           const NurbsCurve3& c);
 
 // Whether S is affine: degree 1 x 1, polynomial, with a parallelogram net.
 bool is_affine(const NurbsSurface& s, double tolerance);

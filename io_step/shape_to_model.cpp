@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <optional>
 
 #include <BRepBuilderAPI_NurbsConvert.hxx>
@@ -16,6 +17,8 @@
 #include <Geom2d_TrimmedCurve.hxx>
 #include <GeomConvert.hxx>
 #include <GeomAdaptor_Surface.hxx>
+#include <gp_Ax3.hxx>
+#include <gp_Pln.hxx>
 #include <Geom_BSplineCurve.hxx>
 #include <Geom_BSplineSurface.hxx>
 #include <Geom_RectangularTrimmedSurface.hxx>
@@ -40,8 +43,11 @@
 #include <tbb/parallel_for.h>
 
 #include "base/error.hpp"
+#include "geom/bounds.hpp"
+#include "geom/curve_on_surface.hpp"
 #include "geom/reparametrization.hpp"
 #include "io_step/elementary_surface.hpp"
+#include "io_step/face_pcurves.hpp"
 #include "io_step/occt_geometry.hpp"
 #include "io_step/occt_shape.hpp"
 
@@ -66,15 +72,34 @@ const char* surface_type_name(const Handle(Geom_Surface)& s) {
   }
 }
 
+// The box of the loops' own points.
+geom::Box2 loops_extent(const std::vector<TrimLoop>& loops) {
+  geom::Box2 box;
+  for (const TrimLoop& loop : loops) {
+    for (const TrimSegment& s : loop.segments()) box.extend(geom::extent_box(s.curve));
+  }
+  return box;
+}
+
 // The face's surface as a B-spline restricted to the face's parameter range, in the
 // parametrisation its pcurves use; `period_u`, `period_v` get the periods of periodic
-// directions (0 otherwise), so that loops can be moved into the domain by whole periods.
-geom::NurbsSurface face_surface(const TopoDS_Face& face, double& period_u, double& period_v) {
+// directions (0 otherwise), so that loops can be moved into the domain by whole periods. An
+// unbounded surface (a plane) is cut to its loops' box; the rest to OCCT's parameter bounds
+// of the face.
+geom::NurbsSurface face_surface(const TopoDS_Face& face, const std::vector<TrimLoop>& loops, double& period_u,
+                                double& period_v) {
   const Handle(Geom_Surface) surface = BRep_Tool::Surface(face);
   if (surface.IsNull()) throw Error(ErrorCode::kUnsupported, "the face has no surface");
-  Standard_Real u0, u1, v0, v1;
-  BRepTools::UVBounds(face, u0, u1, v0, v1);
   Handle(Geom_BSplineSurface) bs = Handle(Geom_BSplineSurface)::DownCast(surface->Copy());
+  Standard_Real u0, u1, v0, v1;
+  if (bs.IsNull() && GeomAdaptor_Surface(surface).GetType() == GeomAbs_Plane) {
+    // OCCT's BRepTools::UVBounds would project every edge of a plane without stored pcurves
+    // once more; the loops' own box is what it computes.
+    const geom::Box2 box = loops_extent(loops);
+    u0 = box.min.x(), u1 = box.max.x(), v0 = box.min.y(), v1 = box.max.y();
+  } else {
+    BRepTools::UVBounds(face, u0, u1, v0, v1);
+  }
   if (bs.IsNull()) {
     bs = GeomConvert::SurfaceToBSplineSurface(new Geom_RectangularTrimmedSurface(surface, u0, u1, v0, v1));
   }
@@ -127,22 +152,62 @@ double pcurve_deviation(const TopoDS_Edge& edge, const Geom2d_Curve& c, const Ge
   return worst;
 }
 
-// The pcurve of the oriented edge on the face, as the wire traverses it. With `surface` (the
-// face's, located), a pcurve that strays from its 3D edge by more than `trusted` at the
-// samples is refused (LeftToOcct): some files carry pcurves that only OCCT's re-projection
-// makes agree with their edges.
-geom::NurbsCurve2 pcurve(const TopoDS_Edge& edge, const TopoDS_Face& face, const Geom_Surface* surface = nullptr,
-                         double trusted = 0.0) {
-  Standard_Real f, l;
-  const Handle(Geom2d_Curve) c = BRep_Tool::CurveOnSurface(edge, face, f, l);
+// The shell's edges: the map their EdgeIds index, and their entries in the solid's table.
+struct ShellEdges {
+  TopTools_IndexedMapOfShape map;
+  std::vector<Edge> table;
+};
+
+// Where a face's pcurves come from: those stored on its edges (checked against the edges
+// within `trusted` where `surface` is set), else for a plane the preimages of the edges' 3D
+// curves (BREP files written by OCCT leave a plane's pcurves out, and OCCT would project the
+// edge again on every request for one).
+struct PcurveSource {
+  PcurveSource(const TopoDS_Face& f, const ShellEdges& e, double t) : face(f), stored(f), edges(e), trusted(t) {
+    const Handle(Geom_Surface) s = BRep_Tool::Surface(face);
+    if (trusted > 0.0) surface = s;
+    if (!s.IsNull() && GeomAdaptor_Surface(s).GetType() == GeomAbs_Plane) plane = GeomAdaptor_Surface(s).Plane().Position();
+  }
+  const TopoDS_Face& face;
+  FacePcurves stored;
+  const ShellEdges& edges;
+  double trusted;
+  Handle(Geom_Surface) surface;
+  std::optional<gp_Ax3> plane;
+};
+
+std::optional<geom::NurbsCurve2> plane_pcurve(const TopoDS_Edge& edge, const PcurveSource& source) {
+  if (!source.plane) return std::nullopt;
+  const int index = source.edges.map.FindIndex(edge);
+  if (index == 0 || !source.edges.table[static_cast<std::size_t>(index - 1)].curve) return std::nullopt;
+  const auto vec = [](const gp_XYZ& p) { return geom::Vec3(p.X(), p.Y(), p.Z()); };
+  const gp_Ax3& frame = *source.plane;
+  return geom::affine_preimage(vec(frame.Location().XYZ()), vec(frame.XDirection().XYZ()),
+                               vec(frame.YDirection().XYZ()), geom::Vec2::Zero(),
+                               *source.edges.table[static_cast<std::size_t>(index - 1)].curve);
+}
+
+// The pcurve of the oriented edge on the face, as the wire traverses it. A pcurve that strays
+// from its 3D edge by more than `source.trusted` at the samples is refused (LeftToOcct):
+// some files carry pcurves that only OCCT's re-projection makes agree with their edges.
+geom::NurbsCurve2 pcurve(const TopoDS_Edge& edge, PcurveSource& source) {
+  const auto oriented = [&](geom::NurbsCurve2 c) {
+    return edge.Orientation() == TopAbs_REVERSED ? geom::reversed(c) : c;
+  };
+  EdgePcurve found = source.stored.find(edge);
+  if (found.curve.IsNull()) {
+    if (std::optional<geom::NurbsCurve2> c = plane_pcurve(edge, source)) return oriented(std::move(*c));
+    found.curve = BRep_Tool::CurveOnSurface(edge, source.face, found.first, found.last);
+  }
+  const Handle(Geom2d_Curve)& c = found.curve;
+  const double f = found.first, l = found.last;
   if (c.IsNull()) throw Error(ErrorCode::kUnsupported, "an edge has no pcurve on the face");
-  if (surface && pcurve_deviation(edge, *c, *surface) > trusted) {
+  if (!source.surface.IsNull() && pcurve_deviation(edge, *c, *source.surface) > source.trusted) {
     throw LeftToOcct("a pcurve strays from its edge by more than the edge's tolerance");
   }
   const Handle(Geom2d_BSplineCurve) bs = Handle(Geom2d_BSplineCurve)::DownCast(c);
-  geom::NurbsCurve2 out = bs.IsNull() ? from_occt(*Geom2dConvert::CurveToBSplineCurve(new Geom2d_TrimmedCurve(c, f, l)))
-                                      : from_occt(*bs, f, l);
-  return edge.Orientation() == TopAbs_REVERSED ? geom::reversed(out) : out;
+  return oriented(bs.IsNull() ? from_occt(*Geom2dConvert::CurveToBSplineCurve(new Geom2d_TrimmedCurve(c, f, l)))
+                              : from_occt(*bs, f, l));
 }
 
 // Whether the face's surface converts to a B-spline in its own parametrisation, so that its
@@ -182,63 +247,65 @@ NurbsFace nurbs_face(const TopoDS_Face& face) {
   return out;
 }
 
-// Planar faces may come without pcurves (BREP files written by OCCT leave them out): OCCT then
-// projects the edge onto the plane on every request, and wire exploration and conversion ask
-// for each pcurve more than once. Stored once, they are looked up instead. The shape gains
-// the representations it implied; its geometry is unchanged.
-void store_plane_pcurves(const TopoDS_Face& face) {
-  if (GeomAdaptor_Surface(BRep_Tool::Surface(face)).GetType() != GeomAbs_Plane) return;
-  BRep_Builder builder;
-  for (TopExp_Explorer e(face, TopAbs_EDGE); e.More(); e.Next()) {
-    const TopoDS_Edge& edge = TopoDS::Edge(e.Current());
-    Standard_Real f, l;
-    Standard_Boolean stored = Standard_True;
-    const Handle(Geom2d_Curve) c = BRep_Tool::CurveOnSurface(edge, face, f, l, &stored);
-    if (!stored && !c.IsNull()) builder.UpdateEdge(edge, c, face, BRep_Tool::Tolerance(edge));
-  }
-}
+// One use of an edge in a wire: the edge as the wire holds it, its pcurve as the wire
+// traverses it.
+struct EdgeUse {
+  TopoDS_Edge edge;
+  geom::NurbsCurve2 curve;
+};
 
-std::vector<TopoDS_Edge> explored_edges(const TopoDS_Wire& wire, const TopoDS_Face& face) {
-  std::vector<TopoDS_Edge> out;
-  for (BRepTools_WireExplorer e(wire, face); e.More(); e.Next()) out.push_back(e.Current());
-  return out;
-}
+// The pcurves' points a traversal must not take for one (relative to the next nearest
+// candidate): where two continuations of a loop start about as near, it is left to OCCT.
+constexpr double kClearlyNearest = 1e-3;
 
-// The wire's edges in the order they are traversed, chained by their vertices where each
-// edge's end is the start of exactly one other: OCCT's wire explorer, which also weighs the
-// pcurves where a vertex is ambiguous (a seam's, a pole's), costs a tenth of the import of a
-// .brep file (it computes the face's parameter bounds for every wire); it is left the wires
-// with such vertices.
-std::vector<TopoDS_Edge> wire_edges(const TopoDS_Wire& wire, const TopoDS_Face& face) {
-  std::vector<TopoDS_Edge> stored;
+// The wire's edges in the order they are traversed: each followed by the edge that starts at
+// its end vertex, and where several do (a seam's vertex, a pole's) by the one whose pcurve
+// starts where its own ends. OCCT's wire explorer (which computes the face's parameter
+// bounds for every wire: a tenth of the import of a .brep file) is left the wires where
+// that is not clear-cut (a loop through one vertex twice at one point of the domain).
+std::vector<EdgeUse> wire_uses(const TopoDS_Wire& wire, PcurveSource& source) {
+  const auto explored = [&] {
+    std::vector<EdgeUse> out;
+    for (BRepTools_WireExplorer e(wire, source.face); e.More(); e.Next()) {
+      out.push_back({e.Current(), pcurve(e.Current(), source)});
+    }
+    return out;
+  };
+  std::vector<EdgeUse> stored;
+  std::vector<TopoDS_Vertex> first, last;
   for (TopoDS_Iterator it(wire); it.More(); it.Next()) {
-    if (it.Value().ShapeType() != TopAbs_EDGE) return explored_edges(wire, face);
-    stored.push_back(TopoDS::Edge(it.Value()));
+    if (it.Value().ShapeType() != TopAbs_EDGE) return explored();
+    const TopoDS_Edge& edge = TopoDS::Edge(it.Value());
+    first.push_back(TopExp::FirstVertex(edge, true));
+    last.push_back(TopExp::LastVertex(edge, true));
+    if (first.back().IsNull() || last.back().IsNull()) return explored();
+    stored.push_back({edge, pcurve(edge, source)});
   }
   if (stored.empty()) return stored;
-  std::vector<TopoDS_Vertex> first, last;
-  for (const TopoDS_Edge& e : stored) {
-    first.push_back(TopExp::FirstVertex(e, true));
-    last.push_back(TopExp::LastVertex(e, true));
-    if (first.back().IsNull() || last.back().IsNull()) return explored_edges(wire, face);
-  }
   std::vector<bool> used(stored.size(), false);
-  std::vector<TopoDS_Edge> out{stored.front()};
+  std::vector<std::size_t> order{0};
   used.front() = true;
-  std::size_t at = 0;
-  while (out.size() < stored.size()) {
+  while (order.size() < stored.size()) {
+    const std::size_t at = order.back();
+    const geom::Vec2 end = stored[at].curve.evaluate(stored[at].curve.last_param());
     std::size_t next = stored.size();
+    double nearest = std::numeric_limits<double>::infinity(), second = nearest;
     for (std::size_t k = 0; k < stored.size(); ++k) {
       if (used[k] || !first[k].IsSame(last[at])) continue;
-      if (next != stored.size()) return explored_edges(wire, face);  // two ways on
-      next = k;
+      const double d = (stored[k].curve.evaluate(stored[k].curve.first_param()) - end).norm();
+      if (d < nearest) {
+        second = nearest, nearest = d, next = k;
+      } else {
+        second = std::min(second, d);
+      }
     }
-    if (next == stored.size()) return explored_edges(wire, face);
+    if (next == stored.size() || !(nearest <= kClearlyNearest * second)) return explored();
     used[next] = true;
-    out.push_back(stored[next]);
-    at = next;
+    order.push_back(next);
   }
-  if (!last[at].IsSame(first.front())) return explored_edges(wire, face);
+  if (!last[order.back()].IsSame(first.front())) return explored();
+  std::vector<EdgeUse> out;
+  for (std::size_t k : order) out.push_back(std::move(stored[k]));
   return out;
 }
 
@@ -246,19 +313,26 @@ std::vector<TopoDS_Edge> wire_edges(const TopoDS_Wire& wire, const TopoDS_Face& 
 // edges of the imported shape the face's edges stand for (EdgeIds refer to those). With
 // `trusted` > 0, pcurves are checked against their edges (see pcurve).
 std::vector<TrimLoop> wire_loops(const TopoDS_Face& face, const TopTools_DataMapOfShapeShape& original,
-                                 const TopTools_IndexedMapOfShape& edges, double trusted) {
-  const Handle(Geom_Surface) surface = trusted > 0.0 ? BRep_Tool::Surface(face) : Handle(Geom_Surface)();
+                                 const ShellEdges& edges, double trusted) {
+  PcurveSource source(face, edges, trusted);
   std::vector<TrimLoop> loops;
   for (TopExp_Explorer w(face, TopAbs_WIRE); w.More(); w.Next()) {
     std::vector<TrimSegment> segments;
-    for (const TopoDS_Edge& edge : wire_edges(TopoDS::Wire(w.Current()), face)) {
-      const TopoDS_Shape* from = original.Seek(edge);
-      segments.push_back({pcurve(edge, face, surface.get(), trusted), EdgeId{edges.FindIndex(from ? *from : edge) - 1}});
+    for (EdgeUse& use : wire_uses(TopoDS::Wire(w.Current()), source)) {
+      const TopoDS_Shape* from = original.Seek(use.edge);
+      segments.push_back({std::move(use.curve), EdgeId{edges.map.FindIndex(from ? *from : use.edge) - 1}});
     }
     if (!segments.empty()) loops.emplace_back(std::move(segments));
   }
-  if (loops.empty()) throw Error(ErrorCode::kUnsupported, "the face has no wire");
+  if (loops.empty()) throw Error(ErrorCode::kUnsupported, "the face has no wire: an unbounded face on an infinite surface");
   return loops;
+}
+
+// The loops' control boxes together.
+geom::Box2 loops_box(const std::vector<TrimLoop>& loops) {
+  geom::Box2 box = loops.front().bounds();
+  for (const TrimLoop& loop : loops) box.extend(loop.bounds());
+  return box;
 }
 
 // The face's surface as the patch's, its loops in the pcurves' parameters, and the maps from
@@ -273,12 +347,11 @@ struct FaceGeometry {
 // Through the engine's own conversion of the surface where it has one for it (and the
 // pcurves agree with their edges within `trusted`), else through OCCT's NURBS conversion of
 // the face.
-FaceGeometry face_geometry(const TopoDS_Face& face, const TopTools_IndexedMapOfShape& edges, double trusted,
+FaceGeometry face_geometry(const TopoDS_Face& face, const ShellEdges& edges, double trusted,
                            bool own_conversion) {
   if (own_conversion && !keeps_parametrisation(face)) {
     std::vector<TrimLoop> loops = wire_loops(face, {}, edges, trusted);
-    geom::Box2 box = loops.front().bounds();
-    for (const TrimLoop& loop : loops) box.extend(loop.bounds());
+    const geom::Box2 box = loops_box(loops);
     if (std::optional<ElementarySurface> e =
             elementary_surface(BRep_Tool::Surface(face), box.min.x(), box.max.x(), box.min.y(), box.max.y())) {
       return {std::move(e->surface), std::move(loops), e->u, e->v, e->period_u, e->period_v};
@@ -286,9 +359,10 @@ FaceGeometry face_geometry(const TopoDS_Face& face, const TopTools_IndexedMapOfS
   }
   const NurbsFace converted = nurbs_face(face);
   double period_u = 0.0, period_v = 0.0;
-  geom::NurbsSurface surface = face_surface(converted.face, period_u, period_v);
-  return {std::move(surface), wire_loops(converted.face, converted.original_edge, edges, 0.0),
-          geom::CoordinateMap::identity(), geom::CoordinateMap::identity(), period_u, period_v};
+  std::vector<TrimLoop> loops = wire_loops(converted.face, converted.original_edge, edges, 0.0);
+  geom::NurbsSurface surface = face_surface(converted.face, loops, period_u, period_v);
+  return {std::move(surface), std::move(loops), geom::CoordinateMap::identity(), geom::CoordinateMap::identity(),
+          period_u, period_v};
 }
 
 // How close a pcurve carried to the patch's parameters stays to the exact one, as a fraction
@@ -297,7 +371,7 @@ constexpr double kPcurveFit = 1e-2;
 
 // `tol`: the engine's linear tolerance (the file's own, often far looser, would blur the
 // nesting of nearby loops); `trusted`: how far pcurves may stray from their edges.
-TrimmedPatch face_to_patch(const TopoDS_Face& oriented, const TopTools_IndexedMapOfShape& edges, double tol,
+TrimmedPatch face_to_patch(const TopoDS_Face& oriented, const ShellEdges& edges, double tol,
                            double trusted, bool own_conversion) {
   // Explored forward, so that loops follow the surface's own orientation (material on the
   // left); the face's orientation becomes the patch's flag.
@@ -330,7 +404,7 @@ TrimmedPatch face_to_patch(const TopoDS_Face& oriented, const TopTools_IndexedMa
 // The face through the engine's own conversion of its surface, else (another kind of surface,
 // a pcurve the conversion cannot carry to its tolerance, or one that disagrees with its edge)
 // through OCCT's.
-TrimmedPatch face_to_patch(const TopoDS_Face& oriented, const TopTools_IndexedMapOfShape& edges, double tol,
+TrimmedPatch face_to_patch(const TopoDS_Face& oriented, const ShellEdges& edges, double tol,
                            double trusted) {
   try {
     return face_to_patch(oriented, edges, tol, trusted, true);
@@ -360,15 +434,11 @@ Edge edge_entry(const TopoDS_Edge& e) {
 Solid shell_to_solid(const TopoDS_Shape& shell, int& face_number, const std::string& source,
                      const ImportOptions& options, double model_tol, ImportReport* report) {
   const double trusted = 0.5 * model_tol;
-  TopTools_IndexedMapOfShape edges;
-  TopExp::MapShapes(shell, TopAbs_EDGE, edges);
-  std::vector<Edge> table;
-  for (int i = 1; i <= edges.Extent(); ++i) table.push_back(edge_entry(TopoDS::Edge(edges(i))));
+  ShellEdges edges;
+  TopExp::MapShapes(shell, TopAbs_EDGE, edges.map);
+  for (int i = 1; i <= edges.map.Extent(); ++i) edges.table.push_back(edge_entry(TopoDS::Edge(edges.map(i))));
   std::vector<TopoDS_Face> faces;
   for (TopExp_Explorer f(shell, TopAbs_FACE); f.More(); f.Next()) faces.push_back(TopoDS::Face(f.Current()));
-  // The only writes to the shape, done before the faces are converted in parallel: an edge is
-  // shared by two faces, and OCCT's shapes are safe to read from several threads, not to change.
-  for (const TopoDS_Face& face : faces) store_plane_pcurves(TopoDS::Face(face.Oriented(TopAbs_FORWARD)));
   std::vector<std::optional<TrimmedPatch>> converted(faces.size());
   std::vector<std::optional<Error>> failures(faces.size());
   const auto convert = [&](std::size_t k) {
@@ -401,7 +471,7 @@ Solid shell_to_solid(const TopoDS_Shape& shell, int& face_number, const std::str
     if (report) report->skipped_faces.push_back(failures[k]->what());
   }
   face_number += static_cast<int>(faces.size());
-  return Solid(std::move(patches), std::move(table));
+  return Solid(std::move(patches), std::move(edges.table));
 }
 
 // The largest tolerance OCCT records on the shape's edges and vertices.

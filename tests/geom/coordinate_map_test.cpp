@@ -1,6 +1,7 @@
 // The arc's angle-to-parameter map and curves carried through it, against the exact map.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <numbers>
 
@@ -39,6 +40,30 @@ TEST(UnitArcParameter, TheArcAtTheParameterIsAtTheAngle) {
   EXPECT_THROW(unit_arc(1.0, 1.0), Error);
 }
 
+// The derivatives the Hermite fits of mapped_curve interpolate, against central differences,
+// on both sides of a knot between pieces (where only the first derivative is continuous).
+TEST(UnitArcParameter, ItsJetMatchesDifferencesOnEachPiece) {
+  const double start = -1.0, end = 1.0 + kPi, h = 1e-4;
+  for (double angle : {-0.9, 0.0, 0.5, 1.2, 2.0, 3.9}) {
+    const auto f = [&](double a) { return unit_arc_parameter_jet(start, end, a, angle)[0]; };
+    const std::array<double, 4> jet = unit_arc_parameter_jet(start, end, angle, angle);
+    EXPECT_EQ(jet[0], unit_arc_parameter(start, end, angle));
+    EXPECT_NEAR(jet[1], (f(angle + h) - f(angle - h)) / (2 * h), 1e-8) << angle;
+    EXPECT_NEAR(jet[2], (f(angle + h) - 2 * f(angle) + f(angle - h)) / (h * h), 1e-6) << angle;
+    const double h3 = 1e-2;  // the third difference loses more digits
+    EXPECT_NEAR(jet[3],
+                (f(angle + 2 * h3) - 2 * f(angle + h3) + 2 * f(angle - h3) - f(angle - 2 * h3)) / (2 * h3 * h3 * h3),
+                1e-4)
+        << angle;
+  }
+  const double knot = interior_breaks(unit_arc(start, end).knots, 2).front();
+  const auto below = unit_arc_parameter_jet(start, end, knot, knot - 0.1);
+  const auto above = unit_arc_parameter_jet(start, end, knot, knot + 0.1);
+  EXPECT_NEAR(below[0], above[0], 1e-15);
+  EXPECT_NEAR(below[1], above[1], 1e-14);
+  EXPECT_GT(std::abs(below[2] - above[2]), 0.1) << "the pieces' second derivatives differ at their knot";
+}
+
 // The composed curve at parameter t, exactly.
 Vec2 exact(const NurbsCurve2& c, const CoordinateMap& u, const CoordinateMap& v, double t) {
   const Vec2 p = c.evaluate(t);
@@ -63,7 +88,7 @@ TEST(MappedCurve, AHelixOnACylinderStaysWithinTheTolerance) {
     EXPECT_EQ(m.evaluate(0.0), exact(helix, u, CoordinateMap::identity(), 0.0));
     EXPECT_EQ(m.evaluate(1.0), exact(helix, u, CoordinateMap::identity(), 1.0));
     if (tol == 1e-9) {
-      EXPECT_LT(m.size(), 100) << "a helix over one turn needs few pieces";
+      EXPECT_LT(interior_breaks(m.knots(), m.degree()).size() + 1, 40u) << "a helix over one turn needs few pieces";
     }
   }
 }
@@ -108,6 +133,20 @@ TEST(MappedCurve, AToleranceOutOfReachIsAnError) {
     EXPECT_EQ(e.code(), ErrorCode::kNotConverged);
     EXPECT_NE(std::string(e.what()).find("64 knot spans"), std::string::npos) << e.what();
   }
+}
+
+// A pcurve whose last span is a hook far shorter than the rest (OCCT's approximations end
+// so): no Hermite span that short follows its derivatives, its chord does, joined C0.
+TEST(MappedCurve, AHookInATinyLastSpanGetsItsChord) {
+  const CoordinateMap u = CoordinateMap::arc(0.0, 2 * kPi);
+  // Degree 3, the last span 1e-8 long and bent by 1e-12: its second derivative is ~1e4
+  // off the rest, its points within the tolerance of the chord.
+  const std::vector<Vec2> points{{0.5, 0.0}, {1.0, 0.5}, {1.5, 1.0}, {2.0, 1.5}, {2.0 + 2e-12, 1.5 - 2e-12},
+                                 {2.0 + 1e-12, 1.5 + 3e-12}};
+  const NurbsCurve2 c(3, {0, 0, 0, 0, 0.5, 1 - 1e-8, 1, 1, 1, 1}, points);
+  const NurbsCurve2 m = mapped_curve(c, u, CoordinateMap::identity(), 1e-10);
+  EXPECT_LE(deviation(m, c, u, CoordinateMap::identity()), 1e-10);
+  EXPECT_LT((m.evaluate(1.0) - exact(c, u, CoordinateMap::identity(), 1.0)).norm(), 1e-14);
 }
 
 }  // namespace

@@ -2,7 +2,10 @@
 // against the original on random rational curves of degrees 1-5 with multiple knots.
 #include <gtest/gtest.h>
 
+#include <numbers>
+
 #include "base/error.hpp"
+#include "geom/bounds.hpp"
 #include "geom/circle.hpp"
 #include "geom/clamping.hpp"
 #include "geom/degree_elevation.hpp"
@@ -194,6 +197,33 @@ TEST(Splitting, ACutAFewUlpsFromAKnotIsAtTheKnot) {
   const auto [left, right] = split(c, near);
   EXPECT_EQ(left.last_param(), knot);
   EXPECT_EQ(right.first_param(), knot);
+}
+
+}  // namespace
+}  // namespace brep::geom
+
+namespace brep::geom {
+namespace {
+
+// A circle's own box is its square, inside the box of its control points (the middle points
+// of its rational arcs lie off the circle; OCCT's 120-degree arcs put them at twice the
+// radius): what a plane's patch is cut to on import.
+TEST(ExtentBox, ACirclesBoxIsItsSquare) {
+  for (const auto& [start, end] : {std::pair{0.0, 2 * std::numbers::pi}, {0.3, 2.0}, {-1.0, 4.0}}) {
+    const NurbsCurve2 arc = circle_arc<2>(Vec2(1.0, -2.0), Vec2::UnitX(), Vec2::UnitY(), 3.0, start, end);
+    const Box2 box = extent_box(arc);
+    Box2 sampled;
+    for (int k = 0; k <= 100000; ++k) sampled.extend(arc.evaluate(arc.first_param() + (arc.last_param() - arc.first_param()) * k / 100000.0));
+    EXPECT_LT((box.min - sampled.min).norm(), 1e-9) << start << " " << end;
+    EXPECT_LT((box.max - sampled.max).norm(), 1e-9) << start << " " << end;
+    // Never inside the curve's points: the extremes are found, not sampled.
+    EXPECT_LE(box.min.x(), sampled.min.x());
+    EXPECT_GE(box.max.x(), sampled.max.x());
+    if (end - start > 2 * std::numbers::pi - 1e-9) {
+      EXPECT_NEAR(box.min.x(), -2.0, 1e-14);
+      EXPECT_NEAR(box.max.y(), 1.0, 1e-14);
+    }
+  }
 }
 
 }  // namespace
