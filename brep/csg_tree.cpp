@@ -1,5 +1,7 @@
-#include <algorithm>
 #include "brep/csg_tree.hpp"
+
+#include <algorithm>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -55,21 +57,27 @@ std::vector<CsgNode> CsgTree2D::nest(std::vector<TrimLoop> loops, double tol) {
   const int n = static_cast<int>(loops.size());
   // inside[i][j]: loop i lies inside loop j.
   std::vector<std::vector<bool>> inside(static_cast<std::size_t>(n), std::vector<bool>(static_cast<std::size_t>(n), false));
-  std::vector<NestingView> views;
+  std::vector<geom::Box2> boxes;
   for (int i = 0; i < n; ++i) {
     if (loops[static_cast<std::size_t>(i)].size() == 0) {
       throw Error(ErrorCode::kInvalidArgument, fmt::format("trim loop {} has no segments", i));
     }
-    views.push_back(nesting_view(loops[static_cast<std::size_t>(i)]));
+    boxes.push_back(loops[static_cast<std::size_t>(i)].bounds());
   }
+  // Pieces and samples only for loops whose boxes overlap another's (most faces have one
+  // loop, most holes lie apart).
+  std::vector<std::optional<NestingView>> views(static_cast<std::size_t>(n));
+  const auto view = [&](int i) -> const NestingView& {
+    std::optional<NestingView>& v = views[static_cast<std::size_t>(i)];
+    if (!v) v = nesting_view(loops[static_cast<std::size_t>(i)]);
+    return *v;
+  };
   for (int i = 0; i < n; ++i) {
     for (int j = 0; j < n; ++j) {
       if (i == j) continue;
-      const NestingView& outer = views[static_cast<std::size_t>(j)];
-      const NestingView& inner = views[static_cast<std::size_t>(i)];
       // Boxes that do not overlap cannot nest.
-      if (!outer.box.overlaps(inner.box, tol)) continue;
-      inside[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] = side(outer, inner, j, i, tol) > 0;
+      if (!boxes[static_cast<std::size_t>(j)].overlaps(boxes[static_cast<std::size_t>(i)], tol)) continue;
+      inside[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] = side(view(j), view(i), j, i, tol) > 0;
     }
   }
   std::vector<CsgNode> nodes(static_cast<std::size_t>(n));

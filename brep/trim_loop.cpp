@@ -1,6 +1,7 @@
 #include "brep/trim_loop.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 
@@ -8,6 +9,7 @@
 #include "geom/bounds.hpp"
 #include "geom/closest_point.hpp"
 #include "geom/detail/binomial.hpp"
+#include "geom/knot_vector.hpp"
 #include "geom/reparametrization.hpp"
 #include "geom/splitting.hpp"
 
@@ -34,13 +36,19 @@ namespace {
 // C(p, i) C(p-1, k) / (2p C(2p-1, i+k)), it is 1/4 sum_ik P_i x dP_k C(p,i) C(p-1,k) / C(2p-1,i+k).
 double polynomial_piece_area(const geom::BezierPolygon2& piece) {
   const int p = piece.degree();
+  // The binomials once per piece: computed in the double loop they were most of its cost.
+  std::array<double, geom::kMaxDegree + 1> cp{}, cq{};
+  std::array<double, 2 * geom::kMaxDegree> c2{};
+  for (int i = 0; i <= p; ++i) cp[static_cast<std::size_t>(i)] = geom::detail::binomial(p, i);
+  for (int k = 0; k < p; ++k) cq[static_cast<std::size_t>(k)] = geom::detail::binomial(p - 1, k);
+  for (int j = 0; j < 2 * p; ++j) c2[static_cast<std::size_t>(j)] = geom::detail::binomial(2 * p - 1, j);
   double sum = 0.0;
   for (int i = 0; i <= p; ++i) {
     const Vec2 pi = piece.points[static_cast<std::size_t>(i)].head<2>();
     for (int k = 0; k < p; ++k) {
       const Vec2 dk = piece.points[static_cast<std::size_t>(k + 1)].head<2>() - piece.points[static_cast<std::size_t>(k)].head<2>();
-      sum += (pi.x() * dk.y() - pi.y() * dk.x()) * geom::detail::binomial(p, i) * geom::detail::binomial(p - 1, k) /
-             geom::detail::binomial(2 * p - 1, i + k);
+      sum += (pi.x() * dk.y() - pi.y() * dk.x()) * cp[static_cast<std::size_t>(i)] * cq[static_cast<std::size_t>(k)] /
+             c2[static_cast<std::size_t>(i + k)];
     }
   }
   return 0.25 * sum;

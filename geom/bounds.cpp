@@ -49,44 +49,44 @@ Box3 tight_box(const NurbsSurface& s) {
 
 template <int Dim>
 Box<Dim> extent_box(const NurbsCurve<Dim>& c) {
-  constexpr int kSamples = 16;  // per Bezier piece: one extreme per coordinate between two
-  constexpr int kSearches = 80;  // golden sections: the bracket shrinks below rounding
+  constexpr int kSamples = 16;   // per Bezier piece: one extreme per coordinate between two
+  constexpr int kSearches = 40;  // golden sections: the bracket shrinks by 1e-8, the value's
+                                 // error (quadratic at an extreme) below rounding
   const double golden = 0.5 * (std::sqrt(5.0) - 1.0);
   Box<Dim> box;
-  const std::vector<double> breaks = [&] {
-    std::vector<double> b{c.first_param()};
-    for (double k : interior_breaks(c.knots(), c.degree())) b.push_back(k);
-    b.push_back(c.last_param());
-    return b;
-  }();
-  for (std::size_t s = 0; s + 1 < breaks.size(); ++s) {
-    std::vector<double> t;
-    std::vector<typename NurbsCurve<Dim>::Point> p;
-    for (int i = 0; i <= kSamples; ++i) {
-      t.push_back(breaks[s] + (breaks[s + 1] - breaks[s]) * i / kSamples);
-      p.push_back(c.evaluate(t.back()));
-      box.extend(p.back());
-    }
+  for (const NurbsCurve<Dim>& piece : bezier_segments(c)) {
+    const double a = piece.first_param(), b = piece.last_param();
+    Box<Dim> ends;
+    ends.extend(piece.evaluate(a));
+    ends.extend(piece.evaluate(b));
+    box.extend(ends);
+    // A piece lies in the convex hull of its control points: where they stay within its ends'
+    // box along an axis, so does the piece.
+    const Box<Dim> hull = control_box(piece);
     for (int axis = 0; axis < Dim; ++axis) {
       for (double sign : {1.0, -1.0}) {
+        const double bound = sign > 0.0 ? hull.max[axis] : -hull.min[axis];
+        const double reached = sign > 0.0 ? ends.max[axis] : -ends.min[axis];
+        if (bound <= reached) continue;
+        const auto height = [&](double t) { return sign * piece.evaluate(t)[axis]; };
         int best = 0;
+        double highest = height(a);
         for (int i = 1; i <= kSamples; ++i) {
-          if (sign * p[static_cast<std::size_t>(i)][axis] > sign * p[static_cast<std::size_t>(best)][axis]) best = i;
+          const double h = height(a + (b - a) * i / kSamples);
+          if (h > highest) best = i, highest = h;
         }
-        // Next to the best sample, on both sides (at a piece's end the extreme may still lie
-        // just inside it).
-        double lo = t[static_cast<std::size_t>(std::max(best - 1, 0))];
-        double hi = t[static_cast<std::size_t>(std::min(best + 1, kSamples))];
-        const auto height = [&](double x) { return sign * c.evaluate(x)[axis]; };
-        for (int k = 0; k < kSearches && hi - lo > 0.0; ++k) {
-          const double a = hi - golden * (hi - lo), b = lo + golden * (hi - lo);
-          if (height(a) < height(b)) {
-            lo = a;
+        // Next to the best sample on both sides: at an end the extreme may still lie inside.
+        double lo = a + (b - a) * std::max(best - 1, 0) / kSamples;
+        double hi = a + (b - a) * std::min(best + 1, kSamples) / kSamples;
+        for (int k = 0; k < kSearches; ++k) {
+          const double l = hi - golden * (hi - lo), r = lo + golden * (hi - lo);
+          if (height(l) < height(r)) {
+            lo = l;
           } else {
-            hi = b;
+            hi = r;
           }
         }
-        box.extend(c.evaluate(0.5 * (lo + hi)));
+        box.extend(piece.evaluate(0.5 * (lo + hi)));
       }
     }
   }

@@ -143,13 +143,22 @@ Vec2 bezier_point(Bezier p, double s) {
 
 // Whether the Hermite Bezier between two knots of the fit stays within `tolerance` of f:
 // checked at the quarters, where its error (that of Hermite interpolation, ~ (s (1 - s))^4)
-// is near its largest; the margin of two in the caller covers the rest.
-bool hermite_fits(const MappedCurve& f, double a, const Jet& ja, double b, const Jet& jb, double tolerance) {
+// is near its largest, and where the span reaches over knots of c (`knots`, sorted) at each
+// of them and halfway between, so that no span of c goes unlooked at; the margin of two in
+// the caller covers the rest.
+bool hermite_fits(const MappedCurve& f, double a, const Jet& ja, double b, const Jet& jb,
+                  const std::vector<double>& knots, double tolerance) {
   const Bezier bezier = hermite_bezier(ja, jb, b - a);
+  const auto off = [&](double t) { return !((bezier_point(bezier, (t - a) / (b - a)) - f(t)).norm() <= tolerance); };
   for (double s : {0.25, 0.5, 0.75}) {
-    if (!((bezier_point(bezier, s) - f(a + s * (b - a))).norm() <= tolerance)) return false;
+    if (off(a + s * (b - a))) return false;
   }
-  return true;
+  double previous = a;
+  for (auto k = std::upper_bound(knots.begin(), knots.end(), a); k != knots.end() && *k < b; ++k) {
+    if (off(*k) || off(0.5 * (previous + *k))) return false;
+    previous = *k;
+  }
+  return previous == a || !off(0.5 * (previous + b));
 }
 
 // The B-spline of the Hermite Beziers between the knots x, span k from the jet right[k] at
@@ -179,19 +188,24 @@ NurbsCurve2 hermite_spline(const std::vector<double>& x, const std::vector<Jet>&
   return NurbsCurve2(kDegree, std::move(knots), std::move(points));
 }
 
-// The fit of f over the stretch [a, b] of c: Hermite quintics between c's knots there, each
-// halved until it stays within half the tolerance. A span too short to halve that still
-// strays (the last span of an approximated pcurve, a hook shorter than the shortest span
-// whose derivatives are far off the rest) gets its chord instead, joined C0. Nothing when
-// `spans` runs out first (or the chord strays too); it is decreased by the spans used.
+// The fit of f over the stretch [a, b] of c: Hermite splines between c's knots (those where c
+// is less than C3), each halved until it stays within half the tolerance. A span too short to
+// halve that still strays (the last span of an approximated pcurve, a hook shorter than the
+// shortest span whose derivatives are far off the rest) gets its chord instead, joined C0.
+// Nothing when `spans` runs out first (or the chord strays too); it is decreased by the spans
+// used.
 std::optional<NurbsCurve2> fit(const MappedCurve& f, const NurbsCurve2& c, double a, double b, double tolerance,
                                int& spans) {
   // Knots a hair apart (or from the ends: a crossing next to a knot) would only make spans
   // too short to matter.
   const double shortest = kShortestSpan * (b - a);
+  // The fit starts from c's knots where c is less than C3 (where f's third derivative, which
+  // the fit interpolates, may jump); spans reach over the others, which are checked.
+  const std::vector<double> knots = interior_breaks(c.knots(), c.degree());
   std::vector<double> breaks{a};
-  for (double k : interior_breaks(c.knots(), c.degree())) {
-    if (k - breaks.back() > shortest && b - k > shortest) breaks.push_back(k);
+  for (double k : knots) {
+    const bool smooth = c.degree() - multiplicity(c.knots(), k) >= 3;
+    if (!smooth && k - breaks.back() > shortest && b - k > shortest) breaks.push_back(k);
   }
   breaks.push_back(b);
   const Vec2 inside = c.evaluate(0.5 * (a + b));
@@ -203,13 +217,13 @@ std::optional<NurbsCurve2> fit(const MappedCurve& f, const NurbsCurve2& c, doubl
     while (!pending.empty()) {
       const double lo = x.back(), hi = pending.back().first;
       Jet from = left.back(), to = pending.back().second;
-      bool fits = hermite_fits(f, lo, from, hi, to, 0.5 * tolerance);
+      bool fits = hermite_fits(f, lo, from, hi, to, knots, 0.5 * tolerance);
       const double mid = 0.5 * (lo + hi);
       if (!fits && !(hi - lo > shortest && mid > lo && mid < hi)) {
         const Vec2 slope = (to[0] - from[0]) / (hi - lo);
         from = {from[0], slope, Vec2::Zero(), Vec2::Zero()};
         to = {to[0], slope, Vec2::Zero(), Vec2::Zero()};
-        if (!hermite_fits(f, lo, from, hi, to, 0.5 * tolerance)) return std::nullopt;
+        if (!hermite_fits(f, lo, from, hi, to, knots, 0.5 * tolerance)) return std::nullopt;
         fits = true;
       }
       if (fits) {

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <unordered_set>
+#include <utility>
 
 #include <BRepBuilderAPI_NurbsConvert.hxx>
 #include <BRepTools.hxx>
@@ -258,6 +260,18 @@ struct EdgeUse {
 // candidate): where two continuations of a loop start about as near, it is left to OCCT.
 constexpr double kClearlyNearest = 1e-3;
 
+// The vertices an edge starts and ends at as the wire traverses it (TopExp::FirstVertex and
+// LastVertex), as shapes without their locations: composing those was most of the cost of
+// chaining a wire, and where two candidates share a vertex the pcurves decide anyway.
+std::pair<const TopoDS_TShape*, const TopoDS_TShape*> end_vertices(const TopoDS_Edge& edge) {
+  const TopoDS_TShape *from = nullptr, *to = nullptr;
+  for (TopoDS_Iterator it(edge, true, false); it.More(); it.Next()) {
+    if (it.Value().Orientation() == TopAbs_FORWARD) from = it.Value().TShape().get();
+    if (it.Value().Orientation() == TopAbs_REVERSED) to = it.Value().TShape().get();
+  }
+  return {from, to};
+}
+
 // The wire's edges in the order they are traversed: each followed by the edge that starts at
 // its end vertex, and where several do (a seam's vertex, a pole's) by the one whose pcurve
 // starts where its own ends. OCCT's wire explorer (which computes the face's parameter
@@ -272,13 +286,14 @@ std::vector<EdgeUse> wire_uses(const TopoDS_Wire& wire, PcurveSource& source) {
     return out;
   };
   std::vector<EdgeUse> stored;
-  std::vector<TopoDS_Vertex> first, last;
+  std::vector<const TopoDS_TShape*> first, last;
   for (TopoDS_Iterator it(wire); it.More(); it.Next()) {
     if (it.Value().ShapeType() != TopAbs_EDGE) return explored();
     const TopoDS_Edge& edge = TopoDS::Edge(it.Value());
-    first.push_back(TopExp::FirstVertex(edge, true));
-    last.push_back(TopExp::LastVertex(edge, true));
-    if (first.back().IsNull() || last.back().IsNull()) return explored();
+    const auto [from, to] = end_vertices(edge);
+    if (!from || !to) return explored();
+    first.push_back(from);
+    last.push_back(to);
     stored.push_back({edge, pcurve(edge, source)});
   }
   if (stored.empty()) return stored;
@@ -291,7 +306,7 @@ std::vector<EdgeUse> wire_uses(const TopoDS_Wire& wire, PcurveSource& source) {
     std::size_t next = stored.size();
     double nearest = std::numeric_limits<double>::infinity(), second = nearest;
     for (std::size_t k = 0; k < stored.size(); ++k) {
-      if (used[k] || !first[k].IsSame(last[at])) continue;
+      if (used[k] || first[k] != last[at]) continue;
       const double d = (stored[k].curve.evaluate(stored[k].curve.first_param()) - end).norm();
       if (d < nearest) {
         second = nearest, nearest = d, next = k;
@@ -303,7 +318,7 @@ std::vector<EdgeUse> wire_uses(const TopoDS_Wire& wire, PcurveSource& source) {
     used[next] = true;
     order.push_back(next);
   }
-  if (!last[order.back()].IsSame(first.front())) return explored();
+  if (last[order.back()] != first.front()) return explored();
   std::vector<EdgeUse> out;
   for (std::size_t k : order) out.push_back(std::move(stored[k]));
   return out;
@@ -474,14 +489,24 @@ Solid shell_to_solid(const TopoDS_Shape& shell, int& face_number, const std::str
   return Solid(std::move(patches), std::move(edges.table));
 }
 
-// The largest tolerance OCCT records on the shape's edges and vertices.
+// The largest tolerance OCCT records on the shape's edges and vertices. Each shared shape is
+// visited once, and locations are not composed (tolerances do not depend on them): a
+// TopExp_Explorer over the vertices would compose them for every use of every vertex.
 double shape_tolerance(const TopoDS_Shape& shape) {
   double worst = 0.0;
-  for (TopExp_Explorer e(shape, TopAbs_EDGE); e.More(); e.Next()) {
-    worst = std::max(worst, BRep_Tool::Tolerance(TopoDS::Edge(e.Current())));
-  }
-  for (TopExp_Explorer v(shape, TopAbs_VERTEX); v.More(); v.Next()) {
-    worst = std::max(worst, BRep_Tool::Tolerance(TopoDS::Vertex(v.Current())));
+  std::unordered_set<const TopoDS_TShape*> seen;
+  std::vector<TopoDS_Shape> pending{shape};
+  while (!pending.empty()) {
+    const TopoDS_Shape s = std::move(pending.back());
+    pending.pop_back();
+    if (s.IsNull() || !seen.insert(s.TShape().get()).second) continue;
+    if (s.ShapeType() == TopAbs_EDGE) {
+      worst = std::max(worst, BRep_Tool::Tolerance(TopoDS::Edge(s)));
+    } else if (s.ShapeType() == TopAbs_VERTEX) {
+      worst = std::max(worst, BRep_Tool::Tolerance(TopoDS::Vertex(s)));
+      continue;
+    }
+    for (TopoDS_Iterator it(s, false, false); it.More(); it.Next()) pending.push_back(it.Value());
   }
   return worst;
 }
