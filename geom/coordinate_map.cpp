@@ -164,7 +164,8 @@ bool hermite_fits(const MappedCurve& f, double a, const Jet& ja, double b, const
 // The B-spline of the Hermite Beziers between the knots x, span k from the jet right[k] at
 // x[k] to left[k + 1] at x[k + 1]. Where the two jets at a knot agree the spans join C3 and
 // the knot is fourfold (its middle control points are blossoms with the neighbouring knots,
-// extended from either side); elsewhere they join C0 (sevenfold, each span's own points).
+// extended from either side); where they agree up to the second derivative, C2 (fivefold);
+// elsewhere C0 (sevenfold, each span's own points).
 NurbsCurve2 hermite_spline(const std::vector<double>& x, const std::vector<Jet>& left, const std::vector<Jet>& right) {
   const std::size_t n = x.size() - 1;
   std::vector<Bezier> spans;
@@ -174,10 +175,13 @@ NurbsCurve2 hermite_spline(const std::vector<double>& x, const std::vector<Jet>&
   for (std::size_t k = 1; k < n; ++k) {
     const Bezier& l = spans[k - 1];
     const Bezier& r = spans[k];
+    const double hl = x[k] - x[k - 1], hr = x[k + 1] - x[k];
     if (left[k] == right[k]) {
-      const double hl = x[k] - x[k - 1], hr = x[k + 1] - x[k];
       points.insert(points.end(), {l[4], l[4] + (hl + hr) / hl * (l[5] - l[4]), r[2] - hl / hr * (r[3] - r[2]), r[3]});
       knots.insert(knots.end(), 4, x[k]);
+    } else if (std::equal(left[k].begin(), left[k].begin() + 3, right[k].begin())) {
+      points.insert(points.end(), {l[4], l[5], l[5] + (hl + hr) / hl * (l[6] - l[5]), r[2], r[3]});
+      knots.insert(knots.end(), 5, x[k]);
     } else {
       points.insert(points.end(), {l[4], l[5], l[6], l[7], r[1], r[2], r[3]});
       knots.insert(knots.end(), kDegree, x[k]);
@@ -211,12 +215,22 @@ std::optional<NurbsCurve2> fit(const MappedCurve& f, const NurbsCurve2& c, doubl
   const Vec2 inside = c.evaluate(0.5 * (a + b));
   std::vector<double> x{a};
   std::vector<Jet> left{f.jet(a, inside)}, right;
+  Jet start = left.front();
   for (std::size_t s = 1; s < breaks.size(); ++s) {
+    // An inner break is a knot where c is C2 but not C3: the span before it ends with the
+    // third derivative of its own side, the one after starts with the other's (a C2 join).
+    const bool knot = s + 1 < breaks.size();
+    const Jet after = f.jet(breaks[s], inside);
+    Jet before = after;
+    if (knot) {
+      before = f.jet(std::nextafter(breaks[s], a), inside);
+      std::copy(after.begin(), after.begin() + 3, before.begin());
+    }
     // The span from x.back() to the last pending end is fitted or halved, left to right.
-    std::vector<std::pair<double, Jet>> pending{{breaks[s], f.jet(breaks[s], inside)}};
+    std::vector<std::pair<double, Jet>> pending{{breaks[s], before}};
     while (!pending.empty()) {
       const double lo = x.back(), hi = pending.back().first;
-      Jet from = left.back(), to = pending.back().second;
+      Jet from = start, to = pending.back().second;
       bool fits = hermite_fits(f, lo, from, hi, to, knots, 0.5 * tolerance);
       const double mid = 0.5 * (lo + hi);
       if (!fits && !(hi - lo > shortest && mid > lo && mid < hi)) {
@@ -231,11 +245,13 @@ std::optional<NurbsCurve2> fit(const MappedCurve& f, const NurbsCurve2& c, doubl
         right.push_back(from);
         x.push_back(hi);
         left.push_back(to);
+        start = pending.back().second;  // the curve's own jet, also after a chord
         pending.pop_back();
         continue;
       }
       pending.emplace_back(mid, f.jet(mid, inside));
     }
+    if (knot) start = after;
   }
   return hermite_spline(x, left, right);
 }
