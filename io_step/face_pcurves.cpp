@@ -3,15 +3,20 @@
 #include <BRep_CurveRepresentation.hxx>
 #include <BRep_GCurve.hxx>
 #include <BRep_TEdge.hxx>
+#include <BRep_TFace.hxx>
 #include <BRep_Tool.hxx>
 
 namespace brep::io {
 
 FacePcurves::FacePcurves(const TopoDS_Face& face) : face_(face) {
   surface_ = BRep_Tool::Surface(face_, surface_location_);
+  if (const auto* tface = dynamic_cast<const BRep_TFace*>(face_.TShape().get())) own_location_ = tface->Location();
 }
 
 const TopLoc_Location& FacePcurves::stored_location(const TopLoc_Location& edge_location) {
+  // (face x surface) / edge is the surface's own location where the edge sits under the
+  // face's: most edges, and no list to compose.
+  if (own_location_ && edge_location.IsEqual(face_.Location())) return *own_location_;
   for (const auto& [edge, stored] : stored_locations_) {
     if (edge.IsEqual(edge_location)) return stored;
   }

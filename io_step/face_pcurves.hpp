@@ -5,6 +5,7 @@
 // locations, that was a third of the import's conversion. A face's edges sit under a few
 // locations at most; the location a pcurve is stored under is composed once for each.
 
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -36,7 +37,8 @@ class FacePcurves {
 
   TopoDS_Face face_;
   Handle(Geom_Surface) surface_;
-  TopLoc_Location surface_location_;
+  TopLoc_Location surface_location_;            // face location x the surface's own
+  std::optional<TopLoc_Location> own_location_;  // the surface's own, in the face's TShape
   std::vector<std::pair<TopLoc_Location, TopLoc_Location>> stored_locations_;
 };
 
