@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <utility>
 
@@ -42,6 +43,8 @@ constexpr double kShortestSpan = 1e-6;
 // Degree 7: the composed curves are smooth between their breaks, and a Hermite fit of degree
 // 7 (C3, interpolating values and three derivatives) needs far fewer spans than a quintic.
 constexpr int kDegree = 7;
+// The most pieces a span that strays is cut into at once.
+constexpr int kMostPieces = 6;
 
 // The range of coordinate `axis` over the control points (which bounds the curve's).
 std::pair<double, double> range(const NurbsCurve2& c, int axis) {
@@ -141,24 +144,30 @@ Vec2 bezier_point(Bezier p, double s) {
   return p[0];
 }
 
-// Whether the Hermite Bezier between two knots of the fit stays within `tolerance` of f:
-// checked at the quarters, where its error (that of Hermite interpolation, ~ (s (1 - s))^4)
-// is near its largest, and where the span reaches over knots of c (`knots`, sorted) at each
-// of them and halfway between, so that no span of c goes unlooked at; the margin of two in
-// the caller covers the rest.
-bool hermite_fits(const MappedCurve& f, double a, const Jet& ja, double b, const Jet& jb,
-                  const std::vector<double>& knots, double tolerance) {
+// How far the Hermite Bezier between two knots of the fit strays from f, as far as the
+// checks see (beyond `tolerance` they stop): at the quarters, where its error (that of
+// Hermite interpolation, ~ (s (1 - s))^4) is near its largest, and where the span reaches
+// over knots of c (`knots`, sorted) at each of them and halfway between, so that no span of
+// c goes unlooked at; the margin of two in the caller covers the rest. Infinite for NaNs.
+double hermite_error(const MappedCurve& f, double a, const Jet& ja, double b, const Jet& jb,
+                     const std::vector<double>& knots, double tolerance) {
   const Bezier bezier = hermite_bezier(ja, jb, b - a);
-  const auto off = [&](double t) { return !((bezier_point(bezier, (t - a) / (b - a)) - f(t)).norm() <= tolerance); };
-  for (double s : {0.25, 0.5, 0.75}) {
-    if (off(a + s * (b - a))) return false;
-  }
+  double worst = 0.0;
+  const auto check = [&](double t) {
+    const double e = (bezier_point(bezier, (t - a) / (b - a)) - f(t)).norm();
+    worst = e <= worst ? worst : (std::isnan(e) ? std::numeric_limits<double>::infinity() : e);
+    return worst <= tolerance;
+  };
+  bool ok = true;
+  for (double s : {0.25, 0.5, 0.75}) ok = check(a + s * (b - a)) && ok;
+  if (!ok) return worst;
   double previous = a;
   for (auto k = std::upper_bound(knots.begin(), knots.end(), a); k != knots.end() && *k < b; ++k) {
-    if (off(*k) || off(0.5 * (previous + *k))) return false;
+    if (!check(*k) || !check(0.5 * (previous + *k))) return worst;
     previous = *k;
   }
-  return previous == a || !off(0.5 * (previous + b));
+  if (previous != a) check(0.5 * (previous + b));
+  return worst;
 }
 
 // The B-spline of the Hermite Beziers between the knots x, span k from the jet right[k] at
@@ -193,7 +202,8 @@ NurbsCurve2 hermite_spline(const std::vector<double>& x, const std::vector<Jet>&
 }
 
 // The fit of f over the stretch [a, b] of c: Hermite splines between c's knots (those where c
-// is less than C3), each halved until it stays within half the tolerance. A span too short to
+// is less than C3), each cut into as many pieces as its error asks for until it stays within
+// half the tolerance. A span too short to
 // halve that still strays (the last span of an approximated pcurve, a hook shorter than the
 // shortest span whose derivatives are far off the rest) gets its chord instead, joined C0.
 // Nothing when `spans` runs out first (or the chord strays too); it is decreased by the spans
@@ -231,13 +241,20 @@ std::optional<NurbsCurve2> fit(const MappedCurve& f, const NurbsCurve2& c, doubl
     while (!pending.empty()) {
       const double lo = x.back(), hi = pending.back().first;
       Jet from = start, to = pending.back().second;
-      bool fits = hermite_fits(f, lo, from, hi, to, knots, 0.5 * tolerance);
-      const double mid = 0.5 * (lo + hi);
-      if (!fits && !(hi - lo > shortest && mid > lo && mid < hi)) {
+      const double error = hermite_error(f, lo, from, hi, to, knots, 0.5 * tolerance);
+      bool fits = error <= 0.5 * tolerance;
+      // The pieces the span needs, from its error (Hermite interpolation's shrinks with the
+      // 8th power of the span), with a tenth to spare and at most kMostPieces at a time (an
+      // error far off the estimate's model, a hook, is halved): halving alone overshoots by
+      // 40% on average.
+      const double needed = std::isfinite(error) ? 1.1 * std::pow(error / (0.5 * tolerance), 1.0 / 8.0) : 2.0;
+      const double most = needed > kMostPieces ? 2.0 : std::max(2.0, std::floor((hi - lo) / shortest));
+      const int pieces = static_cast<int>(std::clamp(std::ceil(needed), 2.0, std::min(most, double{kMostPieces})));
+      if (!fits && !(hi - lo > 2.0 * shortest && lo + (hi - lo) / pieces > lo)) {
         const Vec2 slope = (to[0] - from[0]) / (hi - lo);
         from = {from[0], slope, Vec2::Zero(), Vec2::Zero()};
         to = {to[0], slope, Vec2::Zero(), Vec2::Zero()};
-        if (!hermite_fits(f, lo, from, hi, to, knots, 0.5 * tolerance)) return std::nullopt;
+        if (!(hermite_error(f, lo, from, hi, to, knots, 0.5 * tolerance) <= 0.5 * tolerance)) return std::nullopt;
         fits = true;
       }
       if (fits) {
@@ -249,7 +266,10 @@ std::optional<NurbsCurve2> fit(const MappedCurve& f, const NurbsCurve2& c, doubl
         pending.pop_back();
         continue;
       }
-      pending.emplace_back(mid, f.jet(mid, inside));
+      for (int k = pieces - 1; k > 0; --k) {
+        const double t = lo + (hi - lo) * k / pieces;
+        pending.emplace_back(t, f.jet(t, inside));
+      }
     }
     if (knot) start = after;
   }
