@@ -201,13 +201,24 @@ NurbsCurve2 hermite_spline(const std::vector<double>& x, const std::vector<Jet>&
   return NurbsCurve2(kDegree, std::move(knots), std::move(points));
 }
 
+// The pieces a Hermite span of `length` that strays by `error` (against `tolerance`) is cut
+// into: Hermite interpolation's error shrinks with the 8th power of the span, so its error
+// says how many, with a tenth to spare (halving alone overshoots by 40% on average); at most
+// kMostPieces, and two where the error is far off that model (a hook) or the pieces would be
+// shorter than `shortest`. 0 where the span is too short to cut.
+int pieces_needed(double error, double tolerance, double length, double shortest) {
+  if (!(length > 2.0 * shortest)) return 0;
+  const double needed = std::isfinite(error) ? 1.1 * std::pow(error / tolerance, 1.0 / 8.0) : 2.0;
+  if (needed > kMostPieces) return 2;
+  return static_cast<int>(std::clamp(std::ceil(needed), 2.0, std::min(std::floor(length / shortest), double{kMostPieces})));
+}
+
 // The fit of f over the stretch [a, b] of c: Hermite splines between c's knots (those where c
 // is less than C3), each cut into as many pieces as its error asks for until it stays within
-// half the tolerance. A span too short to
-// halve that still strays (the last span of an approximated pcurve, a hook shorter than the
-// shortest span whose derivatives are far off the rest) gets its chord instead, joined C0.
-// Nothing when `spans` runs out first (or the chord strays too); it is decreased by the spans
-// used.
+// half the tolerance. A span too short to cut that still strays (the last span of an
+// approximated pcurve, a hook shorter than the shortest span whose derivatives are far off the
+// rest) gets its chord instead, joined C0. Nothing when `spans` runs out first (or the chord
+// strays too); it is decreased by the spans used.
 std::optional<NurbsCurve2> fit(const MappedCurve& f, const NurbsCurve2& c, double a, double b, double tolerance,
                                int& spans) {
   // Knots a hair apart (or from the ends: a crossing next to a knot) would only make spans
@@ -236,21 +247,15 @@ std::optional<NurbsCurve2> fit(const MappedCurve& f, const NurbsCurve2& c, doubl
       before = f.jet(std::nextafter(breaks[s], a), inside);
       std::copy(after.begin(), after.begin() + 3, before.begin());
     }
-    // The span from x.back() to the last pending end is fitted or halved, left to right.
+    // The span from x.back() to the last pending end is fitted or cut, left to right.
     std::vector<std::pair<double, Jet>> pending{{breaks[s], before}};
     while (!pending.empty()) {
       const double lo = x.back(), hi = pending.back().first;
       Jet from = start, to = pending.back().second;
       const double error = hermite_error(f, lo, from, hi, to, knots, 0.5 * tolerance);
       bool fits = error <= 0.5 * tolerance;
-      // The pieces the span needs, from its error (Hermite interpolation's shrinks with the
-      // 8th power of the span), with a tenth to spare and at most kMostPieces at a time (an
-      // error far off the estimate's model, a hook, is halved): halving alone overshoots by
-      // 40% on average.
-      const double needed = std::isfinite(error) ? 1.1 * std::pow(error / (0.5 * tolerance), 1.0 / 8.0) : 2.0;
-      const double most = needed > kMostPieces ? 2.0 : std::max(2.0, std::floor((hi - lo) / shortest));
-      const int pieces = static_cast<int>(std::clamp(std::ceil(needed), 2.0, std::min(most, double{kMostPieces})));
-      if (!fits && !(hi - lo > 2.0 * shortest && lo + (hi - lo) / pieces > lo)) {
+      const int pieces = fits ? 0 : pieces_needed(error, 0.5 * tolerance, hi - lo, shortest);
+      if (!fits && pieces == 0) {
         const Vec2 slope = (to[0] - from[0]) / (hi - lo);
         from = {from[0], slope, Vec2::Zero(), Vec2::Zero()};
         to = {to[0], slope, Vec2::Zero(), Vec2::Zero()};

@@ -256,8 +256,9 @@ struct EdgeUse {
   geom::NurbsCurve2 curve;
 };
 
-// The pcurves' points a traversal must not take for one (relative to the next nearest
-// candidate): where two continuations of a loop start about as near, it is left to OCCT.
+// How clearly a continuation of a wire must start nearest to where the last edge ends:
+// within this fraction of the next nearest candidate's distance and of the wire's size;
+// otherwise OCCT's explorer decides.
 constexpr double kClearlyNearest = 1e-3;
 
 // The vertices an edge starts and ends at as the wire traverses it (TopExp::FirstVertex and
@@ -297,6 +298,14 @@ std::vector<EdgeUse> wire_uses(const TopoDS_Wire& wire, PcurveSource& source) {
     stored.push_back({edge, pcurve(edge, source)});
   }
   if (stored.empty()) return stored;
+  // Vertices are told apart by their shapes alone: a continuation must also start near
+  // (relative to the wire's size) where the edge ends, or it may be another instance's.
+  geom::Box2 ends;
+  for (const EdgeUse& use : stored) {
+    ends.extend(use.curve.evaluate(use.curve.first_param()));
+    ends.extend(use.curve.evaluate(use.curve.last_param()));
+  }
+  const double near = kClearlyNearest * (ends.max - ends.min).norm();
   std::vector<bool> used(stored.size(), false);
   std::vector<std::size_t> order{0};
   used.front() = true;
@@ -314,7 +323,7 @@ std::vector<EdgeUse> wire_uses(const TopoDS_Wire& wire, PcurveSource& source) {
         second = std::min(second, d);
       }
     }
-    if (next == stored.size() || !(nearest <= kClearlyNearest * second)) return explored();
+    if (next == stored.size() || !(nearest <= kClearlyNearest * second) || !(nearest <= near)) return explored();
     used[next] = true;
     order.push_back(next);
   }
