@@ -282,7 +282,7 @@ std::optional<NurbsCurve2> fit(const MappedCurve& f, const NurbsCurve2& c, doubl
 }
 
 // c's knots where it is C1 or less and the parameters where it crosses a break of either map:
-// the composed curve is C2 or better between them, which a quintic fit follows closely.
+// the composed curve is C2 or better between them, which the Hermite fit follows closely.
 std::vector<double> smooth_stretches(const NurbsCurve2& c, const CoordinateMap& u, const CoordinateMap& v) {
   const double a = c.first_param(), b = c.last_param();
   std::vector<double> cuts;
