@@ -1,7 +1,6 @@
 #include "connect/base_deformation.hpp"
 
 #include <algorithm>
-#include <map>
 #include <set>
 
 #include <fmt/format.h>
@@ -9,6 +8,7 @@
 #include <Eigen/SparseCholesky>
 
 #include "base/error.hpp"
+#include "connect/block_band_cholesky.hpp"
 #include "connect/rational_basis.hpp"
 #include "connect/unrolled_face.hpp"
 #include "geom/gauss_legendre.hpp"
@@ -51,39 +51,88 @@ NurbsSurface with_points(const NurbsSurface& s, const Eigen::MatrixXd& x) {
                       s.is_rational() ? weights : std::vector<double>{});
 }
 
+// Points of the curve with their domain images, taken once: the surface is refined and
+// deformed under them round after round.
+struct CurveSample {
+  Vec2 uv;
+  Vec3 point;
+  double weight = 0.0;  // quadrature weight (0 for the gap's samples)
+};
+
+// Gauss-Legendre on quarters of unit parameter steps (the integrand has kinks where the curve
+// crosses knot lines).
+std::vector<CurveSample> quadrature_samples(const NurbsSurface& s, const geom::NurbsCurve3& c, const geom::NurbsCurve2& d) {
+  const geom::QuadratureRule rule = geom::gauss_legendre(6);
+  const double t0 = c.first_param(), t1 = c.last_param();
+  const int pieces = std::max(4, static_cast<int>(std::ceil(4 * (t1 - t0))));
+  std::vector<CurveSample> out;
+  out.reserve(static_cast<std::size_t>(pieces) * rule.nodes.size());
+  for (int k = 0; k < pieces; ++k) {
+    const double a = t0 + (t1 - t0) * k / pieces, len = (t1 - t0) / pieces;
+    for (std::size_t q = 0; q < rule.nodes.size(); ++q) {
+      const double at = a + len * rule.nodes[q];
+      out.push_back({clamped(s, d.evaluate(at)), c.evaluate(at), len * rule.weights[q]});
+    }
+  }
+  return out;
+}
+
+std::vector<CurveSample> gap_samples(const NurbsSurface& s, const geom::NurbsCurve3& c, const geom::NurbsCurve2& d,
+                                     int per_span) {
+  const int n = std::max(8, static_cast<int>(std::ceil(per_span * (c.last_param() - c.first_param()))));
+  std::vector<CurveSample> out;
+  out.reserve(static_cast<std::size_t>(n) + 1);
+  for (int k = 0; k <= n; ++k) {
+    const double t = c.first_param() + (c.last_param() - c.first_param()) * k / n;
+    out.push_back({clamped(s, d.evaluate(t)), c.evaluate(t), 0.0});
+  }
+  return out;
+}
+
 // The Celniker-Welch conditions sum_l (int R_j R_l dt) Q_l = int R_j C dt, the gradient of
-// the curve's squared distance from the surface: G Q = m. Gauss-Legendre on quarters of unit
-// parameter steps (the integrand has kinks where the curve crosses knot lines).
+// the curve's squared distance from the surface: G Q = m.
 struct Gram {
   Eigen::SparseMatrix<double> g;
   Eigen::MatrixXd moments;
 };
 
-Gram gram_conditions(const NurbsSurface& s, const geom::NurbsCurve3& c, const geom::NurbsCurve2& d) {
-  const geom::QuadratureRule rule = geom::gauss_legendre(6);
+// Consecutive quadrature points mostly fall in one knot span: its basis functions' products are
+// summed in a dense block and written out once per run of points in it.
+struct SpanBlock {
+  std::vector<int> index;
+  Eigen::MatrixXd products;
+
+  void flush(std::vector<Eigen::Triplet<double>>& t) {
+    for (std::size_t x = 0; x < index.size(); ++x) {
+      for (std::size_t y = 0; y < index.size(); ++y) {
+        const double p = products(static_cast<Eigen::Index>(x), static_cast<Eigen::Index>(y));
+        if (p != 0.0) t.emplace_back(index[x], index[y], p);
+      }
+    }
+    index.clear();
+  }
+};
+
+Gram gram_conditions(const NurbsSurface& s, const std::vector<CurveSample>& samples) {
   const int n = s.count_u() * s.count_v();
   std::vector<Eigen::Triplet<double>> t;
   Gram out{.g = Eigen::SparseMatrix<double>(n, n), .moments = Eigen::MatrixXd::Zero(n, 3)};
-  const double t0 = c.first_param(), t1 = c.last_param();
-  const int pieces = std::max(4, static_cast<int>(std::ceil(4 * (t1 - t0))));
   RationalBasis r;
-  t.reserve(static_cast<std::size_t>(pieces) * rule.nodes.size() * 16 * 16);
-  for (int k = 0; k < pieces; ++k) {
-    const double a = t0 + (t1 - t0) * k / pieces, len = (t1 - t0) / pieces;
-    for (std::size_t q = 0; q < rule.nodes.size(); ++q) {
-      const double at = a + len * rule.nodes[q], w = len * rule.weights[q];
-      const Vec2 uv = clamped(s, d.evaluate(at));
-      const Vec3 target = c.evaluate(at);
-      rational_basis(s, uv.x(), uv.y(), r);
-      for (std::size_t x = 0; x < r.index.size(); ++x) {
-        if (r.value[x] == 0.0) continue;
-        out.moments.row(r.index[x]) += w * r.value[x] * target.transpose();
-        for (std::size_t y = 0; y < r.index.size(); ++y) {
-          if (r.value[y] != 0.0) t.emplace_back(r.index[x], r.index[y], w * r.value[x] * r.value[y]);
-        }
-      }
+  SpanBlock block;
+  for (const CurveSample& sample : samples) {
+    rational_basis_values(s, sample.uv.x(), sample.uv.y(), r);
+    if (block.index != r.index) {
+      block.flush(t);
+      block.index = r.index;
+      block.products.setZero(static_cast<Eigen::Index>(r.index.size()), static_cast<Eigen::Index>(r.index.size()));
+    }
+    const Eigen::Map<const Eigen::VectorXd> value(r.value.data(), static_cast<Eigen::Index>(r.value.size()));
+    block.products.noalias() += sample.weight * value * value.transpose();
+    for (std::size_t x = 0; x < r.index.size(); ++x) {
+      out.moments.row(r.index[x]) += sample.weight * r.value[x] * sample.point.transpose();
     }
   }
+  block.flush(t);
   out.g.setFromTriplets(t.begin(), t.end());
   return out;
 }
@@ -93,14 +142,11 @@ struct Gap {
   std::set<double> refine_u, refine_v;  // midpoints of the spans where it is too large
 };
 
-Gap measure_gap(const NurbsSurface& s, const geom::NurbsCurve3& c, const geom::NurbsCurve2& d, int per_span,
-                double tolerance) {
+Gap measure_gap(const NurbsSurface& s, const std::vector<CurveSample>& samples, double tolerance) {
   Gap g;
-  const int n = std::max(8, static_cast<int>(std::ceil(per_span * (c.last_param() - c.first_param()))));
-  for (int k = 0; k <= n; ++k) {
-    const double t = c.first_param() + (c.last_param() - c.first_param()) * k / n;
-    const Vec2 uv = clamped(s, d.evaluate(t));
-    const double e = (s.evaluate(uv.x(), uv.y()) - c.evaluate(t)).norm();
+  for (const CurveSample& sample : samples) {
+    const Vec2& uv = sample.uv;
+    const double e = (s.evaluate(uv.x(), uv.y()) - sample.point).norm();
     g.largest = std::max(g.largest, e);
     if (e <= tolerance) continue;
     const int su = geom::find_span(s.knots_u(), s.degree_u(), uv.x());
@@ -124,7 +170,7 @@ double largest_displacement(const NurbsSurface& original, const NurbsSurface& de
   return m;
 }
 
-// min 1/2 x^T K x - f^T x.
+// min 1/2 x^T K x - f^T x, K over a net's control points.
 Eigen::MatrixXd free_minimum(const Eigen::SparseMatrix<double>& k, const Eigen::MatrixXd& f) {
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(k);
   if (solver.info() != Eigen::Success) {
@@ -133,6 +179,30 @@ Eigen::MatrixXd free_minimum(const Eigen::SparseMatrix<double>& k, const Eigen::
   Eigen::MatrixXd x = solver.solve(f);
   if (!x.allFinite()) throw Error(ErrorCode::kSingular, "deforming a base surface: the solve failed");
   return x;
+}
+
+// The same in blocks of the net's shorter rows (BlockBandCholesky): unknown i * count_v + j
+// is in row i, or, where the net is longer in v, renumbered j * count_u + i.
+Eigen::MatrixXd net_minimum(const NurbsSurface& s, const Eigen::SparseMatrix<double>& k, const Eigen::MatrixXd& f) {
+  const int cu = s.count_u(), cv = s.count_v();
+  if (cv <= cu) {
+    const BlockBandCholesky solver(k, cv);
+    if (!solver.ok()) {
+      throw Error(ErrorCode::kSingular, "deforming a base surface: the energy and curve conditions are singular");
+    }
+    return solver.solve(f);
+  }
+  Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> by_v(cu * cv);
+  for (int i = 0; i < cu; ++i) {
+    for (int j = 0; j < cv; ++j) by_v.indices()[i * cv + j] = j * cu + i;
+  }
+  Eigen::SparseMatrix<double> turned;
+  turned = k.twistedBy(by_v);
+  const BlockBandCholesky solver(turned, cu);
+  if (!solver.ok()) {
+    throw Error(ErrorCode::kSingular, "deforming a base surface: the energy and curve conditions are singular");
+  }
+  return by_v.inverse() * solver.solve(by_v * f);
 }
 
 // The same over the control points an unrolled surface can take and stay one closed face
@@ -150,9 +220,11 @@ DeformedBase deform_to_contain(const NurbsSurface& surface, const geom::NurbsCur
                                const geom::NurbsCurve2& domain_curve, const DeformationOptions& options) {
   NurbsSurface refined = surface;
   DeformedBase out{.surface = surface};
+  const std::vector<CurveSample> quadrature = quadrature_samples(surface, curve, domain_curve);
+  const std::vector<CurveSample> checks = gap_samples(surface, curve, domain_curve, options.samples_per_span);
   for (int round = 0;; ++round) {
     const Eigen::SparseMatrix<double> a = thin_plate_matrix(refined, options.weights);
-    const Gram g = gram_conditions(refined, curve, domain_curve);
+    const Gram g = gram_conditions(refined, quadrature);
     const Eigen::MatrixXd x0 = control_points(refined);
     // The conditions as a penalty weighted far above the energy: the constrained minimum in the
     // limit, and directions the curve hardly sees are left to the energy instead of being
@@ -160,11 +232,11 @@ DeformedBase deform_to_contain(const NurbsSurface& surface, const geom::NurbsCur
     const double mu = kPenalty * a.diagonal().sum() / std::max(g.g.diagonal().sum(), 1e-300);
     const Eigen::SparseMatrix<double> k = a + mu * g.g;
     const Eigen::MatrixXd f = a * x0 + mu * g.moments;
-    const Eigen::MatrixXd x = options.period_u > 0.0 ? unrolled_minimum(refined, k, f) : free_minimum(k, f);
+    const Eigen::MatrixXd x = options.period_u > 0.0 ? unrolled_minimum(refined, k, f) : net_minimum(refined, k, f);
     out.surface = with_points(refined, x);
     out.energy = thin_plate_energy(a, x - x0);
     out.refinements = round;
-    const Gap gap = measure_gap(out.surface, curve, domain_curve, options.samples_per_span, options.tolerance);
+    const Gap gap = measure_gap(out.surface, checks, options.tolerance);
     out.gap = gap.largest;
     if (gap.largest <= options.tolerance || round >= options.max_refinements) break;
     const std::vector<double> ku(gap.refine_u.begin(), gap.refine_u.end());

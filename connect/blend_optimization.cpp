@@ -60,59 +60,51 @@ OptimizedBlends optimize_blends(const BlendNet& initial, const ConnectionCurves&
   for (int c = 0; c < x.columns; ++c) {
     for (int l = 1; l <= x.inner(); ++l) x0.row(x.of(c, l)) = start.at(c, l).transpose();
   }
-  // Every blend has the same basis on [0, 1]^2: local energy matrices, scattered. Entries
-  // between an unknown and a fixed control point go to the linear term (the fixed rows do not
-  // move, so for the displacement energy they have none).
+  // Every blend has the same basis on [0, 1]^2: one local energy matrix (dense, 4 x rows
+  // square), scattered blend by blend in one pass. The matrix is the whole energy's over the
+  // unknowns; the linear term takes, for the shape energy, its entries between an unknown and
+  // a fixed control point (the fixed rows do not move) and the spring's pull towards x0, and
+  // for the displacement energy all of it towards x0.
   const geom::NurbsSurface basis = initial.piece(0);
-  const Eigen::SparseMatrix<double> full = thin_plate_matrix(basis, weights);
-  const Eigen::SparseMatrix<double> shape =
+  const Eigen::MatrixXd full = thin_plate_matrix(basis, weights);
+  const Eigen::MatrixXd shape =
       thin_plate_matrix(basis, {.bending = weights.bending, .stretching = weights.stretching, .spring = 0.0});
-  const Eigen::SparseMatrix<double> spring = full - shape;
-  auto scatter = [&](const Eigen::SparseMatrix<double>& local, Eigen::MatrixXd* linear) {
-    std::vector<Eigen::Triplet<double>> t;
-    for (int i = 0; i < initial.pieces(); ++i) {
-      for (int k = 0; k < local.outerSize(); ++k) {
-        for (Eigen::SparseMatrix<double>::InnerIterator it(local, k); it; ++it) {
-          const int ra = static_cast<int>(it.row()) % rows, ca = 3 * i + static_cast<int>(it.row()) / rows;
-          const int rb = static_cast<int>(it.col()) % rows, cb = 3 * i + static_cast<int>(it.col()) / rows;
-          if (!x.free(ra)) continue;
-          if (x.free(rb)) {
-            t.emplace_back(x.of(ca, ra), x.of(cb, rb), it.value());
-          } else if (linear) {
-            linear->row(x.of(ca, ra)) -= it.value() * initial.at(cb, rb).transpose();
-          }
+  const bool of_shape = target == EnergyTarget::kShape;
+  const Eigen::MatrixXd towards_x0 = of_shape ? Eigen::MatrixXd(full - shape) : full;
+  Eigen::MatrixXd f = Eigen::MatrixXd::Zero(x.count(), 3);
+  std::vector<Eigen::Triplet<double>> t;
+  t.reserve(static_cast<std::size_t>(initial.pieces() * full.size()));
+  for (int i = 0; i < initial.pieces(); ++i) {
+    for (Eigen::Index r = 0; r < full.rows(); ++r) {
+      const int ra = static_cast<int>(r) % rows, ca = 3 * i + static_cast<int>(r) / rows;
+      if (!x.free(ra)) continue;
+      const int unknown = x.of(ca, ra);
+      for (Eigen::Index c = 0; c < full.cols(); ++c) {
+        const int rb = static_cast<int>(c) % rows, cb = 3 * i + static_cast<int>(c) / rows;
+        if (x.free(rb)) {
+          if (full(r, c) != 0.0) t.emplace_back(unknown, x.of(cb, rb), full(r, c));
+          f.row(unknown) += towards_x0(r, c) * x0.row(x.of(cb, rb));
+        } else if (of_shape) {
+          f.row(unknown) -= shape(r, c) * initial.at(cb, rb).transpose();
         }
       }
     }
-    Eigen::SparseMatrix<double> out(x.count(), x.count());
-    out.setFromTriplets(t.begin(), t.end());
-    return out;
-  };
-  const Eigen::SparseMatrix<double> displacement = scatter(full, nullptr);
-  Eigen::SparseMatrix<double> a;
-  Eigen::MatrixXd f;
-  if (target == EnergyTarget::kDisplacement) {
-    a = displacement;
-    f = a * x0;
-  } else {
-    f = Eigen::MatrixXd::Zero(x.count(), 3);
-    const Eigen::SparseMatrix<double> s_part = scatter(shape, &f);
-    const Eigen::SparseMatrix<double> g_part = scatter(spring, nullptr);
-    a = s_part + g_part;
-    f += g_part * x0;
   }
+  Eigen::SparseMatrix<double> a(x.count(), x.count());
+  a.setFromTriplets(t.begin(), t.end());
+  const Eigen::SparseMatrix<double> displacement = a;
   {
     // The rows next to the curves held to the start's (the faces' cross tangents, interpolated
     // through four points per blend) by a spring kCrossTangentHold times the energy's mean
     // diagonal: G1 is exact only at the blends' corners, and the energy alone bends the cross
     // tangent away between them (0.08 degrees on the example, 0.0006 with the spring).
     const double mu = kCrossTangentHold * a.diagonal().sum() / static_cast<double>(a.rows());
-    std::vector<Eigen::Triplet<double>> t;
+    std::vector<Eigen::Triplet<double>> hold;
     for (int c = 0; c < x.columns; ++c) {
-      for (int l : {1, x.inner()}) t.emplace_back(x.of(c, l), x.of(c, l), mu);
+      for (int l : {1, x.inner()}) hold.emplace_back(x.of(c, l), x.of(c, l), mu);
     }
     Eigen::SparseMatrix<double> d(x.count(), x.count());
-    d.setFromTriplets(t.begin(), t.end());
+    d.setFromTriplets(hold.begin(), hold.end());
     a += d;
     f += d * x0;
   }

@@ -6,6 +6,7 @@
 #include <optional>
 
 #include <fmt/format.h>
+#include <tbb/parallel_invoke.h>
 
 #include "base/error.hpp"
 #include "brep/validity.hpp"
@@ -138,15 +139,17 @@ Connection connect_faces(const BaseFace& a, const BaseFace& b, const ConnectOpti
     const DeformationOptions o{.weights = options.weights, .tolerance = options.gap_tolerance * size, .period_u = f.period_u};
     return deform_to_contain(f.surface, c.curve, c.domain_curve, o);
   };
-  std::array<DeformedBase, 2> bases{deformed(ua, curves.base[0]), deformed(ub, curves.base[1])};
+  // The faces are deformed and their curves trued up independently: a thread each.
+  std::optional<DeformedBase> da, db;
+  tbb::parallel_invoke([&] { da = deformed(ua, curves.base[0]); }, [&] { db = deformed(ub, curves.base[1]); });
+  std::array<DeformedBase, 2> bases{std::move(*da), std::move(*db)};
   const std::array<geom::NurbsSurface, 2> surfaces{bases[0].surface, bases[1].surface};
   BlendNet net = options.method == BlendMethod::kHermite
                      ? hermite_blends(curves, surfaces, options.tension, options.spans_v)
                      : initial_blends(curves, surfaces, options.tension, options.spans_v);
   // The curves trued up to the deformed faces at the G1 points, and the blends moved onto them.
-  for (std::size_t k = 0; k < 2; ++k) {
-    curves.base[k].curve = curve_fit_to_face(curves.base[k], surfaces[k], curves.segments);
-  }
+  auto true_up = [&](std::size_t k) { curves.base[k].curve = curve_fit_to_face(curves.base[k], surfaces[k], curves.segments); };
+  tbb::parallel_invoke([&] { true_up(0); }, [&] { true_up(1); });
   move_onto_curves(net, curves.base[0].curve, curves.base[1].curve);
   double displacement = 0.0;
   int unknowns = 0, constraints = 0;

@@ -1,10 +1,15 @@
 #include "connect/constrained_minimum.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <optional>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 #include <Eigen/OrderingMethods>
 #include <Eigen/QR>
+#include <Eigen/SparseCholesky>
 #include <Eigen/SparseLU>
 #include <fmt/format.h>
 
@@ -41,30 +46,18 @@ std::vector<int> independent_rows(const Sparse& b_matrix, double threshold) {
   return rows;
 }
 
-}  // namespace
-
-ConstrainedSolution constrained_minimum(const Sparse& a, const Eigen::MatrixXd& x0, const Sparse& b_matrix,
-                                        const Eigen::MatrixXd& b, const ConstraintTolerances& tolerances,
-                                        const std::function<std::string(int)>& describe) {
-  if (x0.rows() != a.cols()) throw Error(ErrorCode::kInvalidArgument, "constrained_minimum: the matrix sizes disagree");
-  return constrained_quadratic_minimum(a, a * x0, b_matrix, b, tolerances, describe);
-}
-
-ConstrainedSolution constrained_quadratic_minimum(const Sparse& a, const Eigen::MatrixXd& f, const Sparse& b_matrix,
-                                                  const Eigen::MatrixXd& b, const ConstraintTolerances& tolerances,
-                                                  const std::function<std::string(int)>& describe) {
+// The KKT system [A Br^T; Br 0] [x; lambda] = [f; b] over the independent rows Br of B (all of
+// them when `dependence` is 0), by sparse LU; x and the number of rows left out.
+std::pair<Eigen::MatrixXd, int> kkt_minimum(const Sparse& a, const Eigen::MatrixXd& f, const Sparse& b_matrix,
+                                            const Eigen::MatrixXd& b, double dependence) {
   const Eigen::Index n = a.rows();
-  if (a.cols() != n || f.rows() != n || b_matrix.cols() != n || b.rows() != b_matrix.rows() || b.cols() != f.cols()) {
-    throw Error(ErrorCode::kInvalidArgument, "constrained_minimum: the matrix sizes disagree");
-  }
   std::vector<int> rows;
-  if (tolerances.dependence > 0.0 && b_matrix.rows() > 0) {
-    rows = independent_rows(b_matrix, tolerances.dependence);
+  if (dependence > 0.0 && b_matrix.rows() > 0) {
+    rows = independent_rows(b_matrix, dependence);
   } else {
     for (int r = 0; r < b_matrix.rows(); ++r) rows.push_back(r);
   }
   const Eigen::Index m = static_cast<Eigen::Index>(rows.size());
-  // KKT = [A Br^T; Br 0].
   std::vector<Eigen::Triplet<double>> t;
   for (int k = 0; k < a.outerSize(); ++k) {
     for (Sparse::InnerIterator it(a, k); it; ++it) t.emplace_back(it.row(), it.col(), it.value());
@@ -87,10 +80,127 @@ ConstrainedSolution constrained_quadratic_minimum(const Sparse& a, const Eigen::
   if (lu.info() != Eigen::Success) singular(fmt::format("constraints: the KKT system ({} unknowns, {} constraints) is singular", n, m));
   const Eigen::MatrixXd solution = lu.solve(rhs);
   if (lu.info() != Eigen::Success || !solution.allFinite()) singular("constraints: the KKT solve failed");
+  return {solution.topRows(n), static_cast<int>(b_matrix.rows() - m)};
+}
 
+// x = map y + offset over the unknowns y the constraints leave free.
+struct Elimination {
+  Sparse map;
+  Eigen::MatrixXd offset;
+};
+
+// The constraints solved for an unknown each, where their pattern allows it: a row with one
+// unknown fixes it, and every other row is solved for an unknown of its own (in no other row,
+// not fixed; the largest such coefficient). Rows of that pattern are independent by
+// construction. None when a row has no unknown of its own, an unknown is fixed twice, or a
+// pivot is below `smallest_pivot` x its row's largest coefficient.
+std::optional<Elimination> eliminate(const Sparse& b_matrix, const Eigen::MatrixXd& b, double smallest_pivot) {
+  const Eigen::Index n = b_matrix.cols();
+  const Eigen::SparseMatrix<double, Eigen::RowMajor> rows = b_matrix;
+  using RowIterator = Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator;
+  std::vector<int> uses(static_cast<std::size_t>(n), 0), fixed_by(static_cast<std::size_t>(n), -1);
+  std::vector<int> pivot_of(static_cast<std::size_t>(rows.rows()), -1);
+  for (Eigen::Index r = 0; r < rows.rows(); ++r) {
+    for (RowIterator it(rows, r); it; ++it) {
+      if (it.value() != 0.0) ++uses[static_cast<std::size_t>(it.col())];
+    }
+  }
+  for (Eigen::Index r = 0; r < rows.rows(); ++r) {
+    int count = 0, only = -1;
+    for (RowIterator it(rows, r); it; ++it) {
+      if (it.value() != 0.0) ++count, only = static_cast<int>(it.col());
+    }
+    if (count == 0) return std::nullopt;
+    if (count == 1) {
+      if (fixed_by[static_cast<std::size_t>(only)] >= 0) return std::nullopt;
+      fixed_by[static_cast<std::size_t>(only)] = static_cast<int>(r);
+    }
+  }
+  std::vector<char> pivot(static_cast<std::size_t>(n), 0);
+  for (Eigen::Index r = 0; r < rows.rows(); ++r) {
+    double largest = 0.0, best = 0.0;
+    int chosen = -1;
+    for (RowIterator it(rows, r); it; ++it) {
+      const std::size_t k = static_cast<std::size_t>(it.col());
+      largest = std::max(largest, std::abs(it.value()));
+      if (fixed_by[k] == static_cast<int>(r)) chosen = -2;  // the row fixing k
+      if (chosen != -2 && uses[k] == 1 && fixed_by[k] < 0 && std::abs(it.value()) > best) {
+        best = std::abs(it.value());
+        chosen = static_cast<int>(k);
+      }
+    }
+    if (chosen == -2) continue;
+    if (chosen < 0 || best < smallest_pivot * largest) return std::nullopt;
+    pivot_of[static_cast<std::size_t>(r)] = chosen;
+    pivot[static_cast<std::size_t>(chosen)] = 1;
+  }
+  std::vector<int> free_index(static_cast<std::size_t>(n), -1);
+  int free_count = 0;
+  for (Eigen::Index k = 0; k < n; ++k) {
+    if (fixed_by[static_cast<std::size_t>(k)] < 0 && !pivot[static_cast<std::size_t>(k)]) free_index[static_cast<std::size_t>(k)] = free_count++;
+  }
+  Elimination out{.map = Sparse(n, free_count), .offset = Eigen::MatrixXd::Zero(n, b.cols())};
+  std::vector<Eigen::Triplet<double>> t;
+  for (Eigen::Index k = 0; k < n; ++k) {
+    const int y = free_index[static_cast<std::size_t>(k)];
+    if (y >= 0) t.emplace_back(k, y, 1.0);
+    const int r = fixed_by[static_cast<std::size_t>(k)];
+    if (r >= 0) out.offset.row(k) = b.row(r) / rows.coeff(r, k);
+  }
+  // A pivot's row holds, besides it, only free and fixed unknowns (pivots are their rows' own).
+  for (Eigen::Index r = 0; r < rows.rows(); ++r) {
+    const int p = pivot_of[static_cast<std::size_t>(r)];
+    if (p < 0) continue;
+    const double c = rows.coeff(r, p);
+    out.offset.row(p) = b.row(r) / c;
+    for (RowIterator it(rows, r); it; ++it) {
+      const std::size_t k = static_cast<std::size_t>(it.col());
+      if (static_cast<int>(k) == p || it.value() == 0.0) continue;
+      if (free_index[k] >= 0) t.emplace_back(p, free_index[k], -it.value() / c);
+      else out.offset.row(p) -= it.value() / c * out.offset.row(it.col());
+    }
+  }
+  out.map.setFromTriplets(t.begin(), t.end());
+  return out;
+}
+
+// min 1/2 x^T A x - f^T x over x = map y + offset.
+Eigen::MatrixXd eliminated_minimum(const Sparse& a, const Eigen::MatrixXd& f, const Elimination& e) {
+  const Sparse mt = e.map.transpose();
+  const Sparse reduced = mt * a * e.map;
+  Eigen::SimplicialLDLT<Sparse> solver(reduced);
+  if (solver.info() != Eigen::Success) {
+    singular(fmt::format("constraints: the energy is singular on the {} unknowns they leave free", reduced.rows()));
+  }
+  const Eigen::MatrixXd y = solver.solve(mt * (f - a * e.offset));
+  if (solver.info() != Eigen::Success || !y.allFinite()) singular("constraints: the solve on the free unknowns failed");
+  return e.map * y + e.offset;
+}
+
+}  // namespace
+
+ConstrainedSolution constrained_minimum(const Sparse& a, const Eigen::MatrixXd& x0, const Sparse& b_matrix,
+                                        const Eigen::MatrixXd& b, const ConstraintTolerances& tolerances,
+                                        const std::function<std::string(int)>& describe) {
+  if (x0.rows() != a.cols()) throw Error(ErrorCode::kInvalidArgument, "constrained_minimum: the matrix sizes disagree");
+  return constrained_quadratic_minimum(a, a * x0, b_matrix, b, tolerances, describe);
+}
+
+ConstrainedSolution constrained_quadratic_minimum(const Sparse& a, const Eigen::MatrixXd& f, const Sparse& b_matrix,
+                                                  const Eigen::MatrixXd& b, const ConstraintTolerances& tolerances,
+                                                  const std::function<std::string(int)>& describe) {
+  const Eigen::Index n = a.rows();
+  if (a.cols() != n || f.rows() != n || b_matrix.cols() != n || b.rows() != b_matrix.rows() || b.cols() != f.cols()) {
+    throw Error(ErrorCode::kInvalidArgument, "constrained_minimum: the matrix sizes disagree");
+  }
   ConstrainedSolution out;
-  out.x = solution.topRows(n);
-  out.dropped = static_cast<int>(b_matrix.rows() - m);
+  const std::optional<Elimination> elimination =
+      b_matrix.rows() > 0 ? eliminate(b_matrix, b, tolerances.smallest_pivot) : std::nullopt;
+  if (elimination) {
+    out.x = eliminated_minimum(a, f, *elimination);
+  } else {
+    std::tie(out.x, out.dropped) = kkt_minimum(a, f, b_matrix, b, tolerances.dependence);
+  }
   if (b_matrix.rows() > 0) {
     const Eigen::MatrixXd r = b_matrix * out.x - b;
     const double scale = std::max(1.0, b.cwiseAbs().maxCoeff());

@@ -8,6 +8,12 @@
 // over the unknowns the constraints touch) finds them, they are left out, and the solution is
 // checked against every constraint, the dropped ones included. One that is not met is
 // inconsistent: an error names it.
+//
+// Where the constraints allow it they are eliminated instead (the null-space method, the same
+// minimum): rows with one unknown fix it and every other row has an unknown of its own, in no
+// other row, to be solved for (the connection's G1 and C1 conditions are of that kind). What is
+// left is unconstrained and positive definite, half the size of the KKT system, and goes to a
+// sparse Cholesky instead of an LU; such rows are independent, so none is dropped.
 
 #include <functional>
 #include <string>
@@ -28,6 +34,9 @@ struct ConstraintTolerances {
   // its constraints are independent (the check is a dense QR).
   double dependence = 1e-10;
   double residual = 1e-9;     // the largest |B x - b| accepted, relative to max(1, |b|)
+  // Solving a constraint for one of its unknowns (below) needs that coefficient to be at least
+  // this x the row's largest.
+  double smallest_pivot = 1e-3;
 };
 
 // A: n x n, symmetric, positive definite on the null space of B; x0: n x k; B: m x n; b: m x k.

@@ -58,4 +58,27 @@ void rational_basis(const geom::NurbsSurface& s, double u, double v, RationalBas
   }
 }
 
+void rational_basis_values(const geom::NurbsSurface& s, double u, double v, RationalBasis& r) {
+  const int p = s.degree_u(), q = s.degree_v();
+  const int su = geom::find_span(s.knots_u(), p, u);
+  const int sv = geom::find_span(s.knots_v(), q, v);
+  double nu[geom::kMaxDegree + 1], nv[geom::kMaxDegree + 1];
+  geom::basis_functions(s.knots_u(), su, p, u, nu);
+  geom::basis_functions(s.knots_v(), sv, q, v, nv);
+  const std::size_t m = static_cast<std::size_t>((p + 1) * (q + 1));
+  r.index.resize(m);
+  r.value.resize(m);
+  double w0 = 0.0;
+  std::size_t k = 0;
+  for (int a = 0; a <= p; ++a) {
+    for (int b = 0; b <= q; ++b, ++k) {
+      const int i = su - p + a, j = sv - q + b;
+      r.index[k] = i * s.count_v() + j;
+      r.value[k] = s.weight(i, j) * nu[a] * nv[b];
+      w0 += r.value[k];
+    }
+  }
+  for (k = 0; k < m; ++k) r.value[k] /= w0;
+}
+
 }  // namespace brep::connect

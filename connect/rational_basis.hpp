@@ -18,5 +18,7 @@ struct RationalBasis {
 RationalBasis rational_basis(const geom::NurbsSurface& s, double u, double v);
 // The same into `out`, reusing its storage (the hot loops call this once per quadrature point).
 void rational_basis(const geom::NurbsSurface& s, double u, double v, RationalBasis& out);
+// Only `index` and `value` (the derivatives' arrays left as they were).
+void rational_basis_values(const geom::NurbsSurface& s, double u, double v, RationalBasis& out);
 
 }  // namespace brep::connect

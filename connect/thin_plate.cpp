@@ -52,24 +52,26 @@ Eigen::SparseMatrix<double> tensor_matrix(const geom::NurbsSurface& s, const Ene
   const int cu = s.count_u(), cv = s.count_v(), p = s.degree_u(), q = s.degree_v();
   const Moments mu = moments_1d(s.knots_u(), p, cu);
   const Moments mv = moments_1d(s.knots_v(), q, cv);
-  std::vector<Eigen::Triplet<double>> t;
-  for (int i = 0; i < cu; ++i) {
-    for (int k = std::max(0, i - p); k <= std::min(cu - 1, i + p); ++k) {
-      auto u = [&](int a, int b) { return mu[static_cast<std::size_t>(a)][static_cast<std::size_t>(b)](i, k); };
-      for (int j = 0; j < cv; ++j) {
-        for (int l = std::max(0, j - q); l <= std::min(cv - 1, j + q); ++l) {
+  // Filled column by column, rows in order: no triplets to sort.
+  Eigen::SparseMatrix<double> out(cu * cv, cu * cv);
+  out.reserve(static_cast<Eigen::Index>(cu) * cv * (2 * p + 1) * (2 * q + 1));
+  for (int k = 0; k < cu; ++k) {
+    for (int l = 0; l < cv; ++l) {
+      out.startVec(k * cv + l);
+      for (int i = std::max(0, k - p); i <= std::min(cu - 1, k + p); ++i) {
+        auto u = [&](int a, int b) { return mu[static_cast<std::size_t>(a)][static_cast<std::size_t>(b)](i, k); };
+        for (int j = std::max(0, l - q); j <= std::min(cv - 1, l + q); ++j) {
           auto v = [&](int a, int b) { return mv[static_cast<std::size_t>(a)][static_cast<std::size_t>(b)](j, l); };
           const double bend = u(2, 2) * v(0, 0) + u(0, 0) * v(2, 2) + u(1, 1) * v(1, 1) +
                               0.5 * (u(2, 0) * v(0, 2) + u(0, 2) * v(2, 0));
           const double stretch = u(1, 1) * v(0, 0) + u(0, 0) * v(1, 1) + 0.5 * (u(1, 0) * v(0, 1) + u(0, 1) * v(1, 0));
           const double value = w.bending * bend + w.stretching * stretch + w.spring * u(0, 0) * v(0, 0);
-          if (value != 0.0) t.emplace_back(i * cv + j, k * cv + l, value);
+          if (value != 0.0) out.insertBack(i * cv + j, k * cv + l) = value;
         }
       }
     }
   }
-  Eigen::SparseMatrix<double> out(cu * cv, cu * cv);
-  out.setFromTriplets(t.begin(), t.end());
+  out.finalize();
   return out;
 }
 

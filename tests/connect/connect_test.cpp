@@ -10,6 +10,7 @@
 #include "brep/user_trimming.hpp"
 #include "brep/validity.hpp"
 #include "connect/base_deformation.hpp"
+#include "connect/block_band_cholesky.hpp"
 #include "connect/connect.hpp"
 #include "connect/connection_curves.hpp"
 #include "connect/constrained_minimum.hpp"
@@ -18,6 +19,7 @@
 #include "geom/bounding_box.hpp"
 #include "geom/extrusion.hpp"
 #include "geom/interpolation.hpp"
+#include "geom/reparametrization.hpp"
 #include "geom/segment_distance.hpp"
 
 namespace brep::connect {
@@ -93,6 +95,57 @@ TEST(BaseDeformation, TheDeformedSurfaceHoldsTheConnectionCurve) {
     EXPECT_LE(d.displacement, 0.05) << "face " << k;
     EXPECT_GT(d.displacement, 0.0) << "face " << k;
   }
+}
+
+// The deformation solves in blocks of the net's shorter rows, renumbering the unknowns when
+// those run in u: swapping the surface's u and v (and the curve's domain coordinates) must give
+// the same deformed surface, swapped.
+TEST(BaseDeformation, SwappingUAndVGivesTheSameSurfaceSwapped) {
+  const ConnectionCurves c = connection_curves(lower(), upper(), {.eps = 0.2});
+  const CurveOnBase& b = c.base[0];
+  std::vector<Vec2> swapped_points = b.domain_curve.control_points();
+  for (Vec2& p : swapped_points) p = Vec2(p.y(), p.x());
+  const geom::NurbsCurve2 swapped_domain(b.domain_curve.degree(), b.domain_curve.knots(), swapped_points,
+                                         b.domain_curve.weights());
+  const DeformedBase d = deform_to_contain(lower().surface, b.curve, b.domain_curve, {});
+  const DeformedBase e = deform_to_contain(geom::swapped_uv(lower().surface), b.curve, swapped_domain, {});
+  ASSERT_GT(d.refinements, 0);
+  ASSERT_NE(d.surface.count_u(), d.surface.count_v());  // one of the two runs renumbers
+  ASSERT_EQ(d.surface.count_u(), e.surface.count_v());
+  ASSERT_EQ(d.surface.count_v(), e.surface.count_u());
+  double off = 0.0;
+  for (int i = 0; i < d.surface.count_u(); ++i) {
+    for (int j = 0; j < d.surface.count_v(); ++j) off = std::max(off, (d.surface.control_point(i, j) - e.surface.control_point(j, i)).norm());
+  }
+  EXPECT_LE(off, 1e-9);
+  EXPECT_LE(e.gap, 1e-7);
+}
+
+TEST(BlockBandCholesky, SolvesLikeADenseCholeskyAndRefusesAnIndefiniteMatrix) {
+  // Block rows of 5, coupled two block rows apart: a random band B^T B plus the identity.
+  const int block = 5, rows = 9, n = block * rows, width = 2;
+  std::srand(7);
+  Eigen::MatrixXd dense = Eigen::MatrixXd::Zero(n, n);
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) {
+      if (std::abs(i / block - j / block) <= width && j <= i) dense(i, j) = dense(j, i) = Eigen::internal::random<double>(-1, 1);
+    }
+  }
+  // Diagonally dominant: positive definite.
+  for (int i = 0; i < n; ++i) dense(i, i) = dense.row(i).cwiseAbs().sum() + 1.0;
+  const Eigen::SparseMatrix<double> sparse = dense.sparseView();
+  const BlockBandCholesky factor(sparse, block);
+  ASSERT_TRUE(factor.ok());
+  EXPECT_EQ(factor.bandwidth(), width);
+  const Eigen::MatrixXd b = Eigen::MatrixXd::Random(n, 3);
+  const Eigen::MatrixXd x = factor.solve(b);
+  EXPECT_LE((x - dense.llt().solve(b)).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_LE((dense * x - b).cwiseAbs().maxCoeff(), 1e-12);
+  dense(n - 1, n - 1) = -1.0;
+  const BlockBandCholesky indefinite(Eigen::SparseMatrix<double>(dense.sparseView()), block);
+  EXPECT_FALSE(indefinite.ok());
+  EXPECT_THROW(indefinite.solve(b), Error);
+  EXPECT_THROW(BlockBandCholesky(sparse, 4), Error);  // 45 unknowns are not whole blocks of 4
 }
 
 TEST(CurveFitToFace, TheTruedCurveHoldsItsFaceAndLiesInItsTangentPlaneAtTheG1Points) {
@@ -205,6 +258,51 @@ TEST(ConstrainedMinimum, ImpliedConstraintsAreDroppedAndInconsistentOnesNamed) {
   try {
     constrained_minimum(a, x0, b, rhs, {}, [](int r) { return "constraint " + std::to_string(r); });
     ADD_FAILURE() << "inconsistent constraints accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("inconsistent: constraint"), std::string::npos) << e.what();
+  }
+}
+
+// Constraints that fix unknowns or have one of their own to be solved for are eliminated (the
+// null-space method); the minimum must be the KKT system's, solved densely here.
+TEST(ConstrainedMinimum, EliminatedConstraintsGiveTheKktMinimum) {
+  const int n = 12;
+  std::srand(11);
+  const Eigen::MatrixXd m = Eigen::MatrixXd::Random(n, n);
+  const Eigen::MatrixXd a = m.transpose() * m + Eigen::MatrixXd::Identity(n, n);
+  const Eigen::MatrixXd f = Eigen::MatrixXd::Random(n, 2);
+  // x3 fixed; x0 + 2 x1 - x3 (solved for x1, the larger of its own), 3 x4 + x5 + 4 x6 (for x6),
+  // x7 - x8 (either).
+  Eigen::MatrixXd bd = Eigen::MatrixXd::Zero(4, n);
+  bd(0, 3) = 2.0;
+  bd(1, 0) = 1.0, bd(1, 1) = 2.0, bd(1, 3) = -1.0;
+  bd(2, 4) = 3.0, bd(2, 5) = 1.0, bd(2, 6) = 4.0;
+  bd(3, 7) = 1.0, bd(3, 8) = -1.0;
+  const Eigen::MatrixXd rhs = Eigen::MatrixXd::Random(4, 2);
+  Eigen::MatrixXd kkt = Eigen::MatrixXd::Zero(n + 4, n + 4);
+  kkt.topLeftCorner(n, n) = a;
+  kkt.topRightCorner(n, 4) = bd.transpose();
+  kkt.bottomLeftCorner(4, n) = bd;
+  Eigen::MatrixXd full_rhs(n + 4, 2);
+  full_rhs << f, rhs;
+  const Eigen::MatrixXd expected = kkt.fullPivLu().solve(full_rhs).topRows(n);
+  const ConstrainedSolution s = constrained_quadratic_minimum(Eigen::SparseMatrix<double>(a.sparseView()), f,
+                                                              Eigen::SparseMatrix<double>(bd.sparseView()), rhs, {},
+                                                              [](int r) { return std::to_string(r); });
+  EXPECT_EQ(s.dropped, 0);
+  EXPECT_LE((s.x - expected).cwiseAbs().maxCoeff(), 1e-10);
+  EXPECT_LE(s.residual, 1e-12);
+  // x3 fixed twice, inconsistently: the KKT path (no unknown of their own) names the conflict.
+  Eigen::MatrixXd twice = Eigen::MatrixXd::Zero(2, n);
+  twice(0, 3) = 1.0;
+  twice(1, 3) = 1.0;
+  Eigen::MatrixXd values(2, 2);
+  values << 1, 1, 2, 2;
+  try {
+    constrained_quadratic_minimum(Eigen::SparseMatrix<double>(a.sparseView()), f,
+                                  Eigen::SparseMatrix<double>(twice.sparseView()), values, {},
+                                  [](int r) { return "constraint " + std::to_string(r); });
+    ADD_FAILURE() << "x3 = 1 and x3 = 2 accepted";
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("inconsistent: constraint"), std::string::npos) << e.what();
   }
