@@ -36,6 +36,6 @@ target_compile_options(render_bench PRIVATE ${BREP_WARNINGS})
 brep_use_occt(render_bench ${BREP_OCCT_LIBS})
 
 add_executable(connect_bench connect_bench.cpp)
-target_link_libraries(connect_bench PRIVATE brep::io brep::connect fmt::fmt)
+target_link_libraries(connect_bench PRIVATE brep::io brep::connect TBB::tbb fmt::fmt)
 target_compile_options(connect_bench PRIVATE ${BREP_WARNINGS})
 brep_use_occt(connect_bench ${BREP_OCCT_LIBS} TKOffset TKFillet)

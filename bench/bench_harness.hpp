@@ -1,6 +1,7 @@
 #pragma once
 // The shared timing harness of bench/: each contender runs the same work several times,
-// alternating, and the medians are compared. Single-threaded unless a benchmark says so.
+// alternating, and the medians are compared. Single-threaded unless a benchmark says so. Every
+// benchmark keeps freed memory (brep::keep_freed_memory), as the CLI does.
 
 #include <algorithm>
 #include <chrono>
@@ -9,6 +10,8 @@
 #include <vector>
 
 #include <fmt/format.h>
+
+#include "base/memory_policy.hpp"
 
 namespace brep::bench {
 

@@ -59,6 +59,7 @@ std::string error_of(double v, const std::optional<double>& exact) {
 }  // namespace
 
 int main() {
+  brep::keep_freed_memory();  // as the CLI does
   using namespace brep;
   brep::io::silence_occt();
   std::vector<Case> cases;

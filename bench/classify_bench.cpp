@@ -33,6 +33,7 @@ std::vector<Vec3> points_in_box(const brep::Solid& s, int n) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  brep::keep_freed_memory();  // as the CLI does
   int count = 2000;
   std::vector<std::string> files;
   for (int i = 1; i < argc; ++i) {

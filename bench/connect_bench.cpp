@@ -2,7 +2,9 @@
 // same two connection curves (BRepOffsetAPI_ThruSections) and OCCT's filling of every four-sided
 // patch between them with G1 constraints to the base faces (BRepOffsetAPI_MakeFilling), on the
 // example faces (examples/data/connect_*.btx). G0 and G1 by the engine's measure (measure_contact)
-// on every result; times single-threaded, medians. Run: connect_bench [DATA_DIR]
+// on every result. Engine times on one thread and on all cores (the two faces are deformed in
+// parallel), OCCT's single-threaded; medians. The loft is also given the time the engine took to
+// make what it lofts (the curves on the deformed faces). Run: connect_bench [DATA_DIR]
 
 #include <chrono>
 #include <string>
@@ -23,6 +25,7 @@
 #include <TopoDS.hxx>
 #include <TopoDS_Face.hxx>
 #include <fmt/format.h>
+#include <tbb/global_control.h>
 
 #include "bench/bench_harness.hpp"
 #include "brep/text_format.hpp"
@@ -110,13 +113,14 @@ double shape_energy_of(const std::vector<geom::NurbsSurface>& surfaces) {
 }
 
 void row(const std::string& name, double seconds, const connect::Contact& q, double energy) {
-  fmt::print("{:<34} {:>10.3f} {:>12.3g} {:>12.3g} {:>12.3g} {:>12.3g} {:>14}\n", name, seconds, q.g0_max, q.g0_rms,
+  fmt::print("{:<44} {:>10.3f} {:>12.3g} {:>12.3g} {:>12.3g} {:>12.3g} {:>14}\n", name, seconds, q.g0_max, q.g0_rms,
              q.g1_max_degrees, q.g1_median_degrees, energy > 0 ? fmt::format("{:.6g}", energy) : std::string("-"));
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
+  brep::keep_freed_memory();  // as the CLI does
   const std::string data = argc > 1 ? argv[1] : "examples/data";
   const Model lower = load_text(data + "/connect_lower.btx", 1e-7);
   const Model upper = load_text(data + "/connect_upper.btx", 1e-7);
@@ -129,26 +133,49 @@ int main(int argc, char** argv) {
   hermite_options.method = connect::BlendMethod::kHermite;
   const connect::Connection method = connect::connect_faces(ba, bb);
   const connect::Connection hermite = connect::connect_faces(ba, bb, hermite_options);
-  const double t_method = seconds_of([&] { connect::connect_faces(ba, bb); }, 3);
-  const double t_hermite = seconds_of([&] { connect::connect_faces(ba, bb, hermite_options); }, 3);
+  // Medians of the whole construction and of its steps, on `threads` threads.
+  auto timed = [&](const connect::ConnectOptions& options, int threads) {
+    const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
+    std::vector<connect::StepTimes> steps;
+    const double total = seconds_of([&] { steps.push_back(connect::connect_faces(ba, bb, options).times); }, 5);
+    std::sort(steps.begin(), steps.end(), [](const auto& x, const auto& y) { return x.deformation < y.deformation; });
+    return std::pair{total, steps[steps.size() / 2]};
+  };
+  const auto [t_method, steps] = timed({}, 2);
+  const auto [t_method_1, steps_1] = timed({}, 1);
+  const auto [t_hermite_1, hermite_steps_1] = timed(hermite_options, 1);
+  const double t_hermite = timed(hermite_options, 2).first;
   const std::array<geom::NurbsSurface, 2> bases{method.bases[0].surface, method.bases[1].surface};
 
   std::vector<geom::NurbsSurface> lofted;
-  const double t_loft = seconds_of([&] { lofted = loft(method); }, 3);
+  const double t_loft = seconds_of([&] { lofted = loft(method); }, 5);
   int failed = 0;
   std::vector<geom::NurbsSurface> filled;
   const double t_fill = seconds_of([&] { filled = fillings(method, &failed); }, 1);
 
   fmt::print("{} aligned segments; engine times include building and aligning the curves and deforming the faces\n",
              method.curves.segments);
-  fmt::print("{:<34} {:>10} {:>12} {:>12} {:>12} {:>12} {:>14}\n", "construction", "seconds", "G0 max", "G0 rms",
+  fmt::print("{:<44} {:>10} {:>12} {:>12} {:>12} {:>12} {:>14}\n", "construction", "seconds", "G0 max", "G0 rms",
              "G1 max deg", "G1 median", "energy");
-  row("engine: the method (w = 0.5)", t_method, connect::measure_contact({method.surface}, method.curves, bases),
-      method.quality.energy);
-  row("engine: Hermite blending", t_hermite, connect::measure_contact({hermite.surface}, hermite.curves, bases),
-      hermite.quality.energy);
-  row("OCCT ThruSections (loft)", t_loft, connect::measure_contact(lofted, method.curves, bases), shape_energy_of(lofted));
+  const connect::Contact method_contact = connect::measure_contact({method.surface}, method.curves, bases);
+  const connect::Contact hermite_contact = connect::measure_contact({hermite.surface}, hermite.curves, bases);
+  const connect::Contact loft_contact = connect::measure_contact(lofted, method.curves, bases);
+  row("engine: the method (w = 0.5), 1 thread", t_method_1, method_contact, method.quality.energy);
+  row("engine: the method (w = 0.5), 2 threads", t_method, method_contact, method.quality.energy);
+  row("engine: Hermite blending, 1 thread", t_hermite_1, hermite_contact, hermite.quality.energy);
+  row("engine: Hermite blending, 2 threads", t_hermite, hermite_contact, hermite.quality.energy);
+  row("OCCT ThruSections (loft)", t_loft, loft_contact, shape_energy_of(lofted));
+  row("OCCT loft + the engine's curves it lofts, 1 t.", t_loft + steps_1.curves + steps_1.deformation, loft_contact,
+      shape_energy_of(lofted));
   row(fmt::format("OCCT MakeFilling G1 ({} failed)", failed), t_fill, connect::measure_contact(filled, method.curves, bases),
       shape_energy_of(filled));
+  fmt::print("\nthe method's steps (ms), median run:  curves  deformation  blends  optimisation  quality\n");
+  for (const auto& [name, s] : {std::pair{"1 thread", steps_1}, std::pair{"2 threads", steps}}) {
+    fmt::print("{:<36} {:>7.1f} {:>12.1f} {:>7.1f} {:>13.1f} {:>8.1f}\n", name, 1e3 * s.curves, 1e3 * s.deformation,
+               1e3 * s.blends, 1e3 * s.optimisation, 1e3 * s.quality);
+  }
+  fmt::print("{:<36} {:>7.1f} {:>12.1f} {:>7.1f} {:>13.1f} {:>8.1f}\n", "Hermite, 1 thread", 1e3 * hermite_steps_1.curves,
+             1e3 * hermite_steps_1.deformation, 1e3 * hermite_steps_1.blends, 1e3 * hermite_steps_1.optimisation,
+             1e3 * hermite_steps_1.quality);
   return 0;
 }

@@ -14,6 +14,7 @@
 using namespace brep;
 
 int main(int argc, char** argv) {
+  brep::keep_freed_memory();  // as the CLI does
   int repeats = 5;
   std::vector<std::string> files;
   for (int i = 1; i < argc; ++i) {

@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "base/memory_policy.hpp"
 #include "bench/bench_models.hpp"
 #include "boolean/boolean.hpp"
 #include "brep/primitives.hpp"
@@ -44,6 +45,7 @@ void run(const std::string& name, const Model& model) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  brep::keep_freed_memory();  // as the CLI does
   const std::string root = argc > 1 ? argv[1] : ".";
   io::silence_occt();
   fmt::print("primary rays at 800x600, one sample per pixel (background rays included)\n");

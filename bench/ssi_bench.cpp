@@ -51,6 +51,7 @@ double occt_accuracy(const Case& c, const GeomAPI_IntSS& s) {
 }  // namespace
 
 int main() {
+  brep::keep_freed_memory();  // as the CLI does
   using namespace brep;
   std::vector<Case> cases;
   cases.push_back({"sphere r2 / sphere r1.5 (tilted)", geom::sphere_surface(Vec3::Zero(), 2.0),

@@ -121,6 +121,7 @@ void run_case(std::vector<bench::Comparison>& rows, const std::string& label, co
 }  // namespace
 
 int main(int argc, char** argv) {
+  brep::keep_freed_memory();  // as the CLI does
   std::size_t points = 200000;
   int repeats = 9;
   for (int i = 1; i + 1 < argc; i += 2) {

@@ -104,6 +104,7 @@ void run(const Case& c) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  brep::keep_freed_memory();  // as the CLI does
   const std::string root = argc > 1 ? argv[1] : ".";
   io::silence_occt();
   std::vector<Case> cases;

@@ -1,5 +1,9 @@
 #include "connect/blend_optimization.hpp"
 
+#include <algorithm>
+#include <utility>
+#include <vector>
+
 #include <fmt/format.h>
 
 #include "connect/constrained_minimum.hpp"
@@ -23,6 +27,75 @@ struct Unknowns {
   int of(int column, int row) const { return (((column % columns) + columns) % columns) * inner() + row - 1; }
   bool free(int row) const { return row >= 1 && row <= rows - 2; }
 };
+
+// The energy to minimise over the unknowns, 1/2 x^T A x - f^T x. Every blend has the same basis
+// on [0, 1]^2: one local energy matrix (dense, 4 x rows square) added in blend by blend. A is
+// the whole energy's; f takes, for the shape energy, its entries between an unknown and a fixed
+// control point (the fixed rows do not move) and the spring's pull towards x0, and for the
+// displacement energy all of it towards x0.
+struct BlendEnergy {
+  Eigen::SparseMatrix<double> matrix;
+  Eigen::MatrixXd linear;
+};
+
+BlendEnergy blend_energy(const BlendNet& initial, const Unknowns& x, const Eigen::MatrixXd& x0, const EnergyWeights& weights,
+                         EnergyTarget target) {
+  const int rows = initial.rows(), inner = x.inner(), n = x.count();
+  const geom::NurbsSurface basis = initial.piece(0);
+  const Eigen::MatrixXd full = thin_plate_matrix(basis, weights);
+  const Eigen::MatrixXd shape =
+      thin_plate_matrix(basis, {.bending = weights.bending, .stretching = weights.stretching, .spring = 0.0});
+  const bool of_shape = target == EnergyTarget::kShape;
+  const Eigen::MatrixXd towards_x0 = of_shape ? Eigen::MatrixXd(full - shape) : full;
+  // Unknown (c, r) meets only (c + dc, r') for |dc| <= 3 (a blend spans four columns): its row
+  // of A is a band of 7 x inner slots.
+  const int local = 4 * rows, slots = 7 * inner;
+  std::vector<double> band(static_cast<std::size_t>(n) * static_cast<std::size_t>(slots), 0.0);
+  BlendEnergy out{.matrix = Eigen::SparseMatrix<double>(n, n), .linear = Eigen::MatrixXd::Zero(n, 3)};
+  Eigen::MatrixXd moving(local, 3), fixed(local, 3);
+  for (int i = 0; i < initial.pieces(); ++i) {
+    for (int r = 0; r < local; ++r) {
+      const int row = r % rows, column = 3 * i + r / rows;
+      moving.row(r) = x.free(row) ? Eigen::RowVector3d(x0.row(x.of(column, row))) : Eigen::RowVector3d::Zero();
+      fixed.row(r) = x.free(row) ? Eigen::RowVector3d::Zero() : Eigen::RowVector3d(initial.at(column, row).transpose());
+    }
+    Eigen::MatrixXd pull = towards_x0 * moving;
+    if (of_shape) pull.noalias() -= shape * fixed;
+    for (int r = 0; r < local; ++r) {
+      if (!x.free(r % rows)) continue;
+      const int unknown = x.of(3 * i + r / rows, r % rows);
+      out.linear.row(unknown) += pull.row(r);
+      double* slot = &band[static_cast<std::size_t>(unknown) * static_cast<std::size_t>(slots)];
+      for (int c = 0; c < local; ++c) {
+        if (x.free(c % rows)) slot[(c / rows - r / rows + 3) * inner + c % rows - 1] += full(r, c);
+      }
+    }
+  }
+  // Column by column (A is symmetric: column k is row k), rows in order; on a ring of fewer
+  // than 7 columns two slots can name one unknown.
+  out.matrix.reserve(static_cast<Eigen::Index>(n) * slots);
+  std::vector<std::pair<int, double>> entries;
+  for (int k = 0; k < n; ++k) {
+    entries.clear();
+    for (int dc = -3; dc <= 3; ++dc) {
+      for (int row = 1; row <= inner; ++row) {
+        const double value = band[static_cast<std::size_t>(k) * static_cast<std::size_t>(slots) +
+                                  static_cast<std::size_t>((dc + 3) * inner + row - 1)];
+        if (value != 0.0) entries.emplace_back(x.of(k / inner + dc, row), value);
+      }
+    }
+    std::sort(entries.begin(), entries.end());
+    out.matrix.startVec(k);
+    for (std::size_t e = 0; e < entries.size(); ++e) {
+      if (e > 0 && entries[e].first == entries[e - 1].first) continue;
+      double value = entries[e].second;
+      for (std::size_t d = e + 1; d < entries.size() && entries[d].first == entries[e].first; ++d) value += entries[d].second;
+      out.matrix.insertBack(entries[e].first, k) = value;
+    }
+  }
+  out.matrix.finalize();
+  return out;
+}
 
 }  // namespace
 
@@ -60,53 +133,21 @@ OptimizedBlends optimize_blends(const BlendNet& initial, const ConnectionCurves&
   for (int c = 0; c < x.columns; ++c) {
     for (int l = 1; l <= x.inner(); ++l) x0.row(x.of(c, l)) = start.at(c, l).transpose();
   }
-  // Every blend has the same basis on [0, 1]^2: one local energy matrix (dense, 4 x rows
-  // square), scattered blend by blend in one pass. The matrix is the whole energy's over the
-  // unknowns; the linear term takes, for the shape energy, its entries between an unknown and
-  // a fixed control point (the fixed rows do not move) and the spring's pull towards x0, and
-  // for the displacement energy all of it towards x0.
-  const geom::NurbsSurface basis = initial.piece(0);
-  const Eigen::MatrixXd full = thin_plate_matrix(basis, weights);
-  const Eigen::MatrixXd shape =
-      thin_plate_matrix(basis, {.bending = weights.bending, .stretching = weights.stretching, .spring = 0.0});
-  const bool of_shape = target == EnergyTarget::kShape;
-  const Eigen::MatrixXd towards_x0 = of_shape ? Eigen::MatrixXd(full - shape) : full;
-  Eigen::MatrixXd f = Eigen::MatrixXd::Zero(x.count(), 3);
-  std::vector<Eigen::Triplet<double>> t;
-  t.reserve(static_cast<std::size_t>(initial.pieces() * full.size()));
-  for (int i = 0; i < initial.pieces(); ++i) {
-    for (Eigen::Index r = 0; r < full.rows(); ++r) {
-      const int ra = static_cast<int>(r) % rows, ca = 3 * i + static_cast<int>(r) / rows;
-      if (!x.free(ra)) continue;
-      const int unknown = x.of(ca, ra);
-      for (Eigen::Index c = 0; c < full.cols(); ++c) {
-        const int rb = static_cast<int>(c) % rows, cb = 3 * i + static_cast<int>(c) / rows;
-        if (x.free(rb)) {
-          if (full(r, c) != 0.0) t.emplace_back(unknown, x.of(cb, rb), full(r, c));
-          f.row(unknown) += towards_x0(r, c) * x0.row(x.of(cb, rb));
-        } else if (of_shape) {
-          f.row(unknown) -= shape(r, c) * initial.at(cb, rb).transpose();
-        }
-      }
-    }
+  BlendEnergy energy = blend_energy(initial, x, x0, weights, target);
+  Eigen::SparseMatrix<double>& a = energy.matrix;
+  Eigen::MatrixXd& f = energy.linear;
+  // The rows next to the curves held to the start's (the faces' cross tangents, interpolated
+  // through four points per blend) by a spring kCrossTangentHold times the energy's mean
+  // diagonal: G1 is exact only at the blends' corners, and the energy alone bends the cross
+  // tangent away between them (0.08 degrees on the example, 0.0006 with the spring).
+  const double hold = kCrossTangentHold * a.diagonal().sum() / static_cast<double>(a.rows());
+  std::vector<int> held;
+  for (int c = 0; c < x.columns; ++c) {
+    for (int l : {1, x.inner()}) held.push_back(x.of(c, l));
   }
-  Eigen::SparseMatrix<double> a(x.count(), x.count());
-  a.setFromTriplets(t.begin(), t.end());
-  const Eigen::SparseMatrix<double> displacement = a;
-  {
-    // The rows next to the curves held to the start's (the faces' cross tangents, interpolated
-    // through four points per blend) by a spring kCrossTangentHold times the energy's mean
-    // diagonal: G1 is exact only at the blends' corners, and the energy alone bends the cross
-    // tangent away between them (0.08 degrees on the example, 0.0006 with the spring).
-    const double mu = kCrossTangentHold * a.diagonal().sum() / static_cast<double>(a.rows());
-    std::vector<Eigen::Triplet<double>> hold;
-    for (int c = 0; c < x.columns; ++c) {
-      for (int l : {1, x.inner()}) hold.emplace_back(x.of(c, l), x.of(c, l), mu);
-    }
-    Eigen::SparseMatrix<double> d(x.count(), x.count());
-    d.setFromTriplets(hold.begin(), hold.end());
-    a += d;
-    f += d * x0;
+  for (int k : held) {
+    a.coeffRef(k, k) += hold;
+    f.row(k) += hold * x0.row(k);
   }
 
   // Constraints, with a name for each.
@@ -150,7 +191,11 @@ OptimizedBlends optimize_blends(const BlendNet& initial, const ConnectionCurves&
   const ConstrainedSolution s =
       constrained_quadratic_minimum(a, f, bm, bv, {.dependence = 0.0, .residual = 1e-9},
                                     [&](int r) { return names[static_cast<std::size_t>(r)]; });
-  OptimizedBlends out{.net = initial, .energy = thin_plate_energy(displacement, s.x - x0), .unknowns = x.count(),
+  // The displacement's energy, the hold left out.
+  const Eigen::MatrixXd moved = s.x - x0;
+  double held_energy = 0.0;
+  for (int k : held) held_energy += 0.5 * hold * moved.row(k).squaredNorm();
+  OptimizedBlends out{.net = initial, .energy = thin_plate_energy(a, moved) - held_energy, .unknowns = x.count(),
                       .constraints = static_cast<int>(rhs.size()), .residual = s.residual};
   for (int c = 0; c < x.columns; ++c) {
     for (int l = 1; l <= x.inner(); ++l) out.net.at(c, l) = s.x.row(x.of(c, l)).transpose();

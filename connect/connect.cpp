@@ -1,6 +1,7 @@
 #include "connect/connect.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -130,7 +131,14 @@ Connection connect_faces(const BaseFace& a, const BaseFace& b, const ConnectOpti
   const double closure = options.gap_tolerance;
   const BaseFace ua = a.period_u > 0.0 ? unrolled_face(a, closure) : a;
   const BaseFace ub = b.period_u > 0.0 ? unrolled_face(b, closure) : b;
+  StepTimes times;
+  auto lap = [start = std::chrono::steady_clock::now()](double& step) mutable {
+    const auto now = std::chrono::steady_clock::now();
+    step = std::chrono::duration<double>(now - start).count();
+    start = now;
+  };
   ConnectionCurves curves = connection_curves(ua, ub, {.eps = eps});
+  lap(times.curves);
   double size = 0.0;
   for (const auto& c : curves.base) {
     for (const Vec3& p : c.points) size = std::max(size, (p - curves.base[0].centroid).norm());
@@ -144,6 +152,7 @@ Connection connect_faces(const BaseFace& a, const BaseFace& b, const ConnectOpti
   tbb::parallel_invoke([&] { da = deformed(ua, curves.base[0]); }, [&] { db = deformed(ub, curves.base[1]); });
   std::array<DeformedBase, 2> bases{std::move(*da), std::move(*db)};
   const std::array<geom::NurbsSurface, 2> surfaces{bases[0].surface, bases[1].surface};
+  lap(times.deformation);
   BlendNet net = options.method == BlendMethod::kHermite
                      ? hermite_blends(curves, surfaces, options.tension, options.spans_v)
                      : initial_blends(curves, surfaces, options.tension, options.spans_v);
@@ -151,6 +160,7 @@ Connection connect_faces(const BaseFace& a, const BaseFace& b, const ConnectOpti
   auto true_up = [&](std::size_t k) { curves.base[k].curve = curve_fit_to_face(curves.base[k], surfaces[k], curves.segments); };
   tbb::parallel_invoke([&] { true_up(0); }, [&] { true_up(1); });
   move_onto_curves(net, curves.base[0].curve, curves.base[1].curve);
+  lap(times.blends);
   double displacement = 0.0;
   int unknowns = 0, constraints = 0;
   if (options.method == BlendMethod::kOptimized) {
@@ -160,7 +170,9 @@ Connection connect_faces(const BaseFace& a, const BaseFace& b, const ConnectOpti
     unknowns = o.unknowns;
     constraints = o.constraints;
   }
+  lap(times.optimisation);
   const ConnectionQuality quality = measure_connection(net, curves, surfaces, options.weights);
+  lap(times.quality);
   std::string warning = guideline(curves, surfaces, options.tension);
   // A closed face deformed is the first copy of its unrolled surface.
   if (a.period_u > 0.0) bases[0].surface = first_copy(bases[0].surface);
@@ -174,7 +186,8 @@ Connection connect_faces(const BaseFace& a, const BaseFace& b, const ConnectOpti
                     .displacement_energy = displacement,
                     .unknowns = unknowns,
                     .constraints = constraints,
-                    .warning = std::move(warning)};
+                    .warning = std::move(warning),
+                    .times = times};
 }
 
 Solid connection_shell(const Connection& c, const TrimmedPatch& a_patch, int a_loop, const TrimmedPatch& b_patch,

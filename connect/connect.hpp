@@ -33,6 +33,15 @@ struct ConnectOptions {
   EnergyTarget target = EnergyTarget::kShape;
 };
 
+// Wall seconds of each step of connect_faces.
+struct StepTimes {
+  double curves = 0.0;        // connection curves, aligned
+  double deformation = 0.0;   // both faces deformed to hold them (in parallel)
+  double blends = 0.0;        // initial blends, curves trued up to the deformed faces
+  double optimisation = 0.0;  // continuity constraints and thin-plate optimisation (0 for Hermite)
+  double quality = 0.0;       // measure_connection
+};
+
 struct Connection {
   ConnectionCurves curves;
   std::array<DeformedBase, 2> bases;
@@ -43,6 +52,7 @@ struct Connection {
   int unknowns = 0, constraints = 0;
   // The shape-control guideline of section 7 (w1 D0 + w2 D1 <= 3 Hs) when broken, else empty.
   std::string warning;
+  StepTimes times;
 };
 
 // Throws brep::Error (naming face 0 or 1 where it is one face's fault) for bad polygons, tension

@@ -20,6 +20,10 @@ function(brep_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${ARG_TIMEOUT})
 endfunction()
 
+brep_add_test(base_test SOURCES
+  base/memory_policy_test.cpp
+  DEPS brep::base)
+
 brep_add_test(geom_test SOURCES
   geom/knot_vector_test.cpp
   geom/nurbs_curve_test.cpp
