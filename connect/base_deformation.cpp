@@ -214,11 +214,49 @@ Eigen::MatrixXd unrolled_minimum(const NurbsSurface& s, const Eigen::SparseMatri
   return m.map * free_minimum(reduced, mt * (f - k * m.offset)) + m.offset;
 }
 
+// Refining where the curve crosses, midpoints of those spans, on the twin copy too for an
+// unrolled surface.
+NurbsSurface refined_at(const NurbsSurface& s, const std::set<double>& u, const std::set<double>& v, double period_u) {
+  const std::vector<double> ku(u.begin(), u.end()), kv(v.begin(), v.end());
+  return geom::refine_knots(geom::refine_knots(s, geom::Direction::kU, period_u > 0.0 ? twin_knots(s, period_u, ku) : ku),
+                            geom::Direction::kV, kv);
+}
+
+// The net split, before the first deformation, until no span the curve crosses is wider than
+// kSpanPerSegment x the domain length of the curve's segment there: a net much coarser than the
+// curve cannot hold it (its gap stays where it was for the first rounds), and solving on it
+// would be wasted.
+NurbsSurface presized(const NurbsSurface& s, const geom::NurbsCurve2& d, double period_u) {
+  constexpr double kSpanPerSegment = 4.0;
+  constexpr int kMostSplits = 12;
+  std::vector<double> breaks{d.first_param()};
+  for (double t : geom::interior_breaks(d.knots(), d.degree())) breaks.push_back(t);
+  breaks.push_back(d.last_param());
+  NurbsSurface out = s;
+  for (int split = 0; split < kMostSplits; ++split) {
+    std::set<double> u, v;
+    for (std::size_t k = 0; k + 1 < breaks.size(); ++k) {
+      const Vec2 a = clamped(out, d.evaluate(breaks[k])), b = clamped(out, d.evaluate(breaks[k + 1]));
+      const Vec2 mid = clamped(out, d.evaluate(0.5 * (breaks[k] + breaks[k + 1])));
+      const double widest = kSpanPerSegment * (b - a).norm();
+      const int su = geom::find_span(out.knots_u(), out.degree_u(), mid.x());
+      const int sv = geom::find_span(out.knots_v(), out.degree_v(), mid.y());
+      const double u0 = out.knots_u()[static_cast<std::size_t>(su)], u1 = out.knots_u()[static_cast<std::size_t>(su) + 1];
+      const double v0 = out.knots_v()[static_cast<std::size_t>(sv)], v1 = out.knots_v()[static_cast<std::size_t>(sv) + 1];
+      if (u1 - u0 > widest) u.insert(0.5 * (u0 + u1));
+      if (v1 - v0 > widest) v.insert(0.5 * (v0 + v1));
+    }
+    if (u.empty() && v.empty()) break;
+    out = refined_at(out, u, v, period_u);
+  }
+  return out;
+}
+
 }  // namespace
 
 DeformedBase deform_to_contain(const NurbsSurface& surface, const geom::NurbsCurve3& curve,
                                const geom::NurbsCurve2& domain_curve, const DeformationOptions& options) {
-  NurbsSurface refined = surface;
+  NurbsSurface refined = presized(surface, domain_curve, options.period_u);
   DeformedBase out{.surface = surface};
   const std::vector<CurveSample> quadrature = quadrature_samples(surface, curve, domain_curve);
   const std::vector<CurveSample> checks = gap_samples(surface, curve, domain_curve, options.samples_per_span);
@@ -239,11 +277,7 @@ DeformedBase deform_to_contain(const NurbsSurface& surface, const geom::NurbsCur
     const Gap gap = measure_gap(out.surface, checks, options.tolerance);
     out.gap = gap.largest;
     if (gap.largest <= options.tolerance || round >= options.max_refinements) break;
-    const std::vector<double> ku(gap.refine_u.begin(), gap.refine_u.end());
-    const std::vector<double> kv(gap.refine_v.begin(), gap.refine_v.end());
-    refined = geom::refine_knots(
-        geom::refine_knots(refined, geom::Direction::kU, options.period_u > 0.0 ? twin_knots(refined, options.period_u, ku) : ku),
-        geom::Direction::kV, kv);
+    refined = refined_at(refined, gap.refine_u, gap.refine_v, options.period_u);
   }
   out.displacement = largest_displacement(surface, out.surface);
   return out;
