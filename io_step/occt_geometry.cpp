@@ -1,5 +1,11 @@
 #include "io_step/occt_geometry.hpp"
 
+#include <Geom2dConvert.hxx>
+#include <Geom2d_Line.hxx>
+#include <Geom2d_TrimmedCurve.hxx>
+#include <GeomConvert.hxx>
+#include <Geom_Line.hxx>
+#include <Geom_TrimmedCurve.hxx>
 #include <TColStd_Array1OfInteger.hxx>
 #include <TColStd_Array1OfReal.hxx>
 #include <TColStd_Array2OfReal.hxx>
@@ -8,6 +14,7 @@
 #include <TColgp_Array2OfPnt.hxx>
 
 #include "geom/clamping.hpp"
+#include "geom/line_segment.hpp"
 #include "geom/splitting.hpp"
 
 namespace brep::io {
@@ -172,6 +179,31 @@ geom::NurbsSurface from_occt(const Geom_BSplineSurface& s) {
   const geom::SurfaceKnots u{s.UDegree(), flat_knots(ku, mu, s.IsUPeriodic()), s.IsUPeriodic()};
   const geom::SurfaceKnots v{s.VDegree(), flat_knots(kv, mv, s.IsVPeriodic()), s.IsVPeriodic()};
   return geom::clamped_surface(u, v, s.NbUPoles(), s.NbVPoles(), std::move(net));
+}
+
+geom::NurbsCurve3 trimmed_from_occt(const Handle(Geom_Curve)& curve, double first, double last) {
+  // A trimmed curve has its basis curve's parameter.
+  Handle(Geom_Curve) c = curve;
+  while (const Handle(Geom_TrimmedCurve) t = Handle(Geom_TrimmedCurve)::DownCast(c)) c = t->BasisCurve();
+  if (const Handle(Geom_BSplineCurve) bs = Handle(Geom_BSplineCurve)::DownCast(c); !bs.IsNull()) return from_occt(*bs, first, last);
+  if (c->DynamicType() == STANDARD_TYPE(Geom_Line)) {
+    const gp_Pnt a = c->Value(first), b = c->Value(last);
+    return geom::line_segment<3>(geom::Vec3(a.X(), a.Y(), a.Z()), geom::Vec3(b.X(), b.Y(), b.Z()), first, last);
+  }
+  return from_occt(*GeomConvert::CurveToBSplineCurve(new Geom_TrimmedCurve(c, first, last)));
+}
+
+geom::NurbsCurve2 trimmed_from_occt(const Handle(Geom2d_Curve)& curve, double first, double last) {
+  Handle(Geom2d_Curve) c = curve;
+  while (const Handle(Geom2d_TrimmedCurve) t = Handle(Geom2d_TrimmedCurve)::DownCast(c)) c = t->BasisCurve();
+  if (const Handle(Geom2d_BSplineCurve) bs = Handle(Geom2d_BSplineCurve)::DownCast(c); !bs.IsNull()) {
+    return from_occt(*bs, first, last);
+  }
+  if (c->DynamicType() == STANDARD_TYPE(Geom2d_Line)) {
+    const gp_Pnt2d a = c->Value(first), b = c->Value(last);
+    return geom::line_segment<2>(geom::Vec2(a.X(), a.Y()), geom::Vec2(b.X(), b.Y()), first, last);
+  }
+  return from_occt(*Geom2dConvert::CurveToBSplineCurve(new Geom2d_TrimmedCurve(c, first, last)));
 }
 
 }  // namespace brep::io

@@ -3,7 +3,9 @@
 // and OCCT's B-spline geometry. This header includes OCCT; nothing else of the engine may.
 
 #include <Geom2d_BSplineCurve.hxx>
+#include <Geom2d_Curve.hxx>
 #include <Geom_BSplineCurve.hxx>
+#include <Geom_Curve.hxx>
 #include <Geom_BSplineSurface.hxx>
 
 #include "geom/nurbs_curve.hpp"
@@ -25,5 +27,11 @@ geom::NurbsSurface from_occt(const Geom_BSplineSurface& s);
 // valgrind): trimming goes through these instead.
 geom::NurbsCurve3 from_occt(const Geom_BSplineCurve& c, double first, double last);
 geom::NurbsCurve2 from_occt(const Geom2d_BSplineCurve& c, double first, double last);
+// Any curve on [first, last]: trimmed curves as their basis curves (same parameter), B-splines
+// as above, lines as the degree-1 segment OCCT's
+// converter would make (without its trimmed curve and B-spline objects: most edges of machined
+// parts are lines), the rest through GeomConvert / Geom2dConvert.
+geom::NurbsCurve3 trimmed_from_occt(const Handle(Geom_Curve)& c, double first, double last);
+geom::NurbsCurve2 trimmed_from_occt(const Handle(Geom2d_Curve)& c, double first, double last);
 
 }  // namespace brep::io

@@ -14,9 +14,7 @@
 #include <TopoDS_Compound.hxx>
 #include <BRepTools_WireExplorer.hxx>
 #include <BRep_Tool.hxx>
-#include <Geom2dConvert.hxx>
 #include <Geom2d_BSplineCurve.hxx>
-#include <Geom2d_TrimmedCurve.hxx>
 #include <GeomConvert.hxx>
 #include <GeomAdaptor_Surface.hxx>
 #include <gp_Ax3.hxx>
@@ -24,7 +22,6 @@
 #include <Geom_BSplineCurve.hxx>
 #include <Geom_BSplineSurface.hxx>
 #include <Geom_RectangularTrimmedSurface.hxx>
-#include <Geom_TrimmedCurve.hxx>
 #include <Geom2d_Curve.hxx>
 #include <Geom_Curve.hxx>
 #include <Geom_Surface.hxx>
@@ -207,9 +204,7 @@ geom::NurbsCurve2 pcurve(const TopoDS_Edge& edge, PcurveSource& source) {
   if (!source.surface.IsNull() && pcurve_deviation(edge, *c, *source.surface) > source.trusted) {
     throw LeftToOcct("a pcurve strays from its edge by more than the edge's tolerance");
   }
-  const Handle(Geom2d_BSplineCurve) bs = Handle(Geom2d_BSplineCurve)::DownCast(c);
-  return oriented(bs.IsNull() ? from_occt(*Geom2dConvert::CurveToBSplineCurve(new Geom2d_TrimmedCurve(c, f, l)))
-                              : from_occt(*bs, f, l));
+  return oriented(trimmed_from_occt(c, f, l));
 }
 
 // Whether the face's surface converts to a B-spline in its own parametrisation, so that its
@@ -446,8 +441,7 @@ Edge edge_entry(const TopoDS_Edge& e) {
   Standard_Real f, l;
   const Handle(Geom_Curve) c = BRep_Tool::Curve(e, f, l);
   if (c.IsNull()) return out;
-  const Handle(Geom_BSplineCurve) bs = Handle(Geom_BSplineCurve)::DownCast(c);
-  out.curve = bs.IsNull() ? from_occt(*GeomConvert::CurveToBSplineCurve(new Geom_TrimmedCurve(c, f, l))) : from_occt(*bs, f, l);
+  out.curve = trimmed_from_occt(c, f, l);
   return out;
 }
 
