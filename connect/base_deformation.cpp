@@ -9,6 +9,7 @@
 
 #include "base/error.hpp"
 #include "connect/block_band_cholesky.hpp"
+#include "connect/knot_continuity.hpp"
 #include "connect/rational_basis.hpp"
 #include "connect/unrolled_face.hpp"
 #include "geom/gauss_legendre.hpp"
@@ -181,28 +182,37 @@ Eigen::MatrixXd free_minimum(const Eigen::SparseMatrix<double>& k, const Eigen::
   return x;
 }
 
-// The same in blocks of the net's shorter rows (BlockBandCholesky): unknown i * count_v + j
-// is in row i, or, where the net is longer in v, renumbered j * count_u + i.
-Eigen::MatrixXd net_minimum(const NurbsSurface& s, const Eigen::SparseMatrix<double>& k, const Eigen::MatrixXd& f) {
-  const int cu = s.count_u(), cv = s.count_v();
-  if (cv <= cu) {
-    const BlockBandCholesky solver(k, cv);
+// The same in blocks of the net's shorter rows (BlockBandCholesky), K over a net of `rows` x
+// `columns` unknowns: unknown i * columns + j is in row i, or, where the net is longer the
+// other way, renumbered j * rows + i.
+Eigen::MatrixXd net_minimum(int rows, int columns, const Eigen::SparseMatrix<double>& k, const Eigen::MatrixXd& f) {
+  auto solved = [](const Eigen::SparseMatrix<double>& m, int block, const Eigen::MatrixXd& rhs) {
+    const BlockBandCholesky solver(m, block);
     if (!solver.ok()) {
       throw Error(ErrorCode::kSingular, "deforming a base surface: the energy and curve conditions are singular");
     }
-    return solver.solve(f);
-  }
-  Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> by_v(cu * cv);
-  for (int i = 0; i < cu; ++i) {
-    for (int j = 0; j < cv; ++j) by_v.indices()[i * cv + j] = j * cu + i;
+    return solver.solve(rhs);
+  };
+  if (columns <= rows) return solved(k, columns, f);
+  Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> turn(rows * columns);
+  for (int i = 0; i < rows; ++i) {
+    for (int j = 0; j < columns; ++j) turn.indices()[i * columns + j] = j * rows + i;
   }
   Eigen::SparseMatrix<double> turned;
-  turned = k.twistedBy(by_v);
-  const BlockBandCholesky solver(turned, cu);
-  if (!solver.ok()) {
-    throw Error(ErrorCode::kSingular, "deforming a base surface: the energy and curve conditions are singular");
-  }
-  return by_v.inverse() * solver.solve(by_v * f);
+  turned = k.twistedBy(turn);
+  return turn.inverse() * solved(turned, rows, turn * f);
+}
+
+// The same with the control points at knots of full multiplicity following their neighbours
+// (knot_continuity_map), so that the surface stays as smooth there as it was: over their
+// displacements from x0.
+Eigen::MatrixXd smooth_minimum(const NurbsSurface& s, const Eigen::SparseMatrix<double>& k, const Eigen::MatrixXd& f,
+                               const Eigen::MatrixXd& x0) {
+  const KnotContinuityMap m = knot_continuity_map(s);
+  if (m.empty()) return net_minimum(s.count_u(), s.count_v(), k, f);
+  const Eigen::SparseMatrix<double> mt = m.map.transpose();
+  const Eigen::SparseMatrix<double> reduced = mt * k * m.map;
+  return x0 + m.map * net_minimum(m.rows, m.columns, reduced, mt * (f - k * x0));
 }
 
 // The same over the control points an unrolled surface can take and stay one closed face
@@ -270,7 +280,7 @@ DeformedBase deform_to_contain(const NurbsSurface& surface, const geom::NurbsCur
     const double mu = kPenalty * a.diagonal().sum() / std::max(g.g.diagonal().sum(), 1e-300);
     const Eigen::SparseMatrix<double> k = a + mu * g.g;
     const Eigen::MatrixXd f = a * x0 + mu * g.moments;
-    const Eigen::MatrixXd x = options.period_u > 0.0 ? unrolled_minimum(refined, k, f) : net_minimum(refined, k, f);
+    const Eigen::MatrixXd x = options.period_u > 0.0 ? unrolled_minimum(refined, k, f) : smooth_minimum(refined, k, f, x0);
     out.surface = with_points(refined, x);
     out.energy = thin_plate_energy(a, x - x0);
     out.refinements = round;

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "base/error.hpp"
+#include "connect/knot_continuity.hpp"
 
 namespace brep::connect {
 
@@ -98,16 +99,10 @@ std::vector<double> twin_knots(const NurbsSurface& u, double period, const std::
 }
 
 UnrolledMap unrolled_map(const NurbsSurface& u) {
-  const int n = copy_columns(u), m = u.count_v(), p = u.degree_u();
+  const int n = copy_columns(u), m = u.count_v();
   if (n < 4) throw Error(ErrorCode::kInvalidArgument, "connection: a closed face needs at least 4 columns of control points");
   const int seam_column = n - 1;
-  // At the seam (a knot of multiplicity p) the derivative from the right is
-  // p / h_r (w_c+1 / w_c) (P_c+1 - P_c), from the left p / h_l (w_c-1 / w_c) (P_c - P_c-1):
-  // equal where P_c = a P_c+1 + b P_c-1 - e, a + b = 1, e = 0 for a face C1 there.
-  const std::vector<double>& k = u.knots_u();
-  const double seam = k[static_cast<std::size_t>(seam_column + 1)];
-  const double h_r = k[static_cast<std::size_t>(seam_column + p + 1)] - seam;
-  const double h_l = seam - k[static_cast<std::size_t>(seam_column)];
+  // The seam, a knot of full multiplicity, keeps the surface C1 across it (knot_continuity.hpp).
   UnrolledMap out{.map = Eigen::SparseMatrix<double>(u.count_u() * m, (n - 2) * m),
                   .offset = Eigen::MatrixXd::Zero(u.count_u() * m, 3)};
   std::vector<Eigen::Triplet<double>> t;
@@ -120,9 +115,8 @@ UnrolledMap unrolled_map(const NurbsSurface& u) {
         t.emplace_back(row, free_index(physical, j), 1.0);
         continue;
       }
-      const double w = u.weight(seam_column, j);
-      const double a0 = u.weight(seam_column + 1, j) / w / h_r, b0 = u.weight(seam_column - 1, j) / w / h_l;
-      const double a = a0 / (a0 + b0), b = b0 / (a0 + b0);
+      const Following f = following(u, geom::Direction::kU, seam_column, j);
+      const double a = f.next, b = f.previous;
       t.emplace_back(row, free_index(1, j), a);
       t.emplace_back(row, free_index(n - 2, j), b);
       out.offset.row(row) = (u.control_point(seam_column, j) - a * u.control_point(seam_column + 1, j) -

@@ -121,6 +121,59 @@ TEST(BaseDeformation, SwappingUAndVGivesTheSameSurfaceSwapped) {
   EXPECT_LE(e.gap, 1e-7);
 }
 
+// A rational half cylinder, two quarter arcs whose knot between them is twofold: deformed to
+// hold a wavy loop around that knot, it must stay as smooth across it as it was (C1), the
+// control points there following their neighbours.
+TEST(BaseDeformation, ACylindersQuarterKnotStaysSmooth) {
+  const double w = std::sqrt(0.5);
+  const std::vector<double> ku{0, 0, 0, 1, 1, 2, 2, 2}, kv{0, 0, 0, 0, 1, 2, 3, 3, 3, 3};
+  const Vec2 arc[5] = {{1, 0}, {1, 1}, {0, 1}, {-1, 1}, {-1, 0}};
+  const double arc_weight[5] = {1, w, 1, w, 1};
+  std::vector<Vec3> points;
+  std::vector<double> weights;
+  for (int i = 0; i < 5; ++i) {
+    for (int j = 0; j < 6; ++j) {
+      points.emplace_back(arc[i].x(), arc[i].y(), 3.0 * j / 5);
+      weights.push_back(arc_weight[i]);
+    }
+  }
+  const NurbsSurface s(2, 3, ku, kv, 5, 6, points, weights);
+  // A loop about (1, 1.5) in the domain, its 3D curve waving off the surface along the normal.
+  const int n = 24;
+  Eigen::MatrixXd values(n, 5);
+  std::vector<double> params;
+  for (int k = 0; k <= n; ++k) params.push_back(k);
+  for (int k = 0; k < n; ++k) {
+    const double a = 2 * kPi * k / n;
+    const Vec2 uv(1 + 0.5 * std::cos(a), 1.5 + 0.8 * std::sin(a));
+    const Vec3 p = s.evaluate(uv.x(), uv.y()) + 0.01 * std::cos(3 * a) * s.normal(uv.x(), uv.y());
+    values.row(k) << p.x(), p.y(), p.z(), uv.x(), uv.y();
+  }
+  const geom::InterpolatedColumns c = geom::interpolate_cubic_columns(values, true, params);
+  const geom::NurbsCurve3 curve = geom::curve_of_columns<3>(c, 0);
+  const geom::NurbsCurve2 domain = geom::curve_of_columns<2>(c, 3);
+  // The same with u and v swapped: the twofold knot in v.
+  std::vector<Vec2> swapped_points = domain.control_points();
+  for (Vec2& p : swapped_points) p = Vec2(p.y(), p.x());
+  const geom::NurbsCurve2 swapped_domain(domain.degree(), domain.knots(), swapped_points, domain.weights());
+  for (bool swapped : {false, true}) {
+    const DeformedBase d = swapped ? deform_to_contain(geom::swapped_uv(s), curve, swapped_domain, {})
+                                   : deform_to_contain(s, curve, domain, {});
+    EXPECT_LE(d.gap, 1e-7);
+    EXPECT_GT(d.displacement, 0.005);
+    // The derivatives on either side of the knot (u = 1), by differences: equal within their error.
+    auto at = [&](double u, double v) { return swapped ? d.surface.evaluate(v, u) : d.surface.evaluate(u, v); };
+    const double h = 1e-7;
+    double jump = 0.0;
+    for (int k = 0; k <= 30; ++k) {
+      const double v = 3.0 * k / 30;
+      const Vec3 left = (at(1.0, v) - at(1.0 - h, v)) / h, right = (at(1.0 + h, v) - at(1.0, v)) / h;
+      jump = std::max(jump, (right - left).norm() / right.norm());
+    }
+    EXPECT_LE(jump, 1e-5) << (swapped ? "knot in v" : "knot in u");
+  }
+}
+
 TEST(BlockBandCholesky, SolvesLikeADenseCholeskyAndRefusesAnIndefiniteMatrix) {
   // Block rows of 5, coupled two block rows apart: a random band B^T B plus the identity.
   const int block = 5, rows = 9, n = block * rows, width = 2;
