@@ -102,29 +102,47 @@ UnrolledMap unrolled_map(const NurbsSurface& u) {
   const int n = copy_columns(u), m = u.count_v();
   if (n < 4) throw Error(ErrorCode::kInvalidArgument, "connection: a closed face needs at least 4 columns of control points");
   const int seam_column = n - 1;
-  // The seam, a knot of full multiplicity, keeps the surface C1 across it (knot_continuity.hpp).
-  UnrolledMap out{.map = Eigen::SparseMatrix<double>(u.count_u() * m, (n - 2) * m),
-                  .offset = Eigen::MatrixXd::Zero(u.count_u() * m, 3)};
+  // The first copy's points as its own knots of full multiplicity (a rational circle's quarter
+  // points) have them (knot_continuity_map); the unknowns are its free points less the seam's
+  // two columns (its first and last), which are never such knots' points.
+  const KnotContinuityMap inner = knot_continuity_map(first_copy(u));
+  const Eigen::SparseMatrix<double, Eigen::RowMajor> shares = inner.map;
+  const int unknowns = (inner.rows - 2) * inner.columns;
   std::vector<Eigen::Triplet<double>> t;
-  auto free_index = [&](int column, int j) { return (column - 1) * m + j; };  // columns 1 .. n - 2
+  // Point (c, j) of the first copy, c in 1 .. n - 2, times `share`, into full row `row`.
+  auto add = [&](int row, int c, int j, double share) {
+    for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(shares, c * m + j); it; ++it) {
+      t.emplace_back(row, static_cast<int>(it.col()) - inner.columns, share * it.value());
+    }
+  };
   for (int i = 0; i < u.count_u(); ++i) {
     const int physical = i < n ? i : i - seam_column;  // the first copy's column
     for (int j = 0; j < m; ++j) {
       const int row = i * m + j;
       if (physical != 0 && physical != seam_column) {
-        t.emplace_back(row, free_index(physical, j), 1.0);
+        add(row, physical, j, 1.0);
         continue;
       }
+      // The seam, a knot of full multiplicity where the copies meet: C1 as the face is there.
       const Following f = following(u, geom::Direction::kU, seam_column, j);
-      const double a = f.next, b = f.previous;
-      t.emplace_back(row, free_index(1, j), a);
-      t.emplace_back(row, free_index(n - 2, j), b);
-      out.offset.row(row) = (u.control_point(seam_column, j) - a * u.control_point(seam_column + 1, j) -
-                             b * u.control_point(seam_column - 1, j))
-                                .transpose();
+      add(row, 1, j, f.next);
+      add(row, n - 2, j, f.previous);
     }
   }
+  UnrolledMap out{.map = Eigen::SparseMatrix<double>(u.count_u() * m, unknowns), .offset = {}};
   out.map.setFromTriplets(t.begin(), t.end());
+  // The offset makes the map give the surface itself from its own unknowns.
+  Eigen::MatrixXd all(u.count_u() * m, 3), own(unknowns, 3);
+  for (int i = 0; i < u.count_u(); ++i) {
+    for (int j = 0; j < m; ++j) all.row(i * m + j) = u.control_point(i, j).transpose();
+  }
+  for (int r = 1; r + 1 < inner.rows; ++r) {
+    for (int c = 0; c < inner.columns; ++c) {
+      own.row((r - 1) * inner.columns + c) =
+          u.control_point(inner.free_u[static_cast<std::size_t>(r)], inner.free_v[static_cast<std::size_t>(c)]).transpose();
+    }
+  }
+  out.offset = all - out.map * own;
   return out;
 }
 

@@ -17,8 +17,10 @@
 #include "connect/curve_fit_to_face.hpp"
 #include "connect/thin_plate.hpp"
 #include "geom/bounding_box.hpp"
+#include "geom/circle.hpp"
 #include "geom/extrusion.hpp"
 #include "geom/interpolation.hpp"
+#include "geom/knot_vector.hpp"
 #include "geom/reparametrization.hpp"
 #include "geom/segment_distance.hpp"
 
@@ -548,6 +550,49 @@ TEST(Connection, AnEllipticCylindersEndToABentFace) {
     EXPECT_EQ(kept.region.classify(Vec2(u, 0.7), 1e-9), Containment::kIn) << "u = " << u;
     EXPECT_EQ(kept.region.classify(Vec2(u, 0.9), 1e-9), Containment::kOut) << "u = " << u;
   }
+}
+
+// The largest relative jump of the u derivative across the interior u knots of full
+// multiplicity of `s` (by differences), at v samples; 0 where it has none.
+double largest_kink_in_u(const NurbsSurface& s) {
+  double jump = 0.0;
+  const std::vector<double>& k = s.knots_u();
+  for (std::size_t r = 1; r + 1 < k.size(); ++r) {
+    const double knot = k[r];
+    if (!(knot > s.first_u() && knot < s.last_u()) || k[r - 1] == knot || geom::multiplicity(k, knot) < s.degree_u()) continue;
+    const double h = 1e-7;
+    for (int j = 0; j <= 20; ++j) {
+      const double v = s.first_v() + (s.last_v() - s.first_v()) * j / 20;
+      const Vec3 at = s.evaluate(knot, v);
+      const Vec3 left = (at - s.evaluate(knot - h, v)) / h, right = (s.evaluate(knot + h, v) - at) / h;
+      jump = std::max(jump, (right - left).norm() / right.norm());
+    }
+  }
+  return jump;
+}
+
+// An exact elliptic cylinder (a rational circle of four quarter arcs, scaled): its quarter
+// knots are twofold, and the deformation must keep it as smooth across them as across its
+// seam.
+TEST(Connection, ARationalCylindersQuarterKnotsStaySmooth) {
+  const Vec3 base(0, 0.1, 0);
+  geom::NurbsCurve3 ring = geom::circle<3>(base, Vec3::UnitX(), Vec3::UnitY(), 1.0);
+  std::vector<Vec3> points = ring.control_points();
+  for (Vec3& p : points) p = base + Vec3(0.6 * (p - base).x(), 0.4 * (p - base).y(), 0.0);
+  ring = geom::NurbsCurve3(ring.degree(), ring.knots(), points, ring.weights());
+  const NurbsSurface wall = geom::extrusion(ring, 1.5 * Vec3::UnitZ(), 3, 4);
+  ASSERT_TRUE(wall.is_rational());
+  const BaseFace cylinder = around(wall, 0.8, 0.03, true);
+  ConnectOptions o;
+  o.tension = {0.33, 0.33};
+  const Connection c = connect_faces(cylinder, upper(), o);
+  EXPECT_LE(c.quality.g0_max, 1e-7 * model_size());
+  EXPECT_LE(c.quality.g1_constraint_degrees, 1e-6);
+  const NurbsSurface& deformed = c.bases[0].surface;
+  EXPECT_GT(c.bases[0].displacement, 1e-5);
+  expect_closed_and_smooth(deformed, "the deformed rational cylinder");
+  EXPECT_LE(largest_kink_in_u(wall), 1e-5);  // the exact ellipse, before
+  EXPECT_LE(largest_kink_in_u(deformed), 1e-5);
 }
 
 TEST(Connection, TwoEllipticCylindersOfDifferentOrientationsAtTwoTensions) {
