@@ -13,6 +13,7 @@ brep_add_library(brep_geom geom
     direction_cone.cpp
     extrusion.cpp
     fitting.cpp
+    hermite_fit.cpp
     gauss_legendre.cpp
     interpolation.cpp
     joining.cpp

@@ -1,5 +1,7 @@
 #include "io_step/occt_geometry.hpp"
 
+#include <fmt/format.h>
+
 #include <Geom2dConvert.hxx>
 #include <Geom2d_Line.hxx>
 #include <Geom2d_TrimmedCurve.hxx>
@@ -13,7 +15,9 @@
 #include <TColgp_Array1OfPnt2d.hxx>
 #include <TColgp_Array2OfPnt.hxx>
 
+#include "base/error.hpp"
 #include "geom/clamping.hpp"
+#include "geom/hermite_fit.hpp"
 #include "geom/line_segment.hpp"
 #include "geom/splitting.hpp"
 
@@ -204,6 +208,25 @@ geom::NurbsCurve2 trimmed_from_occt(const Handle(Geom2d_Curve)& curve, double fi
     return geom::line_segment<2>(geom::Vec2(a.X(), a.Y()), geom::Vec2(b.X(), b.Y()), first, last);
   }
   return from_occt(*Geom2dConvert::CurveToBSplineCurve(new Geom2d_TrimmedCurve(c, first, last)));
+}
+
+geom::NurbsCurve2 fitted_from_occt(const Handle(Geom2d_Curve)& c, double first, double last, double tolerance) {
+  const auto vec = [](const gp_XY& p) { return geom::Vec2(p.X(), p.Y()); };
+  const geom::JetCurve jets{.value = [&](double t) { return vec(c->Value(t).XY()); },
+                            .jet = [&](double t) {
+                              gp_Pnt2d p;
+                              gp_Vec2d d1, d2, d3;
+                              c->D3(t, p, d1, d2, d3);
+                              return geom::Jet2{vec(p.XY()), vec(d1.XY()), vec(d2.XY()), vec(d3.XY())};
+                            }};
+  constexpr int kMostSpans = 256;
+  int spans = kMostSpans;
+  std::optional<geom::NurbsCurve2> fit = geom::hermite_fit(jets, first, last, {}, {}, tolerance, spans);
+  if (!fit) {
+    throw Error(ErrorCode::kNotConverged,
+                fmt::format("a {} pcurve does not fit within {} in {} spans", c->DynamicType()->Name(), tolerance, kMostSpans));
+  }
+  return *fit;
 }
 
 }  // namespace brep::io

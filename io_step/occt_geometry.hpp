@@ -33,5 +33,10 @@ geom::NurbsCurve2 from_occt(const Geom2d_BSplineCurve& c, double first, double l
 // parts are lines), the rest through GeomConvert / Geom2dConvert.
 geom::NurbsCurve3 trimmed_from_occt(const Handle(Geom_Curve)& c, double first, double last);
 geom::NurbsCurve2 trimmed_from_occt(const Handle(Geom2d_Curve)& c, double first, double last);
+// The curve on [first, last] in its own parameter, within `tolerance`: a degree-7 Hermite
+// fit of its jets (geom/hermite_fit.hpp). A conic converted exactly has the rational arcs'
+// parameter instead, which agrees with the angle only at the arcs' ends. Throws brep::Error
+// (kNotConverged) when the fit does not reach the tolerance.
+geom::NurbsCurve2 fitted_from_occt(const Handle(Geom2d_Curve)& c, double first, double last, double tolerance);
 
 }  // namespace brep::io

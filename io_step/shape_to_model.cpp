@@ -15,11 +15,15 @@
 #include <BRepTools_WireExplorer.hxx>
 #include <BRep_Tool.hxx>
 #include <Geom2d_BSplineCurve.hxx>
+#include <Geom2d_Conic.hxx>
+#include <Geom2d_TrimmedCurve.hxx>
 #include <GeomConvert.hxx>
 #include <GeomAdaptor_Surface.hxx>
 #include <gp_Ax3.hxx>
 #include <gp_Pln.hxx>
 #include <Geom_BSplineCurve.hxx>
+#include <Geom_Conic.hxx>
+#include <Geom_TrimmedCurve.hxx>
 #include <Geom_BSplineSurface.hxx>
 #include <Geom_RectangularTrimmedSurface.hxx>
 #include <Geom2d_Curve.hxx>
@@ -186,6 +190,32 @@ std::optional<geom::NurbsCurve2> plane_pcurve(const TopoDS_Edge& edge, const Pcu
                                *source.edges.table[static_cast<std::size_t>(index - 1)].curve);
 }
 
+// Whether the pcurve is a conic (a bottle's thread: an ellipse on a cylinder) and its edge's 3D
+// curve not one. Converting a conic gives it the rational arcs' parameter, as converting the
+// edge's own conic does; a 3D curve of another kind keeps OCCT's parameter, the conic's angle,
+// so the pcurve has to keep it too (fitted_from_occt) for the two to stay same-parameter.
+bool conic_over_other_curve(const TopoDS_Edge& edge, const Handle(Geom2d_Curve)& pcurve) {
+  Handle(Geom2d_Curve) basis = pcurve;
+  while (const Handle(Geom2d_TrimmedCurve) t = Handle(Geom2d_TrimmedCurve)::DownCast(basis)) basis = t->BasisCurve();
+  if (Handle(Geom2d_Conic)::DownCast(basis).IsNull()) return false;
+  Standard_Real f, l;
+  Handle(Geom_Curve) curve = BRep_Tool::Curve(edge, f, l);
+  if (curve.IsNull()) return false;
+  while (const Handle(Geom_TrimmedCurve) t = Handle(Geom_TrimmedCurve)::DownCast(curve)) curve = t->BasisCurve();
+  return Handle(Geom_Conic)::DownCast(curve).IsNull();
+}
+
+// A conic pcurve's scale, for its fit's tolerance: the largest extent of its parameter plane
+// it reaches, at least 1 (angles and lengths in the same plane).
+double conic_size(const Handle(Geom2d_Curve)& pcurve) {
+  const gp_Pnt2d p = pcurve->Value(pcurve->FirstParameter());
+  return std::max({1.0, std::abs(p.X()), std::abs(p.Y())});
+}
+
+// How far a conic pcurve fitted in its own parameter may stray from it, relative to its scale:
+// well below any tolerance a face's trims are held to.
+constexpr double kConicFit = 1e-10;
+
 // The pcurve of the oriented edge on the face, as the wire traverses it. A pcurve that strays
 // from its 3D edge by more than `source.trusted` at the samples is refused (LeftToOcct):
 // some files carry pcurves that only OCCT's re-projection makes agree with their edges.
@@ -204,6 +234,7 @@ geom::NurbsCurve2 pcurve(const TopoDS_Edge& edge, PcurveSource& source) {
   if (!source.surface.IsNull() && pcurve_deviation(edge, *c, *source.surface) > source.trusted) {
     throw LeftToOcct("a pcurve strays from its edge by more than the edge's tolerance");
   }
+  if (conic_over_other_curve(edge, c)) return oriented(fitted_from_occt(c, f, l, kConicFit * conic_size(c)));
   return oriented(trimmed_from_occt(c, f, l));
 }
 

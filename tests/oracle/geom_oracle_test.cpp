@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <Geom2d_BSplineCurve.hxx>
+#include <Geom2d_Ellipse.hxx>
+#include <Geom2d_TrimmedCurve.hxx>
+#include <gp_Ax22d.hxx>
 #include <Geom_BSplineCurve.hxx>
 #include <Geom_BSplineSurface.hxx>
 #include <TColStd_Array1OfInteger.hxx>
@@ -174,6 +177,28 @@ TEST(SurfaceOracle, PeriodicSurfaceMatchesOcct) {
 INSTANTIATE_TEST_SUITE_P(Degrees, SurfaceOracle,
                          ::testing::Values(std::pair{1, 1}, std::pair{1, 3}, std::pair{2, 2}, std::pair{3, 3},
                                            std::pair{3, 5}, std::pair{5, 4}, std::pair{4, 2}));
+
+// A conic converted exactly (rational arcs) has another parameter than its angle; fitted in
+// its own parameter it agrees with OCCT's at every parameter (occ/bottle.brep's thread: an
+// ellipse pcurve on a cylinder whose edge's 3D curve is a B-spline in the ellipse's angle).
+TEST(ConicPcurve, FittedInItsOwnParameterAgreesWithOcctWhereTheExactConversionDoesNot) {
+  const Handle(Geom2d_Ellipse) ellipse = new Geom2d_Ellipse(gp_Ax22d(gp_Pnt2d(3.1, 1.5), gp_Dir2d(2, 1)), 2.0, 0.25);
+  const Handle(Geom2d_Curve) arc = new Geom2d_TrimmedCurve(ellipse, 0.0, 3.14159265358979);
+  const geom::NurbsCurve2 fitted = io::fitted_from_occt(arc, 0.0, 3.14159265358979, 1e-10);
+  const geom::NurbsCurve2 exact = io::trimmed_from_occt(arc, 0.0, 3.14159265358979);
+  double fitted_off = 0.0, exact_off = 0.0;
+  for (int k = 0; k <= 100; ++k) {
+    const double t = 3.14159265358979 * k / 100;
+    const gp_Pnt2d p = arc->Value(t);
+    const geom::Vec2 q(p.X(), p.Y());
+    fitted_off = std::max(fitted_off, (fitted.evaluate(t) - q).norm());
+    exact_off = std::max(exact_off, (exact.evaluate(t) - q).norm());
+  }
+  EXPECT_LE(fitted_off, 1e-10);
+  EXPECT_GT(exact_off, 1e-2);
+  EXPECT_EQ(fitted.first_param(), 0.0);
+  EXPECT_EQ(fitted.last_param(), 3.14159265358979);
+}
 
 }  // namespace
 }  // namespace brep

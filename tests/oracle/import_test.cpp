@@ -80,6 +80,42 @@ TEST(SampleImport, ThreadCountDoesNotChangeTheModel) {
   }
 }
 
+// Pcurves agree with their edge's 3D curve at the same parameter (within a few times the
+// file's tolerance) wherever the import keeps the parameter, which is everywhere but the
+// straight iso-lines of analytic faces. occ/bottle.brep's thread has ellipse pcurves on its
+// cylinders under B-spline 3D curves: converted exactly, they were 0.74 off at the same
+// parameter and the export's re-parametrisation by OCCT failed on them.
+TEST(SampleImport, CurvedPcurvesAgreeWithTheirEdgesAtTheSameParameter) {
+  test::SampleModel sample = test::load_sample("occ/bottle.brep");
+  ASSERT_TRUE(sample.model) << sample.skip_reason;
+  const Model& model = *sample.model;
+  double worst = 0.0;
+  int checked = 0;
+  for (const Solid& solid : model.solids) {
+    for (const Edge& edge : solid.edges()) {
+      if (!edge.curve) continue;
+      const double c0 = edge.curve->first_param(), c1 = edge.curve->last_param();
+      for (const SegmentUse& u : edge.uses) {
+        const TrimmedPatch& p = solid.patches()[static_cast<std::size_t>(u.patch)];
+        const geom::NurbsCurve2& pc = p.region.loop(u.loop).segments()[static_cast<std::size_t>(u.segment)].curve;
+        if (pc.degree() == 1) continue;
+        double forward = 0.0, backward = 0.0;
+        for (int k = 0; k <= 40; ++k) {
+          const double s = k / 40.0;
+          const geom::Vec2 uv = pc.evaluate(pc.first_param() + (pc.last_param() - pc.first_param()) * s);
+          const geom::Vec3 q = p.surface.evaluate(uv.x(), uv.y());
+          forward = std::max(forward, (q - edge.curve->evaluate(c0 + (c1 - c0) * s)).norm());
+          backward = std::max(backward, (q - edge.curve->evaluate(c1 - (c1 - c0) * s)).norm());
+        }
+        worst = std::max(worst, std::min(forward, backward));
+        ++checked;
+      }
+    }
+  }
+  EXPECT_GT(checked, 20);
+  EXPECT_LE(worst, 3.0 * model.tolerance);
+}
+
 TEST(SampleImport, TheSamplesAreThere) { EXPECT_GE(test::sample_files().size(), 20u) << "install occt-misc (scripts/setup.sh)"; }
 
 void expect_import_error(const std::string& path, const std::string& fragment) {
