@@ -16,7 +16,6 @@
 #include "geom/joining.hpp"
 #include "geom/knot_vector.hpp"
 #include "geom/line_segment.hpp"
-#include "geom/splitting.hpp"
 
 namespace brep::geom {
 
@@ -170,19 +169,26 @@ NurbsCurve2 mapped_curve(const NurbsCurve2& c, const CoordinateMap& u, const Coo
   const std::vector<double> cuts = smooth_stretches(c, u, v);
   int spans = max_spans;
   for (std::size_t s = 0; s + 1 < cuts.size(); ++s) {
-    // Each stretch on its own, so that its ends' derivatives are those of its own side of a
-    // corner.
-    const NurbsCurve2 stretch = cuts.size() == 2 ? c : segment(c, cuts[s], cuts[s + 1]);
-    const MappedCurve g(stretch, u, v);
-    const Vec2 inside = stretch.evaluate(0.5 * (cuts[s] + cuts[s + 1]));
-    // The fit starts from the stretch's knots where it is less than C3 (where the composed
-    // curve's third derivative, which the fit interpolates, may jump) and checks the others.
-    const std::vector<double> checks = interior_breaks(stretch.knots(), stretch.degree());
-    std::vector<double> rough;
-    for (double k : checks) {
-      if (stretch.degree() - multiplicity(stretch.knots(), k) < 3) rough.push_back(k);
+    // Each stretch on its own: the jets at its ends are those of its own side of a corner or
+    // of a map's break (the curve is not cut: its knots inside the stretch are its own).
+    const double a = cuts[s], b = cuts[s + 1];
+    const Vec2 inside = c.evaluate(0.5 * (a + b));
+    // The fit starts from c's knots where it is less than C3 (where the composed curve's third
+    // derivative, which the fit interpolates, may jump) and checks the others.
+    std::vector<double> checks, rough;
+    for (double k : interior_breaks(c.knots(), c.degree())) {
+      if (k <= a || k >= b) continue;
+      checks.push_back(k);
+      if (c.degree() - multiplicity(c.knots(), k) < 3) rough.push_back(k);
     }
-    const JetCurve jets{.value = [&](double t) { return g(t); }, .jet = [&](double t) { return g.jet(t, inside); }};
+    const JetCurve jets{.value = [&](double t) { return f(t); },
+                        .jet = [&](double t) {
+                          const double side = t == a ? std::nextafter(a, b) : t == b ? std::nextafter(b, a) : t;
+                          if (side == t || t == c.first_param() || t == c.last_param()) return f.jet(t, inside);
+                          Jet j = f.jet(side, inside);
+                          j[0] = f(t);
+                          return j;
+                        }};
     std::optional<NurbsCurve2> piece = hermite_fit(jets, cuts[s], cuts[s + 1], rough, checks, tolerance, spans);
     if (!piece) {
       throw Error(ErrorCode::kNotConverged,
