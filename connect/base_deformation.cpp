@@ -171,7 +171,7 @@ double largest_displacement(const NurbsSurface& original, const NurbsSurface& de
   return m;
 }
 
-// min 1/2 x^T K x - f^T x, K over a net's control points.
+// min 1/2 x^T K x - f^T x.
 Eigen::MatrixXd free_minimum(const Eigen::SparseMatrix<double>& k, const Eigen::MatrixXd& f) {
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(k);
   if (solver.info() != Eigen::Success) {

@@ -102,9 +102,9 @@ UnrolledMap unrolled_map(const NurbsSurface& u) {
   const int n = copy_columns(u), m = u.count_v();
   if (n < 4) throw Error(ErrorCode::kInvalidArgument, "connection: a closed face needs at least 4 columns of control points");
   const int seam_column = n - 1;
-  // The first copy's points as its own knots of full multiplicity (a rational circle's quarter
-  // points) have them (knot_continuity_map); the unknowns are its free points less the seam's
-  // two columns (its first and last), which are never such knots' points.
+  // The first copy's points at its own knots of full multiplicity (a rational circle's quarter
+  // points) follow their neighbours (knot_continuity_map); the unknowns are the rest of its
+  // points less the seam's two columns (its first and last, never at such a knot).
   const KnotContinuityMap inner = knot_continuity_map(first_copy(u));
   const Eigen::SparseMatrix<double, Eigen::RowMajor> shares = inner.map;
   const int unknowns = (inner.rows - 2) * inner.columns;
