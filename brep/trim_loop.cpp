@@ -31,27 +31,74 @@ double TrimLoop::closure_gap() const {
 
 namespace {
 
+// The coefficients of polynomial_piece_area for degree p: C(p,i) C(p-1,k) / C(2p-1,i+k),
+// k < p, in rows of kMaxDegree. Computed once for every degree: in the double loop they were
+// most of its cost.
+struct AreaCoefficients {
+  std::array<std::array<double, (geom::kMaxDegree + 1) * geom::kMaxDegree>, geom::kMaxDegree + 1> of_degree{};
+  AreaCoefficients() {
+    for (int p = 1; p <= geom::kMaxDegree; ++p) {
+      for (int i = 0; i <= p; ++i) {
+        for (int k = 0; k < p; ++k) {
+          of_degree[static_cast<std::size_t>(p)][static_cast<std::size_t>(i * geom::kMaxDegree + k)] =
+              geom::detail::binomial(p, i) * geom::detail::binomial(p - 1, k) / geom::detail::binomial(2 * p - 1, i + k);
+        }
+      }
+    }
+  }
+};
+
 // 1/2 of the integral of u v' - v u' along a polynomial Bezier piece, in closed form: with
 // C' = p sum_k dP_k B_k^(p-1) and the integral of B_i^p B_k^(p-1) over [0, 1] equal to
 // C(p, i) C(p-1, k) / (2p C(2p-1, i+k)), it is 1/4 sum_ik P_i x dP_k C(p,i) C(p-1,k) / C(2p-1,i+k).
 double polynomial_piece_area(const geom::BezierPolygon2& piece) {
+  static const AreaCoefficients coefficients;
   const int p = piece.degree();
-  // The binomials once per piece: computed in the double loop they were most of its cost.
-  std::array<double, geom::kMaxDegree + 1> cp{}, cq{};
-  std::array<double, 2 * geom::kMaxDegree> c2{};
-  for (int i = 0; i <= p; ++i) cp[static_cast<std::size_t>(i)] = geom::detail::binomial(p, i);
-  for (int k = 0; k < p; ++k) cq[static_cast<std::size_t>(k)] = geom::detail::binomial(p - 1, k);
-  for (int j = 0; j < 2 * p; ++j) c2[static_cast<std::size_t>(j)] = geom::detail::binomial(2 * p - 1, j);
+  const auto& c = coefficients.of_degree[static_cast<std::size_t>(p)];
   double sum = 0.0;
   for (int i = 0; i <= p; ++i) {
     const Vec2 pi = piece.points[static_cast<std::size_t>(i)].head<2>();
     for (int k = 0; k < p; ++k) {
       const Vec2 dk = piece.points[static_cast<std::size_t>(k + 1)].head<2>() - piece.points[static_cast<std::size_t>(k)].head<2>();
-      sum += (pi.x() * dk.y() - pi.y() * dk.x()) * cp[static_cast<std::size_t>(i)] * cq[static_cast<std::size_t>(k)] /
-             c2[static_cast<std::size_t>(i + k)];
+      sum += (pi.x() * dk.y() - pi.y() * dk.x()) * c[static_cast<std::size_t>(i * geom::kMaxDegree + k)];
     }
   }
   return 0.25 * sum;
+}
+
+// The area between a conic arc and its chord as a fraction of its control triangle's, for
+// the arc's weight w in standard form (end weights 1): affine maps keep the ratio, so the
+// unit circle's arc of half-angle acos(w) gives it, w (t - w s) / s^3 with s = sin t (and the
+// hyperbola's, w (w s - acosh w) / s^3 with s = sqrt(w^2 - 1), for w > 1). Near w = 1 (the
+// parabola's 2/3) both cancel: the series in e = 1 - w^2 there, a_k+1 = a_k (2k+2)/(2k+5).
+double conic_segment_fraction(double w) {
+  const double e = 1.0 - w * w;
+  constexpr double kSeriesRange = 0.05;  // 14 terms reach rounding; cancellation costs 1/e
+  if (std::abs(e) < kSeriesRange) {
+    double a = -2.0 / 15.0, power = e, sum = 2.0 / 3.0 + a * e;
+    for (int k = 1; k < 14; ++k) {
+      a *= (2.0 * k + 2.0) / (2.0 * k + 5.0);
+      power *= e;
+      sum += a * power;
+    }
+    return sum;
+  }
+  if (e > 0.0) {
+    const double s = std::sqrt(e);
+    return w * (std::acos(w) - w * s) / (s * s * s);
+  }
+  const double s = std::sqrt(-e);
+  return w * (w * s - std::acosh(w)) / (s * s * s);
+}
+
+// 1/2 of the integral of u v' - v u' along a rational quadratic Bezier piece (a conic arc), in
+// closed form: the triangle from the origin to its chord plus the segment between chord and arc.
+double conic_piece_area(const geom::BezierPolygon2& piece) {
+  const Vec3 &h0 = piece.points[0], &h1 = piece.points[1], &h2 = piece.points[2];
+  const Vec2 p0 = h0.head<2>() / h0.z(), p1 = h1.head<2>() / h1.z(), p2 = h2.head<2>() / h2.z();
+  const auto cross = [](const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); };
+  const double w = h1.z() / std::sqrt(h0.z() * h2.z());
+  return 0.5 * cross(p0, p2) + conic_segment_fraction(w) * 0.5 * cross(p1 - p0, p2 - p0);
 }
 
 // The same for a rational curve, adaptively span by span (the integrand is smooth within one).
@@ -76,11 +123,13 @@ double TrimLoop::signed_area() const {
   // A = 1/2 (u dv - v du) along the loop (Green's theorem).
   double area = 0.0;
   for (const TrimSegment& s : segments_) {
-    if (s.curve.is_rational()) {
+    if (s.curve.is_rational() && s.curve.degree() != 2) {
       area += rational_curve_area(s.curve);
       continue;
     }
-    for (const geom::BezierPolygon2& piece : geom::bezier_polygons(s.curve)) area += polynomial_piece_area(piece);
+    for (const geom::BezierPolygon2& piece : geom::bezier_polygons(s.curve)) {
+      area += s.curve.is_rational() ? conic_piece_area(piece) : polynomial_piece_area(piece);
+    }
   }
   return area;
 }

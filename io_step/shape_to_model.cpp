@@ -32,10 +32,8 @@
 #include <gp_Pnt.hxx>
 #include <gp_Pnt2d.hxx>
 #include <Standard_Failure.hxx>
-#include <TopExp.hxx>
 #include <TopExp_Explorer.hxx>
 #include <TopTools_DataMapOfShapeShape.hxx>
-#include <TopTools_IndexedMapOfShape.hxx>
 #include <TopoDS.hxx>
 #include <TopoDS_Iterator.hxx>
 #include <TopoDS_Vertex.hxx>
@@ -49,6 +47,7 @@
 #include "geom/bounds.hpp"
 #include "geom/curve_on_surface.hpp"
 #include "geom/reparametrization.hpp"
+#include "io_step/edge_index.hpp"
 #include "io_step/elementary_surface.hpp"
 #include "io_step/face_pcurves.hpp"
 #include "io_step/occt_geometry.hpp"
@@ -94,15 +93,10 @@ geom::NurbsSurface face_surface(const TopoDS_Face& face, const std::vector<TrimL
   const Handle(Geom_Surface) surface = BRep_Tool::Surface(face);
   if (surface.IsNull()) throw Error(ErrorCode::kUnsupported, "the face has no surface");
   Handle(Geom_BSplineSurface) bs = Handle(Geom_BSplineSurface)::DownCast(surface->Copy());
-  Standard_Real u0, u1, v0, v1;
-  if (bs.IsNull() && GeomAdaptor_Surface(surface).GetType() == GeomAbs_Plane) {
-    // OCCT's BRepTools::UVBounds would project every edge of a plane without stored pcurves
-    // once more; the loops' own box is what it computes.
-    const geom::Box2 box = loops_extent(loops);
-    u0 = box.min.x(), u1 = box.max.x(), v0 = box.min.y(), v1 = box.max.y();
-  } else {
-    BRepTools::UVBounds(face, u0, u1, v0, v1);
-  }
+  // The loops' own extent is what OCCT's BRepTools::UVBounds computes from the same pcurves
+  // (for a plane without stored pcurves it would project every edge once more).
+  const geom::Box2 box = loops_extent(loops);
+  Standard_Real u0 = box.min.x(), u1 = box.max.x(), v0 = box.min.y(), v1 = box.max.y();
   if (bs.IsNull()) {
     bs = GeomConvert::SurfaceToBSplineSurface(new Geom_RectangularTrimmedSurface(surface, u0, u1, v0, v1));
   }
@@ -157,7 +151,8 @@ double pcurve_deviation(const TopoDS_Edge& edge, const Geom2d_Curve& c, const Ge
 
 // The shell's edges: the map their EdgeIds index, and their entries in the solid's table.
 struct ShellEdges {
-  TopTools_IndexedMapOfShape map;
+  explicit ShellEdges(const TopoDS_Shape& shell) : index(shell) {}
+  EdgeIndex index;
   std::vector<Edge> table;
 };
 
@@ -181,13 +176,13 @@ struct PcurveSource {
 
 std::optional<geom::NurbsCurve2> plane_pcurve(const TopoDS_Edge& edge, const PcurveSource& source) {
   if (!source.plane) return std::nullopt;
-  const int index = source.edges.map.FindIndex(edge);
-  if (index == 0 || !source.edges.table[static_cast<std::size_t>(index - 1)].curve) return std::nullopt;
+  const std::optional<int> index = source.edges.index.find(edge);
+  if (!index || !source.edges.table[static_cast<std::size_t>(*index)].curve) return std::nullopt;
   const auto vec = [](const gp_XYZ& p) { return geom::Vec3(p.X(), p.Y(), p.Z()); };
   const gp_Ax3& frame = *source.plane;
   return geom::affine_preimage(vec(frame.Location().XYZ()), vec(frame.XDirection().XYZ()),
                                vec(frame.YDirection().XYZ()), geom::Vec2::Zero(),
-                               *source.edges.table[static_cast<std::size_t>(index - 1)].curve);
+                               *source.edges.table[static_cast<std::size_t>(*index)].curve);
 }
 
 // Whether the pcurve is a conic (a bottle's thread: an ellipse on a cylinder) and its edge's 3D
@@ -370,7 +365,8 @@ std::vector<TrimLoop> wire_loops(const TopoDS_Face& face, const TopTools_DataMap
     std::vector<TrimSegment> segments;
     for (EdgeUse& use : wire_uses(TopoDS::Wire(w.Current()), source)) {
       const TopoDS_Shape* from = original.Seek(use.edge);
-      segments.push_back({std::move(use.curve), EdgeId{edges.map.FindIndex(from ? *from : use.edge) - 1}});
+      const std::optional<int> index = edges.index.find(from ? TopoDS::Edge(*from) : use.edge);
+      segments.push_back({std::move(use.curve), EdgeId{index.value_or(-1)}});
     }
     if (!segments.empty()) loops.emplace_back(std::move(segments));
   }
@@ -483,9 +479,14 @@ Edge edge_entry(const TopoDS_Edge& e) {
 Solid shell_to_solid(const TopoDS_Shape& shell, int& face_number, const std::string& source,
                      const ImportOptions& options, double model_tol, ImportReport* report) {
   const double trusted = 0.5 * model_tol;
-  ShellEdges edges;
-  TopExp::MapShapes(shell, TopAbs_EDGE, edges.map);
-  for (int i = 1; i <= edges.map.Extent(); ++i) edges.table.push_back(edge_entry(TopoDS::Edge(edges.map(i))));
+  std::optional<tbb::global_control> limit;
+  if (options.threads > 0) limit.emplace(tbb::global_control::max_allowed_parallelism, options.threads);
+  ShellEdges edges(shell);
+  edges.table.resize(static_cast<std::size_t>(edges.index.size()));
+  // Edges first (a plane's pcurves come from its edges' curves), each on its own.
+  tbb::parallel_for(std::size_t{0}, edges.table.size(), [&](std::size_t i) {
+    edges.table[i] = edge_entry(edges.index.edge(static_cast<int>(i)));
+  });
   std::vector<TopoDS_Face> faces;
   for (TopExp_Explorer f(shell, TopAbs_FACE); f.More(); f.Next()) faces.push_back(TopoDS::Face(f.Current()));
   std::vector<std::optional<TrimmedPatch>> converted(faces.size());
@@ -504,11 +505,7 @@ Solid shell_to_solid(const TopoDS_Shape& shell, int& face_number, const std::str
                                                                e.GetMessageString()));
     }
   };
-  {
-    std::optional<tbb::global_control> limit;
-    if (options.threads > 0) limit.emplace(tbb::global_control::max_allowed_parallelism, options.threads);
-    tbb::parallel_for(std::size_t{0}, faces.size(), convert);
-  }
+  tbb::parallel_for(std::size_t{0}, faces.size(), convert);
   // Reported in face order, whatever order the threads finished in.
   std::vector<TrimmedPatch> patches;
   for (std::size_t k = 0; k < faces.size(); ++k) {

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "base/error.hpp"
+#include "geom/adaptive_quadrature.hpp"
 #include "geom/circle.hpp"
 #include "geom/line_segment.hpp"
 
@@ -45,6 +46,41 @@ TEST(TrimLoop, AreaAndWindingFollowTheCurves) {
     EXPECT_NEAR(c.distance(Vec2(0.5, 0.5) + 0.5 * dir), 0.2, 1e-12);
   }
   EXPECT_EQ(c.reversed().winding_number(Vec2(0.5, 0.5), kTol), -1);
+}
+
+// Conic arcs closed by their chords: the closed form of their areas against adaptive
+// quadrature of Green's integrand, for ellipses, parabolas' neighbours on both sides (where
+// the closed form cancels and a series takes over) and hyperbolas, with end weights not 1.
+TEST(TrimLoop, AConicArcsAreaAgreesWithQuadrature) {
+  const Vec2 p0(0.3, -0.2), p1(1.4, 0.9), p2(-0.5, 1.1);
+  for (double w : {0.2, 0.5, std::sqrt(0.5), 0.9, 0.97, 0.999, 1.0, 1.0001, 1.02, 1.2, 3.0, 20.0}) {
+    for (double end : {1.0, 2.5}) {
+      const double w0 = end, w2 = 1.0 / end, w1 = w;  // standard form weight w1 / sqrt(w0 w2) = w
+      const geom::NurbsCurve2 arc = geom::NurbsCurve2::from_homogeneous(
+          2, {0, 0, 0, 1, 1, 1}, {geom::Vec3(w0 * p0.x(), w0 * p0.y(), w0), geom::Vec3(w1 * p1.x(), w1 * p1.y(), w1),
+                                  geom::Vec3(w2 * p2.x(), w2 * p2.y(), w2)});
+      const TrimLoop loop({{arc, {}}, {geom::line_segment<2>(p2, p0), {}}});
+      const double green = geom::integrate(
+          [&](double t) {
+            Vec2 d[2];
+            arc.derivatives(t, 1, d);
+            return 0.5 * (d[0].x() * d[1].y() - d[0].y() * d[1].x());
+          },
+          0.0, 1.0);
+      const double chord = 0.5 * (p2.x() * p0.y() - p2.y() * p0.x());
+      EXPECT_NEAR(loop.signed_area(), green + chord, 1e-14) << "w " << w << " end weight " << end;
+      EXPECT_NEAR(loop.reversed().signed_area(), -(green + chord), 1e-14);
+    }
+  }
+  // A circle's arc of 2a about the origin closed through the centre: the sector, a r^2.
+  const double a = 1.1, r = 0.7;
+  const geom::NurbsCurve2 arc = geom::NurbsCurve2::from_homogeneous(
+      2, {0, 0, 0, 1, 1, 1},
+      {geom::Vec3(r * std::cos(a), -r * std::sin(a), 1.0), geom::Vec3(r, 0.0, std::cos(a)),
+       geom::Vec3(r * std::cos(a), r * std::sin(a), 1.0)});
+  const Vec2 end = arc.evaluate(1.0), start = arc.evaluate(0.0);
+  const TrimLoop sector({{arc, {}}, {geom::line_segment<2>(end, Vec2(0, 0)), {}}, {geom::line_segment<2>(Vec2(0, 0), start), {}}});
+  EXPECT_NEAR(sector.signed_area(), a * r * r, 1e-15);
 }
 
 TEST(CsgTree2D, NestedIslandsAndLakesAtAnyDepth) {
