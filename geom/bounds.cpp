@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "geom/bezier_polygon.hpp"
 #include "geom/knot_vector.hpp"
 #include "geom/splitting.hpp"
 
@@ -24,7 +25,7 @@ Box3 control_box(const NurbsSurface& s) {
 template <int Dim>
 std::vector<Box<Dim>> bezier_boxes(const NurbsCurve<Dim>& c) {
   std::vector<Box<Dim>> out;
-  for (const auto& seg : bezier_segments(c)) out.push_back(control_box(seg));
+  for (const BezierPolygon<Dim>& piece : bezier_polygons(c)) out.push_back(piece.box());
   return out;
 }
 
@@ -53,22 +54,24 @@ Box<Dim> extent_box(const NurbsCurve<Dim>& c) {
   constexpr int kSearches = 40;  // golden sections: the bracket shrinks by 1e-8, the value's
                                  // error (quadratic at an extreme) below rounding
   const double golden = 0.5 * (std::sqrt(5.0) - 1.0);
+  // Bare polygons: no knot vectors to build and validate, evaluation without divisions.
+  const std::vector<BezierPolygon<Dim>> pieces = bezier_polygons(c);
   Box<Dim> box;
-  for (const NurbsCurve<Dim>& piece : bezier_segments(c)) {
-    const double a = piece.first_param(), b = piece.last_param();
-    Box<Dim> ends;
-    ends.extend(piece.evaluate(a));
-    ends.extend(piece.evaluate(b));
-    box.extend(ends);
-    // A piece lies in the convex hull of its control points: where they stay within its ends'
-    // box along an axis, so does the piece.
-    const Box<Dim> hull = control_box(piece);
+  for (const BezierPolygon<Dim>& piece : pieces) {
+    box.extend(piece.start());
+    box.extend(piece.end());
+  }
+  for (const BezierPolygon<Dim>& piece : pieces) {
+    // A piece lies in the convex hull of its control points: where they stay within the box
+    // of every piece's ends (and the extremes found so far) along an axis, so does the piece.
+    const Box<Dim> hull = piece.box();
     for (int axis = 0; axis < Dim; ++axis) {
       for (double sign : {1.0, -1.0}) {
         const double bound = sign > 0.0 ? hull.max[axis] : -hull.min[axis];
-        const double reached = sign > 0.0 ? ends.max[axis] : -ends.min[axis];
+        const double reached = sign > 0.0 ? box.max[axis] : -box.min[axis];
         if (bound <= reached) continue;
-        const auto height = [&](double t) { return sign * piece.evaluate(t)[axis]; };
+        const auto height = [&](double s) { return sign * piece.evaluate(s)[axis]; };
+        const double a = piece.first, b = piece.last;
         int best = 0;
         double highest = height(a);
         for (int i = 1; i <= kSamples; ++i) {
@@ -78,12 +81,16 @@ Box<Dim> extent_box(const NurbsCurve<Dim>& c) {
         // Next to the best sample on both sides: at an end the extreme may still lie inside.
         double lo = a + (b - a) * std::max(best - 1, 0) / kSamples;
         double hi = a + (b - a) * std::min(best + 1, kSamples) / kSamples;
+        double l = hi - golden * (hi - lo), r = lo + golden * (hi - lo);
+        double hl = height(l), hr = height(r);
         for (int k = 0; k < kSearches; ++k) {
-          const double l = hi - golden * (hi - lo), r = lo + golden * (hi - lo);
-          if (height(l) < height(r)) {
-            lo = l;
+          // Each section keeps one of the two inner points: one evaluation per step.
+          if (hl < hr) {
+            lo = l, l = r, hl = hr;
+            r = lo + golden * (hi - lo), hr = height(r);
           } else {
-            hi = r;
+            hi = r, r = l, hr = hl;
+            l = hi - golden * (hi - lo), hl = height(l);
           }
         }
         box.extend(piece.evaluate(0.5 * (lo + hi)));

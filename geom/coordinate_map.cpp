@@ -167,6 +167,8 @@ NurbsCurve2 mapped_curve(const NurbsCurve2& c, const CoordinateMap& u, const Coo
   }
   std::vector<NurbsCurve2> pieces;
   const std::vector<double> cuts = smooth_stretches(c, u, v);
+  const std::vector<double> knots = interior_breaks(c.knots(), c.degree());
+  std::vector<double> checks, rough;
   int spans = max_spans;
   for (std::size_t s = 0; s + 1 < cuts.size(); ++s) {
     // Each stretch on its own: the jets at its ends are those of its own side of a corner or
@@ -175,8 +177,9 @@ NurbsCurve2 mapped_curve(const NurbsCurve2& c, const CoordinateMap& u, const Coo
     const Vec2 inside = c.evaluate(0.5 * (a + b));
     // The fit starts from c's knots where it is less than C3 (where the composed curve's third
     // derivative, which the fit interpolates, may jump) and checks the others.
-    std::vector<double> checks, rough;
-    for (double k : interior_breaks(c.knots(), c.degree())) {
+    checks.clear();
+    rough.clear();
+    for (double k : knots) {
       if (k <= a || k >= b) continue;
       checks.push_back(k);
       if (c.degree() - multiplicity(c.knots(), k) < 3) rough.push_back(k);

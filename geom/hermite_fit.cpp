@@ -76,9 +76,14 @@ double hermite_error(const JetCurve& f, double a, const Jet2& ja, double b, cons
 NurbsCurve2 hermite_spline(const std::vector<double>& x, const std::vector<Jet2>& left, const std::vector<Jet2>& right) {
   const std::size_t n = x.size() - 1;
   std::vector<Bezier> spans;
+  spans.reserve(n);
   for (std::size_t k = 0; k < n; ++k) spans.push_back(hermite_bezier(right[k], left[k + 1], x[k + 1] - x[k]));
-  std::vector<double> knots(kDegree + 1, x.front());
-  std::vector<Vec2> points(spans.front().begin(), spans.front().begin() + 4);
+  std::vector<double> knots;
+  std::vector<Vec2> points;
+  knots.reserve(2 * (kDegree + 1) + kDegree * (n - 1));
+  points.reserve(8 + kDegree * (n - 1));
+  knots.insert(knots.end(), kDegree + 1, x.front());
+  points.insert(points.end(), spans.front().begin(), spans.front().begin() + 4);
   for (std::size_t k = 1; k < n; ++k) {
     const Bezier& l = spans[k - 1];
     const Bezier& r = spans[k];
@@ -124,8 +129,15 @@ std::optional<NurbsCurve2> hermite_fit(const JetCurve& f, double a, double b, co
   }
   breaks.push_back(b);
   const std::vector<double>& knots = checks;
+  // Room for the spans most fits need, so that the vectors rarely grow.
+  constexpr std::size_t kUsualSpans = 16;
   std::vector<double> x{a};
   std::vector<Jet2> left{f.jet(a)}, right;
+  x.reserve(kUsualSpans + 1);
+  left.reserve(kUsualSpans + 1);
+  right.reserve(kUsualSpans);
+  std::vector<std::pair<double, Jet2>> pending;
+  pending.reserve(2 * kMostPieces);
   Jet2 start = left.front();
   for (std::size_t s = 1; s < breaks.size(); ++s) {
     // An inner break is where the curve is C2 but not C3: the span before it ends with the
@@ -138,7 +150,7 @@ std::optional<NurbsCurve2> hermite_fit(const JetCurve& f, double a, double b, co
       std::copy(after.begin(), after.begin() + 3, before.begin());
     }
     // The span from x.back() to the last pending end is fitted or cut, left to right.
-    std::vector<std::pair<double, Jet2>> pending{{breaks[s], before}};
+    pending.assign(1, {breaks[s], before});
     while (!pending.empty()) {
       const double lo = x.back(), hi = pending.back().first;
       Jet2 from = start, to = pending.back().second;

@@ -210,6 +210,16 @@ geom::NurbsCurve2 trimmed_from_occt(const Handle(Geom2d_Curve)& curve, double fi
   return from_occt(*Geom2dConvert::CurveToBSplineCurve(new Geom2d_TrimmedCurve(c, first, last)));
 }
 
+geom::NurbsCurve3 transformed(const geom::NurbsCurve3& c, const gp_Trsf& t) {
+  std::vector<geom::Vec4> points = c.homogeneous_points();
+  for (geom::Vec4& h : points) {
+    gp_XYZ p(h.x() / h.w(), h.y() / h.w(), h.z() / h.w());
+    t.Transforms(p);
+    h.head<3>() = h.w() * geom::Vec3(p.X(), p.Y(), p.Z());
+  }
+  return geom::NurbsCurve3::from_homogeneous(c.degree(), c.knots(), std::move(points));
+}
+
 geom::NurbsCurve2 fitted_from_occt(const Handle(Geom2d_Curve)& c, double first, double last, double tolerance) {
   const auto vec = [](const gp_XY& p) { return geom::Vec2(p.X(), p.Y()); };
   const geom::JetCurve jets{.value = [&](double t) { return vec(c->Value(t).XY()); },

@@ -7,6 +7,7 @@
 #include <Geom_BSplineCurve.hxx>
 #include <Geom_Curve.hxx>
 #include <Geom_BSplineSurface.hxx>
+#include <gp_Trsf.hxx>
 
 #include "geom/nurbs_curve.hpp"
 #include "geom/nurbs_surface.hpp"
@@ -38,5 +39,9 @@ geom::NurbsCurve2 trimmed_from_occt(const Handle(Geom2d_Curve)& c, double first,
 // parameter instead, which agrees with the angle only at the arcs' ends. Throws brep::Error
 // (kNotConverged) when the fit does not reach the tolerance.
 geom::NurbsCurve2 fitted_from_occt(const Handle(Geom2d_Curve)& c, double first, double last, double tolerance);
+// The curve moved by `t` as OCCT moves its own (Geom_Geometry::Transformed: each control
+// point by gp_Trsf, weights kept), so that a located edge's curve is converted once and moved
+// instead of copied by OCCT first (BRep_Tool::Curve's copy of a B-spline of 100 poles).
+geom::NurbsCurve3 transformed(const geom::NurbsCurve3& c, const gp_Trsf& t);
 
 }  // namespace brep::io

@@ -162,9 +162,15 @@ struct ShellEdges {
 // edge again on every request for one).
 struct PcurveSource {
   PcurveSource(const TopoDS_Face& f, const ShellEdges& e, double t) : face(f), stored(f), edges(e), trusted(t) {
-    const Handle(Geom_Surface) s = BRep_Tool::Surface(face);
-    if (trusted > 0.0) surface = s;
-    if (!s.IsNull() && GeomAdaptor_Surface(s).GetType() == GeomAbs_Plane) plane = GeomAdaptor_Surface(s).Plane().Position();
+    // The surface where it stands (BRep_Tool::Surface(face): a moved copy) only for the
+    // checks; a plane's frame is moved by hand.
+    if (trusted > 0.0) surface = BRep_Tool::Surface(face);
+    TopLoc_Location location;
+    const Handle(Geom_Surface)& own = BRep_Tool::Surface(face, location);
+    if (!own.IsNull() && GeomAdaptor_Surface(own).GetType() == GeomAbs_Plane) {
+      plane = GeomAdaptor_Surface(own).Plane().Position();
+      if (!location.IsIdentity()) plane->Transform(location.Transformation());
+    }
   }
   const TopoDS_Face& face;
   FacePcurves stored;
@@ -193,8 +199,9 @@ bool conic_over_other_curve(const TopoDS_Edge& edge, const Handle(Geom2d_Curve)&
   Handle(Geom2d_Curve) basis = pcurve;
   while (const Handle(Geom2d_TrimmedCurve) t = Handle(Geom2d_TrimmedCurve)::DownCast(basis)) basis = t->BasisCurve();
   if (Handle(Geom2d_Conic)::DownCast(basis).IsNull()) return false;
+  TopLoc_Location location;  // the type only
   Standard_Real f, l;
-  Handle(Geom_Curve) curve = BRep_Tool::Curve(edge, f, l);
+  Handle(Geom_Curve) curve = BRep_Tool::Curve(edge, location, f, l);
   if (curve.IsNull()) return false;
   while (const Handle(Geom_TrimmedCurve) t = Handle(Geom_TrimmedCurve)::DownCast(curve)) curve = t->BasisCurve();
   return Handle(Geom_Conic)::DownCast(curve).IsNull();
@@ -237,7 +244,8 @@ geom::NurbsCurve2 pcurve(const TopoDS_Edge& edge, PcurveSource& source) {
 // pcurves stay valid as they are. Analytic surfaces with angular parameters (cylinders,
 // spheres, ...) do not: OCCT's NURBS conversion recomputes their pcurves.
 bool keeps_parametrisation(const TopoDS_Face& face) {
-  const Handle(Geom_Surface) s = BRep_Tool::Surface(face);
+  TopLoc_Location location;  // the type only: not the moved copy BRep_Tool::Surface(face) makes
+  const Handle(Geom_Surface)& s = BRep_Tool::Surface(face, location);
   if (s.IsNull()) return true;  // reported by face_surface
   switch (GeomAdaptor_Surface(s).GetType()) {
     case GeomAbs_Plane:
@@ -465,10 +473,12 @@ Edge edge_entry(const TopoDS_Edge& e) {
   Edge out;
   out.degenerate = BRep_Tool::Degenerated(e);
   if (out.degenerate) return out;
+  TopLoc_Location location;
   Standard_Real f, l;
-  const Handle(Geom_Curve) c = BRep_Tool::Curve(e, f, l);
+  const Handle(Geom_Curve) c = BRep_Tool::Curve(e, location, f, l);
   if (c.IsNull()) return out;
   out.curve = trimmed_from_occt(c, f, l);
+  if (!location.IsIdentity()) out.curve = transformed(*out.curve, location.Transformation());
   return out;
 }
 

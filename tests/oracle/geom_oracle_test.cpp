@@ -5,7 +5,10 @@
 #include <Geom2d_BSplineCurve.hxx>
 #include <Geom2d_Ellipse.hxx>
 #include <Geom2d_TrimmedCurve.hxx>
+#include <gp_Ax1.hxx>
+#include <gp_Ax2.hxx>
 #include <gp_Ax22d.hxx>
+#include <gp_Trsf.hxx>
 #include <Geom_BSplineCurve.hxx>
 #include <Geom_BSplineSurface.hxx>
 #include <TColStd_Array1OfInteger.hxx>
@@ -140,6 +143,30 @@ TEST_P(SurfaceOracle, ValuesAndSecondDerivativesAgreeWithOcct) {
     }
     // And back: OCCT's surface converted to the engine's is the same surface.
     EXPECT_LE(test::max_surface_difference(s, io::from_occt(*o), 31), 1e-15 * size);
+  }
+}
+
+// A located edge's curve is converted and then moved (io::transformed) instead of being moved
+// by OCCT first: the same control points and weights, for rotations, scalings and mirrors.
+TEST(CurveOracle, MovedAfterConversionAsOcctMovesItsOwn) {
+  test::Rng rng(41);
+  gp_Trsf turn, scale, mirror;
+  turn.SetRotation(gp_Ax1(gp_Pnt(0.3, -1.0, 2.0), gp_Dir(1.0, 2.0, -0.5)), 0.7);
+  turn.SetTranslationPart(gp_Vec(5.0, -3.0, 0.25));
+  scale.SetScale(gp_Pnt(1.0, 1.0, 1.0), -2.5);
+  mirror.SetMirror(gp_Ax2(gp_Pnt(0.0, 0.2, 0.0), gp_Dir(0.0, 1.0, 1.0)));
+  for (const gp_Trsf& t : {turn, scale, mirror, turn * mirror * scale}) {
+    for (bool rational : {false, true}) {
+      const auto c = test::random_curve<3>(rng, 3, 9, rational, 2);
+      const geom::NurbsCurve3 mine = io::transformed(c, t);
+      const geom::NurbsCurve3 theirs = io::from_occt(*Handle(Geom_BSplineCurve)::DownCast(io::to_occt(c)->Transformed(t)));
+      ASSERT_EQ(mine.size(), theirs.size());
+      EXPECT_EQ(mine.knots(), theirs.knots());
+      for (int i = 0; i < mine.size(); ++i) {
+        EXPECT_LE((mine.control_point(i) - theirs.control_point(i)).norm(), 1e-14 * (1.0 + theirs.control_point(i).norm()));
+        EXPECT_NEAR(mine.weight(i), theirs.weight(i), 1e-15 * theirs.weight(i));
+      }
+    }
   }
 }
 
