@@ -22,7 +22,9 @@ class EdgeIndex {
   explicit EdgeIndex(const TopoDS_Shape& shell);
   int size() const { return static_cast<int>(edges_.size()); }
   const TopoDS_Edge& edge(int index) const { return edges_[static_cast<std::size_t>(index)]; }
-  // The index of the edge (orientation aside) if the shell has it. Safe from several threads.
+  // The index of an edge of the shell (orientation aside); nullopt for an edge of another
+  // shape. An edge of another shape whose shape this shell holds under one location only is
+  // taken for that one. Safe from several threads.
   std::optional<int> find(const TopoDS_Edge& edge) const;
 
  private:

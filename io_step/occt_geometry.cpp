@@ -50,6 +50,9 @@ void to_knots_and_mults(const std::vector<double>& flat, TColStd_Array1OfReal& k
 std::vector<double> flat_knots(const TColStd_Array1OfReal& knots, const TColStd_Array1OfInteger& mults,
                                bool periodic) {
   std::vector<double> out;
+  std::size_t count = 1;
+  for (int i = mults.Lower(); i <= mults.Upper(); ++i) count += static_cast<std::size_t>(mults(i));
+  out.reserve(count);
   const int last = periodic ? knots.Upper() - 1 : knots.Upper();
   for (int i = knots.Lower(); i <= last; ++i) out.insert(out.end(), static_cast<std::size_t>(mults(i)), knots(i));
   if (periodic) out.push_back(knots(knots.Upper()));
@@ -81,12 +84,17 @@ typename geom::NurbsCurve<Dim>::HPoint homogeneous(const Pnt& p, double w) {
 
 template <int Dim, class OcctCurve>
 geom::NurbsCurve<Dim> curve_from_occt(const OcctCurve& c, double first, double last) {
-  TColStd_Array1OfReal knots(1, c.NbKnots());
-  TColStd_Array1OfInteger mults(1, c.NbKnots());
-  c.Knots(knots);
-  c.Multiplicities(mults);
+  // Read in place: most pcurves and edges of a file are B-splines, and copying their arrays
+  // first was a good part of converting them.
+  const TColStd_Array1OfReal& knots = c.Knots();
+  const TColStd_Array1OfInteger& mults = c.Multiplicities();
+  const auto& poles = c.Poles();
+  const TColStd_Array1OfReal* weights = c.Weights();
   std::vector<typename geom::NurbsCurve<Dim>::HPoint> points;
-  for (int i = 1; i <= c.NbPoles(); ++i) points.push_back(homogeneous<Dim>(c.Pole(i), c.Weight(i)));
+  points.reserve(static_cast<std::size_t>(poles.Length()));
+  for (int i = poles.Lower(); i <= poles.Upper(); ++i) {
+    points.push_back(homogeneous<Dim>(poles(i), weights ? (*weights)(i - poles.Lower() + weights->Lower()) : 1.0));
+  }
   const bool periodic = c.IsPeriodic();
   std::vector<double> flat = flat_knots(knots, mults, periodic);
   if (periodic) {
@@ -171,6 +179,7 @@ geom::NurbsSurface from_occt(const Geom_BSplineSurface& s) {
   const int shift_u = s.IsUPeriodic() ? periodic_pole_shift(mu) : 0;
   const int shift_v = s.IsVPeriodic() ? periodic_pole_shift(mv) : 0;
   std::vector<geom::Vec4> net;
+  net.reserve(static_cast<std::size_t>(nu * nv));
   for (int i = 0; i < nu; ++i) {
     for (int j = 0; j < nv; ++j) {
       const int oi = 1 + (i + nu - shift_u % nu) % nu;
