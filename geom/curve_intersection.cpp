@@ -122,7 +122,12 @@ class Search {
     for (const HPoint& h : a.homogeneous_points()) all.extend(Vec2(h.head<2>() / h[2]));
     for (const HPoint& h : b.homogeneous_points()) all.extend(Vec2(h.head<2>() / h[2]));
     scale_ = std::max(all.diagonal(), 1e-300);
-    floor_ = std::max(1e3 * o.tolerance, 1e-12 * scale_);
+    // A thousand tolerances, but no more than a small share of the curves' size: in a part a
+    // few thousand tolerances across (3e-3 at 1e-7) the floor took two crossings of a trim
+    // circle 1e-3 apart for one and snapped ends across a fiftieth of the part. Never below
+    // a few tolerances, where pieces within the tolerance would split without end.
+    floor_ = std::max({std::min(kFloorTolerances * o.tolerance, kFloorShare * scale_), kLeastFloor * o.tolerance,
+                       1e-12 * scale_});
   }
 
   CurveIntersections run() {
@@ -349,6 +354,11 @@ class Search {
     return best_d <= kSnapReach * floor_ ? best : t;
   }
 
+  // The floor (the size of pieces too small to split on): this many tolerances, at most this
+  // share of the curves' size, at least kLeastFloor tolerances.
+  static constexpr double kFloorTolerances = 1e3;
+  static constexpr double kFloorShare = 1e-4;
+  static constexpr double kLeastFloor = 10.0;
   // Sines below this are tangential crossings; crossings within this many floor sizes are one;
   // overlap ends snap to a curve end this many floor sizes away.
   static constexpr double kTangentSine = 1e-6;

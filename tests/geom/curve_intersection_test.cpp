@@ -179,6 +179,25 @@ TEST(CurveIntersection, ACrossingNewtonLeavesThePairForIsNotLost) {
   }
 }
 
+// A part a few thousand tolerances across (stress seed 26 case 53: a cone's base circle of
+// radius 2e-3 at the tolerance 1e-7): a chord's two crossings 9e-4 apart are two, where a floor
+// of a thousand tolerances took them for one; the chord's ends, 1e-4 from the circle, do not
+// snap onto it either.
+TEST(CurveIntersection, TwoCrossingsOfASmallCircleAreTwo) {
+  const double r = 2e-3, half = 4.5e-4, tol = 1e-7;
+  const double y = std::sqrt(r * r - half * half);
+  const NurbsCurve2 c = circle2(Vec2(0, 0), r);
+  const NurbsCurve2 chord = line_segment<2>(Vec2(-half - 1e-4, y), Vec2(half + 1e-4, y));
+  CurveIntersectionOptions o;
+  o.tolerance = tol;
+  const CurveIntersections x = intersect(chord, c, o);
+  ASSERT_EQ(x.crossings.size(), 2u);
+  EXPECT_LE((x.crossings[0].point - Vec2(-half, y)).norm(), 1e-2 * tol);
+  EXPECT_LE((x.crossings[1].point - Vec2(half, y)).norm(), 1e-2 * tol);
+  EXPECT_TRUE(x.overlaps.empty());
+  expect_on_both(chord, c, x);
+}
+
 TEST(CurveIntersection, CollinearSegmentsOverlapEitherWay) {
   const NurbsCurve2 a = line_segment<2>(Vec2(0, 0), Vec2(2, 0));
   for (bool reversed : {false, true}) {

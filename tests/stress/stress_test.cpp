@@ -515,6 +515,14 @@ TEST(StressRegressions, ATorusCurveCrossingACapsRimTwiceAndAFaceCrossingNearAnEd
   expect_passes_without_occt(10, 21, "ten Booleans of primitives of every kind");
 }
 
+// A cylinder and a cone scaled to a part 3e-3 across (0.00312), every operation open: the
+// cone's base circle crossed by the cylinder's curve twice 9e-4 apart, and the trims' curve
+// intersection, whose floor was a thousand tolerances (1e-4) whatever the curves' size, took
+// the two crossings for one (CurveIntersection.TwoCrossingsOfASmallCircleAreTwo).
+TEST(StressRegressions, ACylinderAndAConeScaledToAPartAFewThousandTolerancesAcross) {
+  expect_passes(26, 53, "cylinder and cone in general position, scaled by 0.00312");
+}
+
 // The run CI makes: seed 1, three cases per family, against the verdicts recorded when the
 // suite was last brought up to date (tests/stress/data/seed1_verdicts.txt). The current
 // verdicts are written to the working directory as seed1_verdicts.txt for updating it.
