@@ -75,7 +75,9 @@ int compare_command(Args args, std::ostream& out, std::ostream& err) {
   const double theirs_ms = milliseconds([&] { theirs = io::oracle_boolean(occt_op, ua, ub, options.tolerance); });
   const ModelSummary s_ours = summarize(ours, Tolerance{ours.tolerance});
   const ModelSummary s_theirs = summarize(theirs, Tolerance{options.tolerance});
-  const io::OracleCheck occt_view = ours.solids.empty() ? io::OracleCheck{true, 0, 0, {}, {}} : io::oracle_check(ours);
+  io::OracleCheck occt_view;
+  occt_view.valid = true;
+  if (!ours.solids.empty()) occt_view = io::oracle_check(ours);
   const bool ours_valid = s_ours.valid() && occt_view.valid && occt_view.free_edges == 0;
   const double dv = s_ours.volume - s_theirs.volume;
   if (a.flag("--json")) {
@@ -95,6 +97,9 @@ int compare_command(Args args, std::ostream& out, std::ostream& err) {
     out << fmt::format("  OCCT:   volume {:.12g}, {:.1f} ms, {} patches\n", s_theirs.volume, theirs_ms, s_theirs.patches);
     out << fmt::format("  volume difference {:.3g} ({:.3g} relative), OCCT / engine time {:.2f}x\n", dv,
                        dv / std::max(1e-300, std::abs(s_theirs.volume)), theirs_ms / ours_ms);
+    for (const std::string& p : occt_view.overruled) {
+      out << fmt::format("  OCCT's check said \"{}\": set aside, rays from its point confirm the shells' nesting\n", p);
+    }
   }
   return ours_valid ? kExitOk : kExitFailure;
 #else

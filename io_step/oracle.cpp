@@ -11,6 +11,11 @@
 #include <BRepCheck_Status.hxx>
 #include <BRepClass3d_SolidClassifier.hxx>
 #include <BRepGProp.hxx>
+#include <BRep_Builder.hxx>
+#include <IntCurvesFace_ShapeIntersector.hxx>
+#include <TopoDS_Iterator.hxx>
+#include <TopoDS_Solid.hxx>
+#include <gp_Lin.hxx>
 #include <BRep_Tool.hxx>
 #include <GProp_GProps.hxx>
 #include <GeomConvert.hxx>
@@ -26,7 +31,9 @@
 #include <TopTools_ListOfShape.hxx>
 #include <TopoDS.hxx>
 #include <fmt/format.h>
+#include <algorithm>
 #include <atomic>
+#include <optional>
 #include <sstream>
 
 #include "base/budget.hpp"
@@ -95,11 +102,115 @@ std::vector<std::string> problems(const BRepCheck_Analyzer& analyzer, const Topo
   return out;
 }
 
+// Directions of the rays that judge a point's side of a shell again: none along an axis (the
+// faces of boxes and the axes of primitives run along them).
+constexpr double kRayDirections[][3] = {{0.3, 0.5, 0.8},     {-0.6, 0.2, 0.77}, {0.1, -0.9, 0.4},  {0.83, -0.31, -0.46},
+                                        {-0.27, -0.64, -0.72}, {0.58, 0.71, -0.39}, {-0.91, 0.35, 0.21}};
+// Rays needed to agree, of those that cross the shell cleanly (not at an edge, not tangent).
+constexpr int kAgreeingRays = 5;
+
+// Whether p lies inside the closed shell, by the parity of crossings of rays from it; nullopt
+// where the rays are not clean and unanimous.
+std::optional<bool> inside_by_rays(const TopoDS_Shape& shell, const gp_Pnt& p, double tol) {
+  IntCurvesFace_ShapeIntersector rays;
+  rays.Load(shell, tol);
+  int inside = 0, outside = 0;
+  for (const auto& d : kRayDirections) {
+    rays.Perform(gp_Lin(p, gp_Dir(d[0], d[1], d[2])), 0.0, RealLast());
+    if (!rays.IsDone()) continue;
+    std::vector<double> at;
+    bool clean = true;
+    for (int i = 1; i <= rays.NbPnt(); ++i) {
+      clean = clean && rays.Transition(i) != IntCurveSurface_Tangent && rays.WParameter(i) > 10.0 * tol;
+      at.push_back(rays.WParameter(i));
+    }
+    std::sort(at.begin(), at.end());
+    // Two hits at one place: the ray passes through an edge, counted once per face.
+    for (std::size_t i = 1; i < at.size(); ++i) clean = clean && at[i] - at[i - 1] > 10.0 * tol;
+    if (clean) ++(at.size() % 2 == 1 ? inside : outside);
+  }
+  if (inside >= kAgreeingRays && outside == 0) return true;
+  if (outside >= kAgreeingRays && inside == 0) return false;
+  return std::nullopt;
+}
+
+// BRepCheck_Solid nests a solid's closed shells by classifying one point of each (its first
+// edge's at 0.43213918 of the range) against the others with BRepClass3d_SolidClassifier,
+// and calls the solid SubshapeNotInShape when one is out of another. That classifier misjudges
+// points now and then (stress seed 26 case 43: a void's point taken OUT of the outer shell,
+// which every ray from it crosses once, and points 0.03 away IN). True where rays confirm
+// every nesting that check tests: then its verdict is overruled.
+bool shells_nest_by_rays(const TopoDS_Shape& solid) {
+  struct Shell {
+    TopoDS_Shape shape;
+    bool hole = false;
+    gp_Pnt point;
+    double tol = 0.0;
+  };
+  std::vector<Shell> shells;
+  for (TopoDS_Iterator it(solid); it.More(); it.Next()) {
+    if (it.Value().ShapeType() != TopAbs_SHELL || !BRep_Tool::IsClosed(it.Value())) continue;
+    Shell sh;
+    sh.shape = it.Value();
+    BRep_Builder builder;
+    TopoDS_Solid alone;
+    builder.MakeSolid(alone);
+    builder.Add(alone, sh.shape);
+    BRepClass3d_SolidClassifier classifier(alone);
+    classifier.PerformInfinitePoint(RealSmall());
+    sh.hole = classifier.State() == TopAbs_IN;
+    bool found = false;
+    for (TopExp_Explorer e(sh.shape, TopAbs_EDGE); e.More() && !found; e.Next()) {
+      const TopoDS_Edge& edge = TopoDS::Edge(e.Current());
+      if (BRep_Tool::Degenerated(edge)) continue;
+      Standard_Real f, l;
+      const Handle(Geom_Curve) c = BRep_Tool::Curve(edge, f, l);
+      if (c.IsNull()) return false;
+      constexpr double kBRepCheckParameter = 0.43213918;  // BRepCheck_Solid's own
+      sh.point = c->Value((1.0 - kBRepCheckParameter) * f + kBRepCheckParameter * l);
+      sh.tol = BRep_Tool::Tolerance(edge);
+      found = true;
+    }
+    if (!found) return false;
+    shells.push_back(sh);
+  }
+  for (std::size_t i = 0; i < shells.size(); ++i) {
+    for (std::size_t j = i + 1; j < shells.size(); ++j) {
+      const std::optional<bool> inside = inside_by_rays(shells[i].shape, shells[j].point, shells[j].tol);
+      if (!inside) return false;
+      // A hole's solid is the space outside its shell.
+      const bool out = shells[i].hole ? *inside : !*inside;
+      if (out) return false;
+    }
+  }
+  return true;
+}
+
 OracleCheck check_shape(const TopoDS_Shape& shape) {
   OracleCheck out;
   const BRepCheck_Analyzer analyzer(shape);
   out.valid = analyzer.IsValid();
   if (!out.valid) out.problems = problems(analyzer, shape);
+  const bool only_nesting = !out.valid && !out.problems.empty() &&
+                            std::all_of(out.problems.begin(), out.problems.end(), [](const std::string& p) {
+                              return p.rfind("solid ", 0) == 0 && p.find("BRepCheck_SubshapeNotInShape") != std::string::npos;
+                            });
+  if (only_nesting) {
+    bool confirmed = true;
+    for (TopExp_Explorer s(shape, TopAbs_SOLID); s.More() && confirmed; s.Next()) {
+      const Handle(BRepCheck_Result) r = analyzer.Result(s.Current());
+      bool flagged = false;
+      for (BRepCheck_ListIteratorOfListOfStatus it(r->Status()); !r.IsNull() && it.More(); it.Next()) {
+        flagged = flagged || it.Value() == BRepCheck_SubshapeNotInShape;
+      }
+      if (flagged) confirmed = shells_nest_by_rays(s.Current());
+    }
+    if (confirmed) {
+      out.valid = true;
+      out.overruled = std::move(out.problems);
+      out.problems.clear();
+    }
+  }
   out.free_edges = free_edges(shape);
   for (TopExp_Explorer f(shape, TopAbs_FACE); f.More(); f.Next()) ++out.faces;
   out.solids = solids_of(shape);

@@ -28,6 +28,10 @@ struct OracleCheck {
   int faces = 0;
   std::vector<OracleSolid> solids;
   std::vector<std::string> problems;  // BRepCheck's complaints, one line each
+  // Complaints set aside because an independent test contradicts them: BRepCheck_Solid's
+  // SubshapeNotInShape where rays from the point it classified confirm the shells' nesting
+  // (its one-point classification misjudges now and then).
+  std::vector<std::string> overruled;
 };
 
 // The file as OCCT reads it, or the model as model_to_shape converts it.

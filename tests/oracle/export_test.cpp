@@ -169,6 +169,31 @@ void expect_export_error(const std::string& path, const Model& m, const std::str
   }
 }
 
+// A box with a spherical void, one solid of two shells: valid where the void lies inside the
+// box, invalid (BRepCheck_SubshapeNotInShape, not overruled: the rays confirm it) where the
+// "void" lies outside it. The oracle only sets aside BRepCheck's one-point nesting verdict
+// when rays in every direction contradict it (stress seed 26 case 43).
+TEST(Export, AVoidInsideItsSolidIsValidAndOneOutsideIsNot) {
+  const Solid box = make_box(Vec3(4, 4, 4));
+  for (const auto& [centre, inside] : {std::pair{Vec3(2.1, 1.9, 2.2), true}, std::pair{Vec3(6.5, 2.0, 2.0), false}}) {
+    std::vector<TrimmedPatch> patches = box.patches();
+    const Solid sphere = make_sphere(1.0, Placement{centre});
+    for (TrimmedPatch p : sphere.patches()) {
+      p.reversed = !p.reversed;
+      patches.push_back(std::move(p));
+    }
+    Model m;
+    m.solids.push_back(link_by_geometry(std::move(patches), 1e-7));
+    const io::OracleCheck c = io::oracle_check(m);
+    EXPECT_EQ(c.valid, inside) << (inside ? "inside" : "outside");
+    EXPECT_TRUE(c.overruled.empty());
+    if (!inside) {
+      ASSERT_FALSE(c.problems.empty());
+      EXPECT_NE(c.problems.front().find("SubshapeNotInShape"), std::string::npos) << c.problems.front();
+    }
+  }
+}
+
 TEST(ExportErrors, NothingIsLostOrHalfWritten) {
   Model box;
   box.solids.push_back(make_box(Vec3(1, 1, 1)));

@@ -515,6 +515,15 @@ TEST(StressRegressions, ATorusCurveCrossingACapsRimTwiceAndAFaceCrossingNearAnEd
   expect_passes_without_occt(10, 21, "ten Booleans of primitives of every kind");
 }
 
+// Ten Booleans of primitives of every kind; step 6's union (a part with a void, and a sphere)
+// exported valid, but BRepCheck_Solid's one-point classification took the void's point for
+// OUT of the outer shell, which every ray from it crosses once, and points 0.03 away for IN:
+// the oracle sets that verdict aside when rays confirm the nesting
+// (Export.AVoidInsideItsSolidIsValidAndOneOutsideIsNot keeps it where they do not).
+TEST(StressRegressions, AVoidsPointOcctsClassifierMisjudges) {
+  expect_passes(26, 43, "ten Booleans of primitives of every kind");
+}
+
 // A cylinder and a cone scaled to a part 3e-3 across (0.00312), every operation open: the
 // cone's base circle crossed by the cylinder's curve twice 9e-4 apart, and the trims' curve
 // intersection, whose floor was a thousand tolerances (1e-4) whatever the curves' size, took
