@@ -90,15 +90,19 @@ geom::Box2 loops_extent(const std::vector<TrimLoop>& loops) {
 // of the face.
 geom::NurbsSurface face_surface(const TopoDS_Face& face, const std::vector<TrimLoop>& loops, double& period_u,
                                 double& period_v) {
-  const Handle(Geom_Surface) surface = BRep_Tool::Surface(face);
-  if (surface.IsNull()) throw Error(ErrorCode::kUnsupported, "the face has no surface");
-  Handle(Geom_BSplineSurface) bs = Handle(Geom_BSplineSurface)::DownCast(surface->Copy());
+  // The surface where it is stored, copied once, cut and then moved: BRep_Tool::Surface(face)
+  // would copy a located B-spline to move it, and the cut copies it again.
+  TopLoc_Location location;
+  const Handle(Geom_Surface)& own = BRep_Tool::Surface(face, location);
+  if (own.IsNull()) throw Error(ErrorCode::kUnsupported, "the face has no surface");
+  Handle(Geom_BSplineSurface) bs = Handle(Geom_BSplineSurface)::DownCast(own);
+  if (!bs.IsNull()) bs = Handle(Geom_BSplineSurface)::DownCast(bs->Copy());
   // The loops' own extent is what OCCT's BRepTools::UVBounds computes from the same pcurves
   // (for a plane without stored pcurves it would project every edge once more).
   const geom::Box2 box = loops_extent(loops);
   Standard_Real u0 = box.min.x(), u1 = box.max.x(), v0 = box.min.y(), v1 = box.max.y();
   if (bs.IsNull()) {
-    bs = GeomConvert::SurfaceToBSplineSurface(new Geom_RectangularTrimmedSurface(surface, u0, u1, v0, v1));
+    bs = GeomConvert::SurfaceToBSplineSurface(new Geom_RectangularTrimmedSurface(own, u0, u1, v0, v1));
   }
   period_u = bs->IsUPeriodic() ? bs->UPeriod() : 0.0;
   period_v = bs->IsVPeriodic() ? bs->VPeriod() : 0.0;
@@ -108,6 +112,7 @@ geom::NurbsSurface face_surface(const TopoDS_Face& face, const std::vector<TrimL
   face_range(period_u, su0, su1, u0, u1);
   face_range(period_v, sv0, sv1, v0, v1);
   if (u1 > u0 && v1 > v0 && !(u0 == su0 && u1 == su1 && v0 == sv0 && v1 == sv1)) bs->CheckAndSegment(u0, u1, v0, v1);
+  if (!location.IsIdentity()) bs->Transform(location.Transformation());
   return from_occt(*bs);
 }
 
