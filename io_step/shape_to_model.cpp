@@ -85,9 +85,9 @@ geom::Box2 loops_extent(const std::vector<TrimLoop>& loops) {
 
 // The face's surface as a B-spline restricted to the face's parameter range, in the
 // parametrisation its pcurves use; `period_u`, `period_v` get the periods of periodic
-// directions (0 otherwise), so that loops can be moved into the domain by whole periods. An
-// unbounded surface (a plane) is cut to its loops' box; the rest to OCCT's parameter bounds
-// of the face.
+// directions (0 otherwise), so that loops can be moved into the domain by whole periods. The
+// range is the loops' own box, within the surface's bounds (a whole period where the loops
+// span one).
 geom::NurbsSurface face_surface(const TopoDS_Face& face, const std::vector<TrimLoop>& loops, double& period_u,
                                 double& period_v) {
   // The surface where it is stored, copied once, cut and then moved: BRep_Tool::Surface(face)
