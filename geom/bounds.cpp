@@ -54,7 +54,7 @@ Box<Dim> extent_box(const NurbsCurve<Dim>& c) {
   constexpr int kSearches = 40;  // golden sections: the bracket shrinks by 1e-8, the value's
                                  // error (quadratic at an extreme) below rounding
   const double golden = 0.5 * (std::sqrt(5.0) - 1.0);
-  // Bare polygons: no knot vectors to build and validate, evaluation without divisions.
+  // Bare polygons: no knot vectors to build and validate, no knot spans to find (de Casteljau).
   const std::vector<BezierPolygon<Dim>> pieces = bezier_polygons(c);
   Box<Dim> box;
   for (const BezierPolygon<Dim>& piece : pieces) {

@@ -199,8 +199,9 @@ OracleCheck check_shape(const TopoDS_Shape& shape) {
     bool confirmed = true;
     for (TopExp_Explorer s(shape, TopAbs_SOLID); s.More() && confirmed; s.Next()) {
       const Handle(BRepCheck_Result) r = analyzer.Result(s.Current());
+      if (r.IsNull()) continue;
       bool flagged = false;
-      for (BRepCheck_ListIteratorOfListOfStatus it(r->Status()); !r.IsNull() && it.More(); it.Next()) {
+      for (BRepCheck_ListIteratorOfListOfStatus it(r->Status()); it.More(); it.Next()) {
         flagged = flagged || it.Value() == BRepCheck_SubshapeNotInShape;
       }
       if (flagged) confirmed = shells_nest_by_rays(s.Current());
