@@ -63,7 +63,7 @@ int winding(const BaseFace& face, double tol) {
   return 0;
 }
 
-std::vector<BaseFace> ends_around(const TrimmedPatch& patch, int loop, int per_piece) {
+std::vector<std::vector<geom::NurbsCurve2>> end_paths(const TrimmedPatch& patch, int loop) {
   const geom::NurbsSurface& s = patch.surface;
   if (loop < 0 || loop >= patch.region.size() || !closed_in_u(s, kClosure)) return {};
   // The loop as Bezier pieces: a polyline segment may hold a seam side among its sides.
@@ -86,12 +86,24 @@ std::vector<BaseFace> ends_around(const TrimmedPatch& patch, int loop, int per_p
     if (on_seam(pieces[i])) sides.push_back(i);
   }
   if (sides.size() != 2) return {};
-  std::vector<BaseFace> ends;
+  std::vector<std::vector<geom::NurbsCurve2>> ends;
   for (int k = 0; k < 2; ++k) {
-    BaseFace end{.surface = s, .reversed = patch.reversed, .polygon = {}, .period_u = s.last_u() - s.first_u()};
     const std::size_t from = sides[static_cast<std::size_t>(k)], to = sides[static_cast<std::size_t>(1 - k)];
-    for (std::size_t i = (from + 1) % pieces.size(); i != to; i = (i + 1) % pieces.size()) {
-      const geom::NurbsCurve2& piece = pieces[i];
+    std::vector<geom::NurbsCurve2> end;
+    for (std::size_t i = (from + 1) % pieces.size(); i != to; i = (i + 1) % pieces.size()) end.push_back(pieces[i]);
+    if (end.empty()) return {};
+    ends.push_back(std::move(end));
+  }
+  return ends;
+}
+
+std::vector<BaseFace> ends_around(const TrimmedPatch& patch, int loop, int per_piece) {
+  const geom::NurbsSurface& s = patch.surface;
+  const double tol = 1e-9 * (s.last_u() - s.first_u());
+  std::vector<BaseFace> ends;
+  for (const std::vector<geom::NurbsCurve2>& path : end_paths(patch, loop)) {
+    BaseFace end{.surface = s, .reversed = patch.reversed, .polygon = {}, .period_u = s.last_u() - s.first_u()};
+    for (const geom::NurbsCurve2& piece : path) {
       // per_piece points for every span of the surface the piece runs over (a wall's end is one
       // straight piece along the whole of u).
       const double a = piece.evaluate(piece.first_param()).x(), b = piece.evaluate(piece.last_param()).x();
@@ -102,9 +114,7 @@ std::vector<BaseFace> ends_around(const TrimmedPatch& patch, int loop, int per_p
         end.polygon.push_back(piece.evaluate(piece.first_param() + (piece.last_param() - piece.first_param()) * j / count));
       }
     }
-    if (end.polygon.empty()) return {};
-    const geom::NurbsCurve2& last = pieces[(to + pieces.size() - 1) % pieces.size()];
-    end.polygon.push_back(last.evaluate(last.last_param()));
+    end.polygon.push_back(path.back().evaluate(path.back().last_param()));
     ends.push_back(std::move(end));
   }
   return ends;

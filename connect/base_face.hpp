@@ -38,6 +38,10 @@ BaseFace base_face(const TrimmedPatch& patch, int loop, int per_piece, const std
 // the face on its left. Empty for any other face or loop.
 std::vector<BaseFace> ends_around(const TrimmedPatch& patch, int loop, int per_piece);
 
+// The same two ends as the loop's own Bezier pieces in the loop's order, each running from one
+// side of the seam to the other; empty for any other face or loop.
+std::vector<std::vector<geom::NurbsCurve2>> end_paths(const TrimmedPatch& patch, int loop);
+
 // Of the candidate loops of two faces, the pair that face each other (the closest centroids
 // of their images): a cylinder wall's end nearer the other face.
 std::pair<BaseFace, BaseFace> facing(const std::vector<BaseFace>& a, const std::vector<BaseFace>& b);

@@ -15,6 +15,7 @@
 #include "connect/unrolled_face.hpp"
 #include "geom/arc_length.hpp"
 #include "geom/coordinate_crossings.hpp"
+#include "geom/joining.hpp"
 #include "geom/line_segment.hpp"
 #include "geom/splitting.hpp"
 #include "geom/reparametrization.hpp"
@@ -74,12 +75,31 @@ std::optional<double> seam_crossing(const geom::NurbsCurve2& d, const geom::Nurb
   return inner.empty() ? std::nullopt : std::optional<double>(inner.front());
 }
 
+// Of a closed face's two ends (end_paths), the one on the kept side of the curve: the nearer
+// the domain's end `far_v` on average.
+const std::vector<geom::NurbsCurve2>* end_beyond(const std::vector<std::vector<geom::NurbsCurve2>>& ends, double far_v) {
+  const std::vector<geom::NurbsCurve2>* best = nullptr;
+  double nearest = std::numeric_limits<double>::infinity();
+  for (const auto& end : ends) {
+    double v = 0.0;
+    for (const geom::NurbsCurve2& piece : end) v += piece.evaluate(0.5 * (piece.first_param() + piece.last_param())).y();
+    const double distance = std::abs(v / static_cast<double>(end.size()) - far_v);
+    if (distance < nearest) {
+      nearest = distance;
+      best = &end;
+    }
+  }
+  return best;
+}
+
 // On a face closed in u, the loop of the strip between a curve that runs once around it (on
 // the unrolled face, the kept side on its left) and the face's end on that side: the curve cut
 // where it crosses the seam and both pieces moved into the face's one period, the seam's two
 // sides and the end joining them. Running towards -u the kept side is below the curve (v
-// decreasing), towards +u above it.
-TrimLoop strip_beside(const geom::NurbsCurve2& d, const geom::NurbsSurface& face) {
+// decreasing), towards +u above it. The end is the face's own where its loop had two
+// (`ends`, end_paths), else the domain's iso-line.
+TrimLoop strip_beside(const geom::NurbsCurve2& d, const geom::NurbsSurface& face,
+                      const std::vector<std::vector<geom::NurbsCurve2>>& ends) {
   const double u0 = face.first_u(), u1 = face.last_u(), period = u1 - u0;
   std::vector<geom::NurbsCurve2> path;
   auto into_period = [&](geom::NurbsCurve2 piece) {
@@ -102,15 +122,28 @@ TrimLoop strip_beside(const geom::NurbsCurve2& d, const geom::NurbsSurface& face
   const Vec2 end = path.back().evaluate(path.back().last_param());
   const bool towards_minus_u = start.x() > end.x();
   const double far_v = towards_minus_u ? face.first_v() : face.last_v();
-  // From the path's end down (or up) its seam side, along the far end, back up the other side.
-  const Vec2 a(end.x(), far_v), b(start.x(), far_v);
+  // The far end from the seam side where the curve ends to the one where it starts.
+  std::vector<geom::NurbsCurve2> far;
+  if (const std::vector<geom::NurbsCurve2>* own = end_beyond(ends, far_v)) {
+    far = *own;
+    const Vec2 first = far.front().evaluate(far.front().first_param());
+    if (std::abs(first.x() - end.x()) > 0.5 * period) {
+      std::reverse(far.begin(), far.end());
+      for (geom::NurbsCurve2& piece : far) piece = geom::reversed(piece);
+    }
+  } else {
+    far.push_back(geom::line_segment<2>(Vec2(end.x(), far_v), Vec2(start.x(), far_v)));
+  }
+  const Vec2 a = far.front().evaluate(far.front().first_param()), b = far.back().evaluate(far.back().last_param());
   std::vector<TrimSegment> segments;
   for (geom::NurbsCurve2& p : path) segments.push_back({std::move(p), {}});
-  // A side is left out where the curve meets the far end itself (no room between them).
+  // A seam side is left out where the curve meets the far end itself (no room between them).
   const double none = 1e-12 * (period + face.last_v() - face.first_v());
-  for (const auto& [from, to] : {std::pair{end, a}, std::pair{a, b}, std::pair{b, start}}) {
-    if ((to - from).norm() > none) segments.push_back({geom::line_segment<2>(from, to), {}});
-  }
+  if ((a - end).norm() > none) segments.push_back({geom::line_segment<2>(end, a), {}});
+  // The end as one edge, as the face had it (its pieces were cut from the loop's segments).
+  for (std::size_t k = 0; k < far.size(); ++k) far[k] = geom::reparametrized(far[k], static_cast<double>(k), k + 1.0);
+  segments.push_back({geom::join<2>(far, 1e-9 * period), {}});
+  if ((start - b).norm() > none) segments.push_back({geom::line_segment<2>(b, start), {}});
   return TrimLoop(std::move(segments));
 }
 
@@ -204,7 +237,7 @@ Solid connection_shell(const Connection& c, const TrimmedPatch& a_patch, int a_l
     const geom::NurbsCurve2 d = curve.reversed ? geom::reversed(curve.domain_curve) : curve.domain_curve;
     const geom::NurbsSurface& surface = c.bases[static_cast<std::size_t>(k)].surface;
     loops.push_back(curve.drift == Vec2::Zero() ? TrimLoop({TrimSegment{.curve = d, .edge = {}}})
-                                                : strip_beside(d, surface));
+                                                : strip_beside(d, surface, end_paths(patch, loop)));
     return TrimmedPatch{.surface = c.bases[static_cast<std::size_t>(k)].surface,
                         .region = CsgTree2D::from_handedness(std::move(loops), 1e-9),
                         .reversed = patch.reversed};

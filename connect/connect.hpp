@@ -62,7 +62,9 @@ Connection connect_faces(const BaseFace& a, const BaseFace& b, const ConnectOpti
 // The result as an open shell: the two deformed base faces trimmed at the connection curves
 // (the rest of each face's trims kept) and the connection surface, linked at the curves.
 // `a_patch` and `b_patch` are the faces the BaseFaces came from, `a_loop`, `b_loop` the loops
-// replaced by the connection curves.
+// replaced by the connection curves. On a closed face whose curve runs around it, the face is
+// kept between the curve and the replaced loop's other end (end_paths), or the domain's end in v
+// where that loop has none.
 Solid connection_shell(const Connection& c, const TrimmedPatch& a_patch, int a_loop, const TrimmedPatch& b_patch,
                        int b_loop, double tolerance);
 

@@ -57,9 +57,17 @@ struct Tube {
   connect::BaseFace loop;
 };
 
-Tube tube(const geom::NurbsSurface& s, double at, bool keep_below) {
-  const std::vector<Vec2> whole{{s.first_u(), 0}, {s.last_u(), 0}, {s.last_u(), 1}, {s.first_u(), 1}};
-  Tube t{.wall = trim_surface(s, {{closed_polygon(whole), TrimRole::kIsland}}, 1e-9),
+// `slant` > 0: the wall's lower end cut obliquely, a polygon rising to v = slant and back.
+Tube tube(const geom::NurbsSurface& s, double at, bool keep_below, double slant = 0.0) {
+  std::vector<Vec2> boundary;
+  const int cuts = slant > 0.0 ? 24 : 1;
+  for (int k = 0; k <= cuts; ++k) {
+    const double f = static_cast<double>(k) / cuts;
+    boundary.emplace_back(s.first_u() + f * (s.last_u() - s.first_u()), 0.5 * slant * (1 - std::cos(2 * kPi * f)));
+  }
+  boundary.emplace_back(s.last_u(), 1);
+  boundary.emplace_back(s.first_u(), 1);
+  Tube t{.wall = trim_surface(s, {{closed_polygon(boundary), TrimRole::kIsland}}, 1e-9),
          .loop = {.surface = s, .reversed = false, .polygon = {}, .period_u = s.last_u() - s.first_u()}};
   const int vertices = 48;
   for (int k = 0; k <= vertices; ++k) {
@@ -133,12 +141,13 @@ int main(int argc, char** argv) {
       const connect::Connection c = connect::connect_faces(lower.loop, upper.loop, o);
       write(c, lower.wall, 0, upper.wall, 0, fmt::format("{}/cylinders_w{}", dir, w), fmt::format("cylinders, w = {}", w));
     }
-    // A tube's wall as a file, its upper end under examples/data/connect_upper.btx's hole:
-    // `brep connect` takes it (examples/data has it) and connects the end that faces the hole.
+    // A tube's wall as a file, its upper end under examples/data/connect_upper.btx's hole, its
+    // lower end cut obliquely: `brep connect` takes it (examples/data has it), connects the end
+    // that faces the hole and keeps the wall down to the oblique end.
     {
       Model m;
       m.open_shells.push_back(
-          single_face_shell(tube(elliptic_tube(0.5, 0.35, 1.2, Vec3(0.2, -0.1, 0.0), Vec3::UnitZ()), 0.5, true).wall,
+          single_face_shell(tube(elliptic_tube(0.5, 0.35, 1.2, Vec3(0.2, -0.1, 0.0), Vec3::UnitZ()), 0.5, true, 0.3).wall,
                             m.tolerance));
       save_text(dir + "/connect_tube.btx", m);
     }

@@ -552,6 +552,48 @@ TEST(Connection, AnEllipticCylindersEndToABentFace) {
   }
 }
 
+TEST(Connection, AWallsFarEndIsKeptWhereItIsNotAnIsoLine) {
+  // A tube's wall cut obliquely at the bottom, its upper end (wobbling) connected with the sheet:
+  // the shell keeps the wall between the connection curve and its own oblique lower end.
+  const NurbsSurface w = elliptic_cylinder(0.6, 0.4, 1.5, Vec3(0, 0.1, 0), Vec3::UnitZ());
+  const double u0 = w.first_u(), period = w.last_u() - w.first_u();
+  const double v0 = w.first_v(), height = w.last_v() - w.first_v();
+  auto bottom = [&](double u) { return v0 + height * (0.3 + 0.1 * std::sin(2 * kPi * (u - u0) / period)); };
+  auto top = [&](double u) { return v0 + height * (0.8 + 0.03 * std::sin(4 * kPi * (u - u0) / period)); };
+  // Counter-clockwise: the bottom towards +u, the seam up, the top back, the seam down.
+  std::vector<Vec2> boundary;
+  const int count = 24;
+  for (int k = 0; k <= count; ++k) boundary.emplace_back(u0 + period * k / count, bottom(u0 + period * k / count));
+  for (int k = count; k >= 0; --k) boundary.emplace_back(u0 + period * k / count, top(u0 + period * k / count));
+  const TrimmedPatch wall = trim_surface(w, {{closed_polygon(boundary), TrimRole::kIsland}}, 1e-9);
+  const std::vector<std::vector<geom::NurbsCurve2>> ends = end_paths(wall, 0);
+  ASSERT_EQ(ends.size(), 2u);
+  EXPECT_EQ(ends[0].size(), static_cast<std::size_t>(count));
+  const std::vector<Vec2> frame{{-1.9, -1.9}, {1.9, -1.9}, {1.9, 1.9}, {-1.9, 1.9}};
+  TrimmedPatch sheet_face =
+      trim_surface(upper().surface, {{closed_polygon(frame), TrimRole::kIsland}, {circle_curve(Vec2(0, 0.2), 0.7), TrimRole::kLake}}, 1e-9);
+  sheet_face.reversed = true;
+  const auto [near, sheet] = facing(ends_around(wall, 0, 8), {base_face(sheet_face, 1, 8, "sheet")});
+  EXPECT_NEAR(near.polygon.front().y(), top(near.polygon.front().x()), 1e-9);  // the upper end faces the sheet
+  ConnectOptions o;
+  o.tension = {0.33, 0.33};
+  const Connection c = connect_faces(near, sheet, o);
+  EXPECT_LE(c.quality.g0_max, 1e-7 * model_size());
+  EXPECT_LE(c.quality.g1_constraint_degrees, 1e-6);
+  const Solid shell = connection_shell(c, wall, 0, sheet_face, 1, 1e-6);
+  ASSERT_EQ(shell.patches().size(), 3u);
+  for (const Defect& d : check(shell, Tolerance{1e-6})) EXPECT_EQ(d.kind, DefectKind::kUnmatchedEdge) << d.message;
+  // Kept: above the oblique end and below the curve, all the way round (with the old strip down
+  // to the domain's end, the points below the oblique end were kept too).
+  const TrimmedPatch& kept = shell.patches()[0];
+  for (int k = 0; k < 16; ++k) {
+    const double u = u0 + period * (k + 0.5) / 16;
+    EXPECT_EQ(kept.region.classify(Vec2(u, bottom(u) + 0.03 * height), 1e-9), Containment::kIn) << "u = " << u;
+    EXPECT_EQ(kept.region.classify(Vec2(u, bottom(u) - 0.03 * height), 1e-9), Containment::kOut) << "u = " << u;
+    EXPECT_EQ(kept.region.classify(Vec2(u, top(u) + 0.05 * height), 1e-9), Containment::kOut) << "u = " << u;
+  }
+}
+
 // The largest relative jump of the u derivative across the interior u knots of full
 // multiplicity of `s` (by differences), at v samples; 0 where it has none.
 double largest_kink_in_u(const NurbsSurface& s) {
