@@ -23,7 +23,7 @@ constexpr const char* kHelp = R"(usage: brep connect A B -o OUT [--w1 W] [--w2 W
 
 Connects the first face of A to the first face of B (formats: {}) by a smooth surface along
 one trim loop of each: connection curves built on both faces and aligned, the faces deformed
-(minimally) to hold them, bicubic blends with tension control joined C1 to each other and G1
+(minimally, their other trims and loops kept exactly in place) to hold them, bicubic blends with tension control joined C1 to each other and G1
 to both faces at points closer than eps, smoothed by thin-plate energy under those
 constraints. Writes the connection surface and the two deformed faces, trimmed at the curves,
 as one open shell to OUT (any model or mesh format by its extension). On a face closed on
@@ -41,7 +41,7 @@ around it along the end that faces the other face, across the seam.
   --schema S          STEP schema: ap214 or ap242 [ap214]
   --json              print the quality figures as JSON
 Prints the gap (G0) and the normals' angle (G1) across both curves, the continuity between
-blends, the thin-plate energy and how far each face moved; warns when the tension breaks the
+blends, the thin-plate energy and how far each face and its other trims moved; warns when the tension breaks the
 shape guideline w1 D0 + w2 D1 <= 3 Hs.
 )";
 
@@ -152,6 +152,7 @@ int connect_command(Args args, std::ostream& out, std::ostream& err) {
     j.key("interior_c1").value(q.interior_c1).key("interior_g1_degrees").value(q.interior_g1_degrees);
     j.key("energy").value(q.energy);
     j.key("displacement_a").value(c.bases[0].displacement).key("displacement_b").value(c.bases[1].displacement);
+    j.key("trims_moved_a").value(c.bases[0].held_displacement).key("trims_moved_b").value(c.bases[1].held_displacement);
     j.key("unknowns").value(c.unknowns).key("constraints").value(c.constraints);
     j.key("warning").value(c.warning).key("output").value(*output);
     j.end_object();
@@ -161,10 +162,10 @@ int connect_command(Args args, std::ostream& out, std::ostream& err) {
         "connection: {} aligned segments, {} blends ({} unknowns, {} constraints)\n"
         "G0: max {:.3g}, rms {:.3g}\nG1: {:.3g} degrees at the constraint points, {:.3g} degrees at most along the curves\n"
         "between blends: C1 jump {:.3g}, normals within {:.3g} degrees\nthin-plate energy {:.9g}\n"
-        "faces moved at most {:.3g} (A) and {:.3g} (B)\nwrote {}\n",
+        "faces moved at most {:.3g} (A) and {:.3g} (B), their other trims {:.3g} and {:.3g}\nwrote {}\n",
         c.curves.segments, c.net.pieces(), c.unknowns, c.constraints, q.g0_max, q.g0_rms, q.g1_constraint_degrees,
         q.g1_max_degrees, q.interior_c1, q.interior_g1_degrees, q.energy, c.bases[0].displacement, c.bases[1].displacement,
-        *output);
+        c.bases[0].held_displacement, c.bases[1].held_displacement, *output);
   }
   return kExitOk;
 }

@@ -1,6 +1,7 @@
 #include "connect/base_deformation.hpp"
 
 #include <algorithm>
+#include <optional>
 #include <set>
 
 #include <fmt/format.h>
@@ -12,9 +13,11 @@
 #include "connect/knot_continuity.hpp"
 #include "connect/rational_basis.hpp"
 #include "connect/unrolled_face.hpp"
+#include "geom/bounds.hpp"
 #include "geom/gauss_legendre.hpp"
 #include "geom/knot_insertion.hpp"
 #include "geom/knot_vector.hpp"
+#include "geom/splitting.hpp"
 
 namespace brep::connect {
 
@@ -143,17 +146,48 @@ struct Gap {
   std::set<double> refine_u, refine_v;  // midpoints of the spans where it is too large
 };
 
-Gap measure_gap(const NurbsSurface& s, const std::vector<CurveSample>& samples, double tolerance) {
+// Where the gap is too large the spans there are split; and where held control points (see
+// held_points) make more than kHeldShare of the surface there, the spans of their supports too:
+// they keep the curve off the face, and splitting shrinks the held supports away from the curve
+// round by round.
+constexpr double kHeldShare = 0.01;
+Gap measure_gap(const NurbsSurface& s, const std::vector<CurveSample>& samples, double tolerance,
+                const std::vector<char>& held) {
+  const int p = s.degree_u(), q = s.degree_v(), cv = s.count_v();
+  auto midpoints = [](const std::vector<double>& knots, int first, int last, std::set<double>& out) {
+    for (int k = first; k <= last; ++k) {
+      const double a = knots[static_cast<std::size_t>(k)], b = knots[static_cast<std::size_t>(k) + 1];
+      if (b > a) out.insert(0.5 * (a + b));
+    }
+  };
   Gap g;
+  std::vector<double> nu(static_cast<std::size_t>(p) + 1), nv(static_cast<std::size_t>(q) + 1);
   for (const CurveSample& sample : samples) {
     const Vec2& uv = sample.uv;
     const double e = (s.evaluate(uv.x(), uv.y()) - sample.point).norm();
     g.largest = std::max(g.largest, e);
     if (e <= tolerance) continue;
-    const int su = geom::find_span(s.knots_u(), s.degree_u(), uv.x());
-    const int sv = geom::find_span(s.knots_v(), s.degree_v(), uv.y());
-    g.refine_u.insert(0.5 * (s.knots_u()[static_cast<std::size_t>(su)] + s.knots_u()[static_cast<std::size_t>(su) + 1]));
-    g.refine_v.insert(0.5 * (s.knots_v()[static_cast<std::size_t>(sv)] + s.knots_v()[static_cast<std::size_t>(sv) + 1]));
+    const int su = geom::find_span(s.knots_u(), p, uv.x());
+    const int sv = geom::find_span(s.knots_v(), q, uv.y());
+    midpoints(s.knots_u(), su, su, g.refine_u);
+    midpoints(s.knots_v(), sv, sv, g.refine_v);
+    // The held points' share of the surface there (polynomial basis, enough to tell).
+    geom::basis_functions(s.knots_u(), su, p, uv.x(), nu.data());
+    geom::basis_functions(s.knots_v(), sv, q, uv.y(), nv.data());
+    double share = 0.0;
+    for (int a = 0; a <= p; ++a) {
+      for (int b = 0; b <= q; ++b) {
+        if (held[static_cast<std::size_t>((su - p + a) * cv + sv - q + b)]) share += nu[static_cast<std::size_t>(a)] * nv[static_cast<std::size_t>(b)];
+      }
+    }
+    if (share <= kHeldShare) continue;
+    for (int i = su - p; i <= su; ++i) {
+      for (int j = sv - q; j <= sv; ++j) {
+        if (!held[static_cast<std::size_t>(i * cv + j)]) continue;
+        midpoints(s.knots_u(), i, i + p, g.refine_u);
+        midpoints(s.knots_v(), j, j + q, g.refine_v);
+      }
+    }
   }
   return g;
 }
@@ -203,25 +237,182 @@ Eigen::MatrixXd net_minimum(int rows, int columns, const Eigen::SparseMatrix<dou
   return turn.inverse() * solved(turned, rows, turn * f);
 }
 
-// The same with the control points at knots of full multiplicity following their neighbours
-// (knot_continuity_map), so that the surface stays as smooth there as it was: over their
-// displacements from x0.
-Eigen::MatrixXd smooth_minimum(const NurbsSurface& s, const Eigen::SparseMatrix<double>& k, const Eigen::MatrixXd& f,
-                               const Eigen::MatrixXd& x0) {
-  const KnotContinuityMap m = knot_continuity_map(s);
-  if (m.empty()) return net_minimum(s.count_u(), s.count_v(), k, f);
-  const Eigen::SparseMatrix<double> mt = m.map.transpose();
-  const Eigen::SparseMatrix<double> reduced = mt * k * m.map;
-  return x0 + m.map * net_minimum(m.rows, m.columns, reduced, mt * (f - k * x0));
+// The control points the deformation may move (1, numbered i * count_v + j): those of the
+// refined surface whose Greville points lie within `margin` knot spans of the surface as it was
+// given (`original`) of the spans the curve crosses, and those the curve's conditions reach. The
+// band is fixed in the domain whatever the refinement: a band of refined rows would narrow
+// round by round and squeeze the displacement into it. Beyond it the face keeps its shape.
+std::vector<char> band_around(const NurbsSurface& original, const NurbsSurface& refined, const std::vector<CurveSample>& curve,
+                              const Eigen::SparseMatrix<double>& g, int margin) {
+  const int p = original.degree_u(), q = original.degree_v();
+  const int spans_u = original.count_u(), spans_v = original.count_v();  // span indices p .. count - 1
+  std::vector<char> near(static_cast<std::size_t>(spans_u) * spans_v, 0);
+  auto span_of = [&](const Vec2& uv) {
+    return std::pair{geom::find_span(original.knots_u(), p, uv.x()), geom::find_span(original.knots_v(), q, uv.y())};
+  };
+  for (const CurveSample& sample : curve) {
+    const auto [su, sv] = span_of(sample.uv);
+    for (int a = std::max(p, su - margin); a <= std::min(spans_u - 1, su + margin); ++a) {
+      for (int b = std::max(q, sv - margin); b <= std::min(spans_v - 1, sv + margin); ++b) near[static_cast<std::size_t>(a * spans_v + b)] = 1;
+    }
+  }
+  auto greville = [](const std::vector<double>& knots, int degree, int i) {
+    double sum = 0.0;
+    for (int k = 1; k <= degree; ++k) sum += knots[static_cast<std::size_t>(i + k)];
+    return degree > 0 ? sum / degree : knots[static_cast<std::size_t>(i)];
+  };
+  const int cu = refined.count_u(), cv = refined.count_v();
+  std::vector<char> band(static_cast<std::size_t>(cu) * cv, 0);
+  for (int i = 0; i < cu; ++i) {
+    const double u = greville(refined.knots_u(), refined.degree_u(), i);
+    for (int j = 0; j < cv; ++j) {
+      const int k = i * cv + j;
+      const auto [su, sv] = span_of(Vec2(u, greville(refined.knots_v(), refined.degree_v(), j)));
+      band[static_cast<std::size_t>(k)] = near[static_cast<std::size_t>(su * spans_v + sv)] || g.coeff(k, k) > 0.0;
+    }
+  }
+  return band;
 }
 
-// The same over the control points an unrolled surface can take and stay one closed face
-// (unrolled_map): x = M r + o, min over r.
-Eigen::MatrixXd unrolled_minimum(const NurbsSurface& s, const Eigen::SparseMatrix<double>& k, const Eigen::MatrixXd& f) {
-  const UnrolledMap m = unrolled_map(s);
+// The control points that can move a point of the curves (1, numbered i * count_v + j): those
+// whose supports meet the curves' pieces, each piece halved until its control box covers at most
+// two knot spans in u or in v (an iso-line's box is exact at once), and held whole then.
+std::vector<char> held_points(const NurbsSurface& s, const std::vector<geom::NurbsCurve2>& curves) {
+  constexpr int kDeepest = 12;
+  const int cv = s.count_v();
+  std::vector<char> held(static_cast<std::size_t>(s.count_u()) * cv, 0);
+  // Indices of the control points whose supports meet [a, b] along one direction.
+  auto reach = [](const std::vector<double>& knots, int degree, int count, double a, double b) {
+    int first = count, last = -1;
+    for (int i = 0; i < count; ++i) {
+      if (knots[static_cast<std::size_t>(i)] <= b && knots[static_cast<std::size_t>(i + degree + 1)] >= a) {
+        first = std::min(first, i);
+        last = i;
+      }
+    }
+    return std::pair{first, last};
+  };
+  auto hold = [&](const geom::NurbsCurve2& piece, int depth, auto&& self) -> void {
+    const geom::Box2 box = geom::control_box(piece);
+    const auto [u0, u1] = reach(s.knots_u(), s.degree_u(), s.count_u(), box.min.x(), box.max.x());
+    const auto [v0, v1] = reach(s.knots_v(), s.degree_v(), s.count_v(), box.min.y(), box.max.y());
+    const bool narrow = u1 - u0 <= s.degree_u() + 2 || v1 - v0 <= s.degree_v() + 2;
+    if (!narrow && depth < kDeepest) {
+      const auto [a, b] = geom::split(piece, 0.5 * (piece.first_param() + piece.last_param()));
+      self(a, depth + 1, self);
+      self(b, depth + 1, self);
+      return;
+    }
+    for (int i = u0; i <= u1; ++i) {
+      for (int j = v0; j <= v1; ++j) held[static_cast<std::size_t>(i * cv + j)] = 1;
+    }
+  };
+  for (const geom::NurbsCurve2& c : curves) {
+    for (const geom::NurbsCurve2& piece : geom::bezier_segments(c)) hold(piece, 0, hold);
+  }
+  return held;
+}
+
+// Of the unknowns x = M r (columns of `map`), those free to move: they move a point of the band
+// and none that is held.
+std::vector<char> free_unknowns(const Eigen::SparseMatrix<double>& map, const std::vector<char>& band,
+                                const std::vector<char>& held) {
+  std::vector<char> out(static_cast<std::size_t>(map.cols()), 0);
+  for (int c = 0; c < map.outerSize(); ++c) {
+    bool in_band = false, holds = false;
+    for (Eigen::SparseMatrix<double>::InnerIterator it(map, c); it; ++it) {
+      in_band |= band[static_cast<std::size_t>(it.row())] != 0;
+      holds |= held[static_cast<std::size_t>(it.row())] != 0;
+    }
+    out[static_cast<std::size_t>(c)] = in_band && !holds;
+  }
+  return out;
+}
+
+// The largest distance between two surfaces along the curves (32 points per Bezier piece).
+double distance_along(const NurbsSurface& a, const NurbsSurface& b, const std::vector<geom::NurbsCurve2>& curves) {
+  double m = 0.0;
+  for (const geom::NurbsCurve2& c : curves) {
+    for (const geom::NurbsCurve2& piece : geom::bezier_segments(c)) {
+      for (int k = 0; k <= 32; ++k) {
+        const Vec2 uv = clamped(a, piece.evaluate(piece.first_param() + (piece.last_param() - piece.first_param()) * k / 32));
+        m = std::max(m, (a.evaluate(uv.x(), uv.y()) - b.evaluate(uv.x(), uv.y())).norm());
+      }
+    }
+  }
+  return m;
+}
+
+// The system (A + mu G) d = r over displacements with the unknowns that are not free held at
+// zero (their rows and columns replaced by the identity's), in one pass over the columns: its
+// structure stays the net's. G may be empty (A is then the whole matrix).
+struct Confined {
+  Eigen::SparseMatrix<double> k;
+  Eigen::MatrixXd r;
+};
+Confined confined(const Eigen::SparseMatrix<double>& a, const Eigen::SparseMatrix<double>& g, double mu, Eigen::MatrixXd r,
+                  const std::vector<char>& free) {
+  using Iterator = Eigen::SparseMatrix<double>::InnerIterator;
+  const bool with_g = g.nonZeros() > 0;
+  Eigen::SparseMatrix<double> k(a.rows(), a.cols());
+  k.reserve(a.nonZeros() + a.cols());
+  for (Eigen::Index c = 0; c < a.outerSize(); ++c) {
+    k.startVec(c);
+    if (!free[static_cast<std::size_t>(c)]) {
+      k.insertBack(c, c) = 1.0;
+      r.row(c).setZero();
+      continue;
+    }
+    // Both columns' rows ascend: merged.
+    Iterator x(a, c);
+    std::optional<Iterator> y;
+    if (with_g) y.emplace(g, c);
+    while (x || (y && *y)) {
+      const Eigen::Index row = !x ? y->row() : (!(y && *y) ? x.row() : std::min(x.row(), y->row()));
+      double value = 0.0;
+      if (x && x.row() == row) {
+        value += x.value();
+        ++x;
+      }
+      if (y && *y && y->row() == row) {
+        value += mu * y->value();
+        ++*y;
+      }
+      if (free[static_cast<std::size_t>(row)]) k.insertBack(row, c) = value;
+    }
+  }
+  k.finalize();
+  return {.k = std::move(k), .r = std::move(r)};
+}
+
+// The same confined to the band, with the control points at knots of full multiplicity
+// following their neighbours (knot_continuity_map), so that the surface stays as smooth there
+// as it was: over their displacements from x0.
+Eigen::MatrixXd smooth_minimum(const NurbsSurface& s, const Eigen::SparseMatrix<double>& a, const Gram& g, double mu,
+                               const Eigen::MatrixXd& r, const Eigen::MatrixXd& x0, const std::vector<char>& band,
+                               const std::vector<char>& held) {
+  const KnotContinuityMap m = knot_continuity_map(s);
+  const std::vector<char> free = free_unknowns(m.map, band, held);
+  if (m.empty()) {
+    const Confined c = confined(a, g.g, mu, r, free);
+    return x0 + net_minimum(s.count_u(), s.count_v(), c.k, c.r);
+  }
   const Eigen::SparseMatrix<double> mt = m.map.transpose();
-  const Eigen::SparseMatrix<double> reduced = mt * k * m.map;
-  return m.map * free_minimum(reduced, mt * (f - k * m.offset)) + m.offset;
+  const Eigen::SparseMatrix<double> k = a + mu * g.g;
+  const Confined c = confined(mt * k * m.map, {}, 0.0, mt * r, free);
+  return x0 + m.map * net_minimum(m.rows, m.columns, c.k, c.r);
+}
+
+// The same over the displacements an unrolled surface can take and stay one closed face
+// (unrolled_map): x - x0 = M d (x0 is M r0 + o itself).
+Eigen::MatrixXd unrolled_minimum(const NurbsSurface& s, const Eigen::SparseMatrix<double>& a, const Gram& g, double mu,
+                                 const Eigen::MatrixXd& r, const Eigen::MatrixXd& x0, const std::vector<char>& band,
+                                 const std::vector<char>& held) {
+  const Eigen::SparseMatrix<double> m = unrolled_map(s);
+  const Eigen::SparseMatrix<double> mt = m.transpose();
+  const Eigen::SparseMatrix<double> k = a + mu * g.g;
+  const Confined c = confined(mt * k * m, {}, 0.0, mt * r, free_unknowns(m, band, held));
+  return x0 + m * free_minimum(c.k, c.r);
 }
 
 // Refining where the curve crosses, midpoints of those spans, on the twin copy too for an
@@ -278,18 +469,22 @@ DeformedBase deform_to_contain(const NurbsSurface& surface, const geom::NurbsCur
     // limit, and directions the curve hardly sees are left to the energy instead of being
     // fitted to rounding errors (a hard constraint would send their control points away).
     const double mu = kPenalty * a.diagonal().sum() / std::max(g.g.diagonal().sum(), 1e-300);
-    const Eigen::SparseMatrix<double> k = a + mu * g.g;
-    const Eigen::MatrixXd f = a * x0 + mu * g.moments;
-    const Eigen::MatrixXd x = options.period_u > 0.0 ? unrolled_minimum(refined, k, f) : smooth_minimum(refined, k, f, x0);
+    // The right-hand side over displacements from x0: K (x - x0) = mu (m - G x0).
+    const Eigen::MatrixXd r = mu * (g.moments - g.g * x0);
+    const std::vector<char> band = band_around(surface, refined, quadrature, g.g, options.margin);
+    const std::vector<char> held = held_points(refined, options.held);
+    const Eigen::MatrixXd x = options.period_u > 0.0 ? unrolled_minimum(refined, a, g, mu, r, x0, band, held)
+                                                     : smooth_minimum(refined, a, g, mu, r, x0, band, held);
     out.surface = with_points(refined, x);
     out.energy = thin_plate_energy(a, x - x0);
     out.refinements = round;
-    const Gap gap = measure_gap(out.surface, checks, options.tolerance);
+    const Gap gap = measure_gap(out.surface, checks, options.tolerance, held);
     out.gap = gap.largest;
     if (gap.largest <= options.tolerance || round >= options.max_refinements) break;
     refined = refined_at(refined, gap.refine_u, gap.refine_v, options.period_u);
   }
   out.displacement = largest_displacement(surface, out.surface);
+  out.held_displacement = distance_along(surface, out.surface, options.held);
   return out;
 }
 

@@ -8,6 +8,13 @@
 // points the energy decides it instead of a fit to rounding errors. Where the surface's net is too
 // coarse for the curve to lie on it within the tolerance, the spans the curve crosses are
 // refined by knot insertion (shape unchanged) and the deformation is done again.
+//
+// The deformation is confined: only control points near the curve move (a margin of the face's
+// own knot spans), and none that could move a held curve (the face's other trims), so that the
+// face still meets its neighbours where it did. Where held points keep the curve off the face,
+// their supports are split too until they no longer reach it.
+
+#include <vector>
 
 #include "connect/thin_plate.hpp"
 #include "geom/nurbs_curve.hpp"
@@ -20,9 +27,16 @@ struct DeformationOptions {
   double tolerance = 1e-7;   // the largest distance left between the curve and the surface
   int max_refinements = 8;   // rounds of knot insertion
   int samples_per_span = 24;  // points per unit of curve parameter, for measuring the gap
+  // Knot spans of the surface as given, beyond those the curve crosses, over which the
+  // deformation may spread (taking up the displacement smoothly); the face beyond stays exactly
+  // as it was.
+  int margin = 1;
   // > 0: the surface is unrolled (unrolled_face.hpp), two copies of a face closed in u each this
   // long; they deform alike, stay C1 where they meet, and are refined alike.
   double period_u = 0.0;
+  // Curves in the surface's domain (the face's other trims) that must stay exactly where they
+  // are: every control point that can move a point of them is held.
+  std::vector<geom::NurbsCurve2> held = {};
 };
 
 struct DeformedBase {
@@ -30,6 +44,7 @@ struct DeformedBase {
   double gap = 0.0;            // max |C(t) - S(c(t))| at the samples
   double displacement = 0.0;   // max distance of the deformed surface from the original (dense grid)
   double energy = 0.0;         // thin-plate energy of the displacement
+  double held_displacement = 0.0;  // max distance the held curves moved (samples; 0 up to rounding)
   int refinements = 0;
 };
 

@@ -35,6 +35,16 @@ bool segments_meet(const Vec2& p, const Vec2& q, const Vec2& r, const Vec2& s, d
   return near_segment(r, p, q) || near_segment(s, p, q) || near_segment(p, r, s) || near_segment(q, r, s);
 }
 
+// The curves of every loop of the patch but `loop`.
+std::vector<geom::NurbsCurve2> other_loops(const TrimmedPatch& patch, int loop) {
+  std::vector<geom::NurbsCurve2> out;
+  for (int l = 0; l < patch.region.size(); ++l) {
+    if (l == loop) continue;
+    for (const TrimSegment& s : patch.region.loop(l).segments()) out.push_back(s.curve);
+  }
+  return out;
+}
+
 }  // namespace
 
 BaseFace base_face(const TrimmedPatch& patch, int loop, int per_piece, const std::string& what) {
@@ -51,6 +61,7 @@ BaseFace base_face(const TrimmedPatch& patch, int loop, int per_piece, const std
     }
   }
   if (!out.polygon.empty()) out.polygon.push_back(out.polygon.front());
+  out.held = other_loops(patch, loop);
   return out;
 }
 
@@ -101,8 +112,13 @@ std::vector<BaseFace> ends_around(const TrimmedPatch& patch, int loop, int per_p
   const geom::NurbsSurface& s = patch.surface;
   const double tol = 1e-9 * (s.last_u() - s.first_u());
   std::vector<BaseFace> ends;
-  for (const std::vector<geom::NurbsCurve2>& path : end_paths(patch, loop)) {
-    BaseFace end{.surface = s, .reversed = patch.reversed, .polygon = {}, .period_u = s.last_u() - s.first_u()};
+  const std::vector<std::vector<geom::NurbsCurve2>> paths = end_paths(patch, loop);
+  for (std::size_t k = 0; k < paths.size(); ++k) {
+    const std::vector<geom::NurbsCurve2>& path = paths[k];
+    BaseFace end{.surface = s, .reversed = patch.reversed, .polygon = {}, .period_u = s.last_u() - s.first_u(),
+                 .held = other_loops(patch, loop)};
+    const std::vector<geom::NurbsCurve2>& other = paths[1 - k];
+    end.held.insert(end.held.end(), other.begin(), other.end());
     for (const geom::NurbsCurve2& piece : path) {
       // per_piece points for every span of the surface the piece runs over (a wall's end is one
       // straight piece along the whole of u).

@@ -22,6 +22,9 @@ struct BaseFace {
   // > 0: the surface closes on itself across its u ends (first and last columns of control
   // points equal), and this is last_u - first_u.
   double period_u = 0.0;
+  // The face's other trims in its domain (its other loops, a wall's other end): the deformation
+  // leaves them exactly where they are, so that the face still meets its neighbours there.
+  std::vector<geom::NurbsCurve2> held = {};
 };
 
 // How far the polygon's last vertex lies from its first along u, in periods: 0 for a polygon
@@ -29,13 +32,14 @@ struct BaseFace {
 int winding(const BaseFace& face, double tol);
 
 // The face's loop `loop` as a polygon through `per_piece` points of every Bezier piece of its
-// segments. Throws brep::Error naming `what` and the loop when it does not exist.
+// segments, the other loops held. Throws brep::Error naming `what` and the loop when it does not exist.
 BaseFace base_face(const TrimmedPatch& patch, int loop, int per_piece, const std::string& what);
 
 // On a face closed in u whose loop `loop` runs along both sides of the seam (a cylinder wall's
 // boundary: one end, the seam, the other end, the seam again), the loop's two ends, each a
 // polygon once around the face (period_u set) through `per_piece` points of every Bezier piece,
-// the face on its left. Empty for any other face or loop.
+// the face on its left, the other end and the face's other loops held. Empty for any other face
+// or loop.
 std::vector<BaseFace> ends_around(const TrimmedPatch& patch, int loop, int per_piece);
 
 // The same two ends as the loop's own Bezier pieces in the loop's order, each running from one

@@ -177,7 +177,8 @@ Connection connect_faces(const BaseFace& a, const BaseFace& b, const ConnectOpti
     for (const Vec3& p : c.points) size = std::max(size, (p - curves.base[0].centroid).norm());
   }
   auto deformed = [&](const BaseFace& f, const CurveOnBase& c) {
-    const DeformationOptions o{.weights = options.weights, .tolerance = options.gap_tolerance * size, .period_u = f.period_u};
+    const DeformationOptions o{
+        .weights = options.weights, .tolerance = options.gap_tolerance * size, .period_u = f.period_u, .held = f.held};
     return deform_to_contain(f.surface, c.curve, c.domain_curve, o);
   };
   // The faces are deformed and their curves trued up independently: a thread each.

@@ -41,12 +41,10 @@ KnotContinuityMap knot_continuity_map(const geom::NurbsSurface& s) {
   for (int i = 0; i < cu; ++i) {
     if (std::binary_search(fu.begin(), fu.end(), i)) continue;
     row_index[static_cast<std::size_t>(i)] = out.rows++;
-    out.free_u.push_back(i);
   }
   for (int j = 0; j < cv; ++j) {
     if (std::binary_search(fv.begin(), fv.end(), j)) continue;
     column_index[static_cast<std::size_t>(j)] = out.columns++;
-    out.free_v.push_back(j);
   }
   using Terms = std::vector<std::pair<int, double>>;
   // Point (i, j) of a free row in terms of free points: itself, or its v neighbours.

@@ -32,7 +32,6 @@ std::vector<int> full_multiplicity_points(const geom::NurbsSurface& s, geom::Dir
 struct KnotContinuityMap {
   Eigen::SparseMatrix<double> map;
   int rows = 0, columns = 0;
-  std::vector<int> free_u, free_v;  // the free rows' indices along u, the free columns' along v
   bool empty() const { return map.rows() == map.cols(); }
 };
 KnotContinuityMap knot_continuity_map(const geom::NurbsSurface& s);

@@ -69,6 +69,12 @@ BaseFace unrolled_face(const BaseFace& face, double tol) {
   for (const geom::Vec2& v : face.polygon) lo = std::min(lo, v.x());
   const double shift = -range * std::floor((lo - face.surface.first_u()) / range);
   for (geom::Vec2& v : out.polygon) v.x() += shift;
+  // Held in both copies.
+  for (const geom::NurbsCurve2& c : face.held) {
+    std::vector<geom::Vec2> points = c.control_points();
+    for (geom::Vec2& p : points) p.x() += range;
+    out.held.emplace_back(c.degree(), c.knots(), std::move(points), c.weights());
+  }
   return out;
 }
 
@@ -98,7 +104,7 @@ std::vector<double> twin_knots(const NurbsSurface& u, double period, const std::
   return out;
 }
 
-UnrolledMap unrolled_map(const NurbsSurface& u) {
+Eigen::SparseMatrix<double> unrolled_map(const NurbsSurface& u) {
   const int n = copy_columns(u), m = u.count_v();
   if (n < 4) throw Error(ErrorCode::kInvalidArgument, "connection: a closed face needs at least 4 columns of control points");
   const int seam_column = n - 1;
@@ -129,20 +135,8 @@ UnrolledMap unrolled_map(const NurbsSurface& u) {
       add(row, n - 2, j, f.previous);
     }
   }
-  UnrolledMap out{.map = Eigen::SparseMatrix<double>(u.count_u() * m, unknowns), .offset = {}};
-  out.map.setFromTriplets(t.begin(), t.end());
-  // The offset makes the map give the surface itself from its own unknowns.
-  Eigen::MatrixXd all(u.count_u() * m, 3), own(unknowns, 3);
-  for (int i = 0; i < u.count_u(); ++i) {
-    for (int j = 0; j < m; ++j) all.row(i * m + j) = u.control_point(i, j).transpose();
-  }
-  for (int r = 1; r + 1 < inner.rows; ++r) {
-    for (int c = 0; c < inner.columns; ++c) {
-      own.row((r - 1) * inner.columns + c) =
-          u.control_point(inner.free_u[static_cast<std::size_t>(r)], inner.free_v[static_cast<std::size_t>(c)]).transpose();
-    }
-  }
-  out.offset = all - out.map * own;
+  Eigen::SparseMatrix<double> out(u.count_u() * m, unknowns);
+  out.setFromTriplets(t.begin(), t.end());
   return out;
 }
 

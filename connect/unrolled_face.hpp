@@ -36,17 +36,13 @@ geom::NurbsSurface first_copy(const geom::NurbsSurface& unrolled);
 // its twin one period away), for refining it without making the copies differ.
 std::vector<double> twin_knots(const geom::NurbsSurface& unrolled, double period, const std::vector<double>& knots);
 
-// The control points an unrolled surface can take and stay one closed face, C1 across its seam:
-// full = map * free + offset. The free ones are the first copy's columns but the seam's (and
-// but those at its own knots of full multiplicity, which follow their neighbours as
+// The displacements an unrolled surface's control points can take and stay one closed face, C1
+// across its seam: full = map * free. The free ones are the first copy's columns but the seam's
+// (and but those at its own knots of full multiplicity, which follow their neighbours as
 // knot_continuity.hpp has it); the second copy repeats them; the seam column (the ends and
 // where the copies meet) follows from its two neighbours, so that the one-sided u derivatives
 // there stay as they are (equal for a face C1 across its seam), row by row with the weights
 // fixed. Control points are numbered i * count_v + j.
-struct UnrolledMap {
-  Eigen::SparseMatrix<double> map;
-  Eigen::MatrixXd offset;
-};
-UnrolledMap unrolled_map(const geom::NurbsSurface& unrolled);
+Eigen::SparseMatrix<double> unrolled_map(const geom::NurbsSurface& unrolled);
 
 }  // namespace brep::connect

@@ -512,6 +512,8 @@ TEST(Cli, ConnectRunsAroundATubeAlongTheEndThatFacesTheOtherFace) {
   EXPECT_LE(number("g1_constraint_degrees"), 1e-6) << c.output;
   EXPECT_LE(number("g1_max_degrees"), 0.5) << c.output;
   EXPECT_LE(number("displacement_a"), 1e-4) << c.output;
+  EXPECT_LE(number("trims_moved_a"), 1e-12) << c.output;  // the tube's lower end stays put
+  EXPECT_LE(number("trims_moved_b"), 1e-12) << c.output;  // and the sheet's outer frame
   EXPECT_NE(c.output.find("\"warning\":\"\""), std::string::npos) << c.output;  // the guideline holds
   // The shell: the tube below its upper end, the connection, the sheet; open only at the
   // tube's lower end and the sheet's outer loop.

@@ -99,6 +99,33 @@ TEST(BaseDeformation, TheDeformedSurfaceHoldsTheConnectionCurve) {
   }
 }
 
+// The face's other trims (here a frame around the hole) stay exactly where they were, the
+// deformation confined to the rest; without them held the whole face moves.
+TEST(BaseDeformation, HeldTrimsStayWhereTheyWere) {
+  const ConnectionCurves c = connection_curves(lower(), upper(), {.eps = 0.2});
+  const CurveOnBase& b = c.base[0];
+  const std::vector<Vec2> frame{{-1.9, -1.9}, {1.9, -1.9}, {1.9, 1.9}, {-1.9, 1.9}, {-1.9, -1.9}};
+  DeformationOptions o;
+  o.held = {closed_polygon(std::span(frame).first(4))};
+  const DeformedBase free = deform_to_contain(lower().surface, b.curve, b.domain_curve, {});
+  const DeformedBase held = deform_to_contain(lower().surface, b.curve, b.domain_curve, o);
+  EXPECT_LE(held.gap, 1e-7);
+  EXPECT_GT(held.displacement, 1e-6);
+  EXPECT_LE(held.held_displacement, 1e-12);
+  EXPECT_EQ(free.held_displacement, 0.0);  // nothing held, nothing measured
+  // Measured by hand along the frame: the free deformation moved it.
+  double moved_free = 0.0, moved_held = 0.0;
+  for (int k = 0; k <= 400; ++k) {
+    const Vec2 uv = frame[static_cast<std::size_t>(k / 100)] + (frame[static_cast<std::size_t>(k / 100 + (k < 400))] -
+                                                                frame[static_cast<std::size_t>(k / 100)]) * ((k % 100) / 100.0);
+    const Vec3 at = lower().surface.evaluate(uv.x(), uv.y());
+    moved_free = std::max(moved_free, (free.surface.evaluate(uv.x(), uv.y()) - at).norm());
+    moved_held = std::max(moved_held, (held.surface.evaluate(uv.x(), uv.y()) - at).norm());
+  }
+  EXPECT_GT(moved_free, 1e-5);
+  EXPECT_LE(moved_held, 1e-12);
+}
+
 // The deformation solves in blocks of the net's shorter rows, renumbering the unknowns when
 // those run in u: swapping the surface's u and v (and the curve's domain coordinates) must give
 // the same deformed surface, swapped.
@@ -119,7 +146,7 @@ TEST(BaseDeformation, SwappingUAndVGivesTheSameSurfaceSwapped) {
   for (int i = 0; i < d.surface.count_u(); ++i) {
     for (int j = 0; j < d.surface.count_v(); ++j) off = std::max(off, (d.surface.control_point(i, j) - e.surface.control_point(j, i)).norm());
   }
-  EXPECT_LE(off, 1e-9);
+  EXPECT_LE(off, 1e-8);  // rounding: the curve's conditions outweigh the energy a thousandfold
   EXPECT_LE(e.gap, 1e-7);
 }
 
@@ -450,6 +477,11 @@ TEST(Connection, TheShellIsLinkedAndOpenOnlyAtTheFacesOuterLoops) {
     ++open;
   }
   EXPECT_EQ(open, 2);
+  // The outer frames, where the faces would meet their neighbours, did not move.
+  for (int k = 0; k < 2; ++k) {
+    EXPECT_GT(c.bases[static_cast<std::size_t>(k)].displacement, 1e-6) << "face " << k;
+    EXPECT_LE(c.bases[static_cast<std::size_t>(k)].held_displacement, 1e-12) << "face " << k;
+  }
 }
 
 
@@ -580,6 +612,8 @@ TEST(Connection, AWallsFarEndIsKeptWhereItIsNotAnIsoLine) {
   const Connection c = connect_faces(near, sheet, o);
   EXPECT_LE(c.quality.g0_max, 1e-7 * model_size());
   EXPECT_LE(c.quality.g1_constraint_degrees, 1e-6);
+  EXPECT_LE(c.bases[0].held_displacement, 1e-12);  // the oblique end did not move
+  EXPECT_GT(c.bases[0].displacement, 1e-7);
   const Solid shell = connection_shell(c, wall, 0, sheet_face, 1, 1e-6);
   ASSERT_EQ(shell.patches().size(), 3u);
   for (const Defect& d : check(shell, Tolerance{1e-6})) EXPECT_EQ(d.kind, DefectKind::kUnmatchedEdge) << d.message;
