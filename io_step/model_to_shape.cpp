@@ -6,8 +6,11 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <memory>
 #include <numeric>
+#include <optional>
 
+#include <BRepClass3d_SolidClassifier.hxx>
 #include <BRepLib.hxx>
 #include <BRep_Builder.hxx>
 #include <BRep_Tool.hxx>
@@ -20,6 +23,7 @@
 #include <TopExp_Explorer.hxx>
 #include <TopoDS.hxx>
 #include <TopoDS_Compound.hxx>
+#include <TopoDS_Iterator.hxx>
 #include <TopoDS_Edge.hxx>
 #include <TopoDS_Face.hxx>
 #include <TopoDS_Shell.hxx>
@@ -36,6 +40,7 @@
 #include "io_step/loop_separation.hpp"
 #include "io_step/pinched_loops.hpp"
 #include "io_step/same_parameter_edges.hpp"
+#include "io_step/shell_nesting.hpp"
 #include "io_step/occt_geometry.hpp"
 #include "io_step/occt_shape.hpp"
 
@@ -395,6 +400,71 @@ void finish_edges(const TopoDS_Shape& shape, double tight, double loose) {
   BRepLib::UpdateTolerances(shape);
 }
 
+// The shell with its faces in the same cyclic order from face `first` on.
+TopoDS_Shell started_at(const TopoDS_Shell& shell, int first) {
+  std::vector<TopoDS_Shape> faces;
+  for (TopoDS_Iterator it(shell); it.More(); it.Next()) faces.push_back(it.Value());
+  BRep_Builder builder;
+  TopoDS_Shell out;
+  builder.MakeShell(out);
+  for (std::size_t k = 0; k < faces.size(); ++k) builder.Add(out, faces[(k + static_cast<std::size_t>(first)) % faces.size()]);
+  out.Closed(shell.Closed());
+  return out;
+}
+
+// OCCT's BRepCheck_Solid tests each later shell's nesting point against every earlier shell with
+// its classifier, which misjudges a point now and then (shell_nesting.hpp): a file we wrote
+// would fail OCCT's own check. Where rays confirm the nesting at that point but the classifier
+// says outside, the shell is started at another face, the first whose point both judge inside;
+// where the rays find the point outside (a void that is not inside), nothing changes and the
+// check fails as it should.
+void started_where_occt_classifies_it(std::vector<TopoDS_Shell>& shells) {
+  constexpr int kMostStarts = 16;
+  if (shells.size() < 2) return;
+  BRep_Builder builder;
+  std::vector<std::unique_ptr<BRepClass3d_SolidClassifier>> classifiers;
+  for (const TopoDS_Shell& shell : shells) {
+    TopoDS_Solid alone;
+    builder.MakeSolid(alone);
+    builder.Add(alone, shell);
+    classifiers.push_back(std::make_unique<BRepClass3d_SolidClassifier>(alone));
+    classifiers.back()->PerformInfinitePoint(RealSmall());
+  }
+  std::vector<bool> hole;
+  for (auto& c : classifiers) hole.push_back(c->State() == TopAbs_IN);
+  // Whether shell j's point p is where it should be for shell i: by OCCT's classifier, by rays.
+  auto classified = [&](std::size_t i, const NestingPoint& p) {
+    classifiers[i]->Perform(p.point, p.tolerance);
+    return classifiers[i]->State() != TopAbs_OUT;
+  };
+  auto by_rays = [&](std::size_t i, const NestingPoint& p) {
+    const std::optional<bool> inside = inside_by_rays(shells[i], p.point, p.tolerance);
+    return inside && (hole[i] ? !*inside : *inside);
+  };
+  for (std::size_t j = 1; j < shells.size(); ++j) {
+    const std::optional<NestingPoint> p = nesting_point(shells[j]);
+    if (!p) continue;
+    bool misjudged = false, confirmed = true;
+    for (std::size_t i = 0; i < j; ++i) {
+      if (classified(i, *p)) continue;
+      misjudged = true;
+      confirmed = confirmed && by_rays(i, *p);
+    }
+    if (!misjudged || !confirmed) continue;
+    int faces = 0;
+    for (TopoDS_Iterator it(shells[j]); it.More(); it.Next()) ++faces;
+    for (int first = 1; first < std::min(faces, kMostStarts); ++first) {
+      const TopoDS_Shell candidate = started_at(shells[j], first);
+      const std::optional<NestingPoint> q = nesting_point(candidate);
+      bool good = q.has_value();
+      for (std::size_t i = 0; i < j && good; ++i) good = classified(i, *q) && by_rays(i, *q);
+      if (!good) continue;
+      shells[j] = candidate;
+      break;
+    }
+  }
+}
+
 }  // namespace
 
 TopoDS_Shape solid_to_shape(const Solid& solid, double tol, int solid_number, bool closed) {
@@ -412,6 +482,7 @@ TopoDS_Shape solid_to_shape(const Solid& solid, double tol, int solid_number, bo
     for (const TopoDS_Shell& shell : shells) builder.Add(out, shell);
     return out;
   }
+  started_where_occt_classifies_it(shells);
   TopoDS_Solid out;
   builder.MakeSolid(out);
   for (const TopoDS_Shell& shell : shells) builder.Add(out, shell);

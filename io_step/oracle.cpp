@@ -40,6 +40,7 @@
 #include "base/error.hpp"
 #include "io_step/occt_geometry.hpp"
 #include "io_step/occt_shape.hpp"
+#include "io_step/shell_nesting.hpp"
 
 namespace brep::io {
 
@@ -102,44 +103,9 @@ std::vector<std::string> problems(const BRepCheck_Analyzer& analyzer, const Topo
   return out;
 }
 
-// Directions of the rays that judge a point's side of a shell again: none along an axis (the
-// faces of boxes and the axes of primitives run along them).
-constexpr double kRayDirections[][3] = {{0.3, 0.5, 0.8},     {-0.6, 0.2, 0.77}, {0.1, -0.9, 0.4},  {0.83, -0.31, -0.46},
-                                        {-0.27, -0.64, -0.72}, {0.58, 0.71, -0.39}, {-0.91, 0.35, 0.21}};
-// Rays needed to agree, of those that cross the shell cleanly (not at an edge, not tangent).
-constexpr int kAgreeingRays = 5;
-
-// Whether p lies inside the closed shell, by the parity of crossings of rays from it; nullopt
-// where the rays are not clean and unanimous.
-std::optional<bool> inside_by_rays(const TopoDS_Shape& shell, const gp_Pnt& p, double tol) {
-  IntCurvesFace_ShapeIntersector rays;
-  rays.Load(shell, tol);
-  int inside = 0, outside = 0;
-  for (const auto& d : kRayDirections) {
-    rays.Perform(gp_Lin(p, gp_Dir(d[0], d[1], d[2])), 0.0, RealLast());
-    if (!rays.IsDone()) continue;
-    std::vector<double> at;
-    bool clean = true;
-    for (int i = 1; i <= rays.NbPnt(); ++i) {
-      clean = clean && rays.Transition(i) != IntCurveSurface_Tangent && rays.WParameter(i) > 10.0 * tol;
-      at.push_back(rays.WParameter(i));
-    }
-    std::sort(at.begin(), at.end());
-    // Two hits at one place: the ray passes through an edge, counted once per face.
-    for (std::size_t i = 1; i < at.size(); ++i) clean = clean && at[i] - at[i - 1] > 10.0 * tol;
-    if (clean) ++(at.size() % 2 == 1 ? inside : outside);
-  }
-  if (inside >= kAgreeingRays && outside == 0) return true;
-  if (outside >= kAgreeingRays && inside == 0) return false;
-  return std::nullopt;
-}
-
-// BRepCheck_Solid nests a solid's closed shells by classifying one point of each (its first
-// edge's at 0.43213918 of the range) against the others with BRepClass3d_SolidClassifier,
-// and calls the solid SubshapeNotInShape when one is out of another. That classifier misjudges
-// points now and then (stress seed 26 case 43: a void's point taken OUT of the outer shell,
-// which every ray from it crosses once, and points 0.03 away IN). True where rays confirm
-// every nesting that check tests: then its verdict is overruled.
+// BRepCheck_Solid calls a solid SubshapeNotInShape when its classifier takes one shell's point
+// for outside another (shell_nesting.hpp), and it misjudges now and then. True where rays
+// confirm every nesting that check tests: then its verdict is overruled.
 bool shells_nest_by_rays(const TopoDS_Shape& solid) {
   struct Shell {
     TopoDS_Shape shape;
@@ -159,19 +125,10 @@ bool shells_nest_by_rays(const TopoDS_Shape& solid) {
     BRepClass3d_SolidClassifier classifier(alone);
     classifier.PerformInfinitePoint(RealSmall());
     sh.hole = classifier.State() == TopAbs_IN;
-    bool found = false;
-    for (TopExp_Explorer e(sh.shape, TopAbs_EDGE); e.More() && !found; e.Next()) {
-      const TopoDS_Edge& edge = TopoDS::Edge(e.Current());
-      if (BRep_Tool::Degenerated(edge)) continue;
-      Standard_Real f, l;
-      const Handle(Geom_Curve) c = BRep_Tool::Curve(edge, f, l);
-      if (c.IsNull()) return false;
-      constexpr double kBRepCheckParameter = 0.43213918;  // BRepCheck_Solid's own
-      sh.point = c->Value((1.0 - kBRepCheckParameter) * f + kBRepCheckParameter * l);
-      sh.tol = BRep_Tool::Tolerance(edge);
-      found = true;
-    }
-    if (!found) return false;
+    const std::optional<NestingPoint> point = nesting_point(sh.shape);
+    if (!point) return false;
+    sh.point = point->point;
+    sh.tol = point->tolerance;
     shells.push_back(sh);
   }
   for (std::size_t i = 0; i < shells.size(); ++i) {

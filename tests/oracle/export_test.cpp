@@ -9,6 +9,9 @@
 #include <iostream>
 #include <map>
 
+#include <BRepCheck_Analyzer.hxx>
+#include <BRepTools.hxx>
+#include <BRep_Builder.hxx>
 #include <BRep_Tool.hxx>
 #include <Geom2d_BSplineCurve.hxx>
 #include <Geom_Surface.hxx>
@@ -16,12 +19,16 @@
 #include <TopLoc_Location.hxx>
 #include <TopoDS.hxx>
 #include <TopoDS_Edge.hxx>
+#include <TopoDS_Iterator.hxx>
+#include <TopoDS_Shell.hxx>
+#include <TopoDS_Solid.hxx>
 #include <gtest/gtest.h>
 
 #include "base/error.hpp"
 #include "brep/mass_properties.hpp"
 #include "geom/circle.hpp"
 #include "brep/primitives.hpp"
+#include "brep/text_format.hpp"
 #include "brep/validity.hpp"
 #include "io_step/export.hpp"
 #include "io_step/import.hpp"
@@ -192,6 +199,51 @@ TEST(Export, AVoidInsideItsSolidIsValidAndOneOutsideIsNot) {
       EXPECT_NE(c.problems.front().find("SubshapeNotInShape"), std::string::npos) << c.problems.front();
     }
   }
+}
+
+// Stress seed 26 case 43, step 6's union (tests/oracle/data/void_occt_misjudges.btx): a part
+// with a void. BRepCheck_Solid classifies one point of the void (its first edge's) against the
+// outer shell, and OCCT's classifier takes it for outside at some of the void's faces though
+// every ray from it crosses the outer shell once. The export starts the void at a face whose
+// point OCCT classifies right, so that OCCT's own check passes; started at a misjudged face (as
+// another writer might), the oracle sets the verdict aside because rays confirm the nesting.
+TEST(Export, AVoidIsStartedWhereOcctsCheckClassifiesItRight) {
+  const Model m = load_text(std::string(BREP_ORACLE_DATA) + "/void_occt_misjudges.btx", 1e-7);
+  ASSERT_EQ(m.solids.size(), 1u);
+  const TopoDS_Shape shape = io::model_to_shape(m);
+  EXPECT_TRUE(BRepCheck_Analyzer(shape).IsValid());
+  const io::OracleCheck exported = io::oracle_check(m);
+  EXPECT_TRUE(exported.valid);
+  EXPECT_TRUE(exported.overruled.empty());
+  // The void's other starts, each as its own solid.
+  TopExp_Explorer solid(shape, TopAbs_SOLID);
+  ASSERT_TRUE(solid.More());
+  std::vector<TopoDS_Shell> shells;
+  for (TopoDS_Iterator it(solid.Current()); it.More(); it.Next()) shells.push_back(TopoDS::Shell(it.Value()));
+  ASSERT_EQ(shells.size(), 2u);
+  std::vector<TopoDS_Shape> faces;
+  for (TopoDS_Iterator it(shells[1]); it.More(); it.Next()) faces.push_back(it.Value());
+  int misjudged = 0;
+  for (std::size_t first = 0; first < faces.size(); ++first) {
+    BRep_Builder builder;
+    TopoDS_Shell started;
+    builder.MakeShell(started);
+    for (std::size_t k = 0; k < faces.size(); ++k) builder.Add(started, faces[(first + k) % faces.size()]);
+    started.Closed(true);
+    TopoDS_Solid two;
+    builder.MakeSolid(two);
+    builder.Add(two, shells[0]);
+    builder.Add(two, started);
+    if (BRepCheck_Analyzer(two).IsValid()) continue;
+    ++misjudged;
+    const std::string path = ::testing::TempDir() + "/void_misjudged.brep";
+    ASSERT_TRUE(BRepTools::Write(two, path.c_str()));
+    const io::OracleCheck c = io::oracle_check_file(path);
+    EXPECT_TRUE(c.valid) << "started at face " << first;
+    ASSERT_FALSE(c.overruled.empty()) << "started at face " << first;
+    EXPECT_NE(c.overruled.front().find("SubshapeNotInShape"), std::string::npos) << c.overruled.front();
+  }
+  EXPECT_GE(misjudged, 1);  // OCCT 7.6 misjudges the point of the void's first face as written before
 }
 
 TEST(ExportErrors, NothingIsLostOrHalfWritten) {

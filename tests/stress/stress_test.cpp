@@ -518,7 +518,9 @@ TEST(StressRegressions, ATorusCurveCrossingACapsRimTwiceAndAFaceCrossingNearAnEd
 // Ten Booleans of primitives of every kind; step 6's union (a part with a void, and a sphere)
 // exported valid, but BRepCheck_Solid's one-point classification took the void's point for
 // OUT of the outer shell, which every ray from it crosses once, and points 0.03 away for IN:
-// the oracle sets that verdict aside when rays confirm the nesting
+// the export now starts the void at a face whose point OCCT judges right
+// (Export.AVoidIsStartedWhereOcctsCheckClassifiesItRight, on that union kept as test data), and
+// the oracle sets the verdict aside when rays confirm the nesting
 // (Export.AVoidInsideItsSolidIsValidAndOneOutsideIsNot keeps it where they do not).
 TEST(StressRegressions, AVoidsPointOcctsClassifierMisjudges) {
   expect_passes(26, 43, "ten Booleans of primitives of every kind");
