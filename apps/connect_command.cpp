@@ -23,9 +23,9 @@ constexpr const char* kHelp = R"(usage: brep connect A B -o OUT [--w1 W] [--w2 W
 
 Connects the first face of A to the first face of B (formats: {}) by a smooth surface along
 one trim loop of each: connection curves built on both faces and aligned, the faces deformed
-(minimally, their other trims and loops kept exactly in place) to hold them, bicubic blends with tension control joined C1 to each other and G1
-to both faces at points closer than eps, smoothed by thin-plate energy under those
-constraints. Writes the connection surface and the two deformed faces, trimmed at the curves,
+(minimally, their other trims kept exactly in place) to hold them, bicubic blends with tension
+control joined C1 to each other and G1 to both faces at points closer than eps, smoothed by
+thin-plate energy under those constraints. Writes the connection surface and the two deformed faces, trimmed at the curves,
 as one open shell to OUT (any model or mesh format by its extension). On a face closed on
 itself (a cylinder wall, whose loop runs along both ends and the seam) the connection runs once
 around it along the end that faces the other face, across the seam.
@@ -41,8 +41,8 @@ around it along the end that faces the other face, across the seam.
   --schema S          STEP schema: ap214 or ap242 [ap214]
   --json              print the quality figures as JSON
 Prints the gap (G0) and the normals' angle (G1) across both curves, the continuity between
-blends, the thin-plate energy and how far each face and its other trims moved; warns when the tension breaks the
-shape guideline w1 D0 + w2 D1 <= 3 Hs.
+blends, the thin-plate energy and how far each face and its other trims moved; warns when the
+tension breaks the shape guideline w1 D0 + w2 D1 <= 3 Hs.
 )";
 
 const TrimmedPatch& first_face(const Model& m, const std::string& path) {

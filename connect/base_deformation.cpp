@@ -141,9 +141,13 @@ Gram gram_conditions(const NurbsSurface& s, const std::vector<CurveSample>& samp
   return out;
 }
 
+// Why a control point is held (held_points): the trim that holds it runs along v (splitting the
+// spans in u moves the supports off it), along u, or both (short pieces); 0 for a free point.
+constexpr char kAcrossU = 1, kAcrossV = 2;
+
 struct Gap {
   double largest = 0.0;
-  std::set<double> refine_u, refine_v;  // midpoints of the spans where it is too large
+  std::set<double> refine_u, refine_v;  // midpoints of the spans to split
 };
 
 // Where the gap is too large the spans there are split; and where held control points (see
@@ -183,9 +187,9 @@ Gap measure_gap(const NurbsSurface& s, const std::vector<CurveSample>& samples, 
     if (share <= kHeldShare) continue;
     for (int i = su - p; i <= su; ++i) {
       for (int j = sv - q; j <= sv; ++j) {
-        if (!held[static_cast<std::size_t>(i * cv + j)]) continue;
-        midpoints(s.knots_u(), i, i + p, g.refine_u);
-        midpoints(s.knots_v(), j, j + q, g.refine_v);
+        const char why = held[static_cast<std::size_t>(i * cv + j)];
+        if (why & kAcrossU) midpoints(s.knots_u(), i, i + p, g.refine_u);
+        if (why & kAcrossV) midpoints(s.knots_v(), j, j + q, g.refine_v);
       }
     }
   }
@@ -238,22 +242,40 @@ Eigen::MatrixXd net_minimum(int rows, int columns, const Eigen::SparseMatrix<dou
 }
 
 // The control points the deformation may move (1, numbered i * count_v + j): those of the
-// refined surface whose Greville points lie within `margin` knot spans of the surface as it was
-// given (`original`) of the spans the curve crosses, and those the curve's conditions reach. The
-// band is fixed in the domain whatever the refinement: a band of refined rows would narrow
-// round by round and squeeze the displacement into it. Beyond it the face keeps its shape.
+// refined surface whose Greville points lie within `margin` knot spans (distinct knot values) of
+// the surface as it was given (`original`) of the spans the curve crosses, and those the curve's
+// conditions reach. The band is fixed in the domain whatever the refinement: a band of refined
+// rows would narrow round by round and squeeze the displacement into it. Control points beyond
+// it stay where they are (the surface beyond moves only as far as the moved points' supports
+// reach).
 std::vector<char> band_around(const NurbsSurface& original, const NurbsSurface& refined, const std::vector<CurveSample>& curve,
                               const Eigen::SparseMatrix<double>& g, int margin) {
+  // The original's non-empty spans along one direction, and each span index's place among them.
+  struct Spans {
+    std::vector<int> index, place;
+  };
+  auto spans_of = [](const std::vector<double>& knots, int degree, int count) {
+    Spans out;
+    out.place.assign(static_cast<std::size_t>(count), -1);
+    for (int k = degree; k < count; ++k) {
+      if (!(knots[static_cast<std::size_t>(k) + 1] > knots[static_cast<std::size_t>(k)])) continue;
+      out.place[static_cast<std::size_t>(k)] = static_cast<int>(out.index.size());
+      out.index.push_back(k);
+    }
+    return out;
+  };
   const int p = original.degree_u(), q = original.degree_v();
-  const int spans_u = original.count_u(), spans_v = original.count_v();  // span indices p .. count - 1
-  std::vector<char> near(static_cast<std::size_t>(spans_u) * spans_v, 0);
-  auto span_of = [&](const Vec2& uv) {
-    return std::pair{geom::find_span(original.knots_u(), p, uv.x()), geom::find_span(original.knots_v(), q, uv.y())};
+  const Spans su = spans_of(original.knots_u(), p, original.count_u()), sv = spans_of(original.knots_v(), q, original.count_v());
+  const int nu = static_cast<int>(su.index.size()), nv = static_cast<int>(sv.index.size());
+  std::vector<char> near(static_cast<std::size_t>(nu) * nv, 0);
+  auto place_of = [&](const Vec2& uv) {
+    return std::pair{su.place[static_cast<std::size_t>(geom::find_span(original.knots_u(), p, uv.x()))],
+                     sv.place[static_cast<std::size_t>(geom::find_span(original.knots_v(), q, uv.y()))]};
   };
   for (const CurveSample& sample : curve) {
-    const auto [su, sv] = span_of(sample.uv);
-    for (int a = std::max(p, su - margin); a <= std::min(spans_u - 1, su + margin); ++a) {
-      for (int b = std::max(q, sv - margin); b <= std::min(spans_v - 1, sv + margin); ++b) near[static_cast<std::size_t>(a * spans_v + b)] = 1;
+    const auto [a0, b0] = place_of(sample.uv);
+    for (int a = std::max(0, a0 - margin); a <= std::min(nu - 1, a0 + margin); ++a) {
+      for (int b = std::max(0, b0 - margin); b <= std::min(nv - 1, b0 + margin); ++b) near[static_cast<std::size_t>(a * nv + b)] = 1;
     }
   }
   auto greville = [](const std::vector<double>& knots, int degree, int i) {
@@ -267,18 +289,21 @@ std::vector<char> band_around(const NurbsSurface& original, const NurbsSurface& 
     const double u = greville(refined.knots_u(), refined.degree_u(), i);
     for (int j = 0; j < cv; ++j) {
       const int k = i * cv + j;
-      const auto [su, sv] = span_of(Vec2(u, greville(refined.knots_v(), refined.degree_v(), j)));
-      band[static_cast<std::size_t>(k)] = near[static_cast<std::size_t>(su * spans_v + sv)] || g.coeff(k, k) > 0.0;
+      const auto [a, b] = place_of(Vec2(u, greville(refined.knots_v(), refined.degree_v(), j)));
+      band[static_cast<std::size_t>(k)] = near[static_cast<std::size_t>(a * nv + b)] || g.coeff(k, k) > 0.0;
     }
   }
   return band;
 }
 
-// The control points that can move a point of the curves (1, numbered i * count_v + j): those
-// whose supports meet the curves' pieces, each piece halved until its control box covers at most
-// two knot spans in u or in v (an iso-line's box is exact at once), and held whole then.
+// The control points that can move a point of the curves (numbered i * count_v + j, marked
+// kAcrossU and/or kAcrossV): those whose supports meet the curves' pieces, closed intervals (a
+// support that ends on a curve holds too, which keeps the cross derivative there as well). Each
+// piece is halved until its control box reaches at most kNarrow more points than a span's in u
+// or in v (an iso-line's box is exact at once), or kDeepest halvings, and held whole then.
 std::vector<char> held_points(const NurbsSurface& s, const std::vector<geom::NurbsCurve2>& curves) {
-  constexpr int kDeepest = 12;
+  constexpr int kNarrow = 2;
+  constexpr int kDeepest = 12;  // a piece 4096 times shorter: boxes that tight hold no more than needed
   const int cv = s.count_v();
   std::vector<char> held(static_cast<std::size_t>(s.count_u()) * cv, 0);
   // Indices of the control points whose supports meet [a, b] along one direction.
@@ -296,15 +321,16 @@ std::vector<char> held_points(const NurbsSurface& s, const std::vector<geom::Nur
     const geom::Box2 box = geom::control_box(piece);
     const auto [u0, u1] = reach(s.knots_u(), s.degree_u(), s.count_u(), box.min.x(), box.max.x());
     const auto [v0, v1] = reach(s.knots_v(), s.degree_v(), s.count_v(), box.min.y(), box.max.y());
-    const bool narrow = u1 - u0 <= s.degree_u() + 2 || v1 - v0 <= s.degree_v() + 2;
-    if (!narrow && depth < kDeepest) {
+    const bool narrow_u = u1 - u0 <= s.degree_u() + kNarrow, narrow_v = v1 - v0 <= s.degree_v() + kNarrow;
+    if (!narrow_u && !narrow_v && depth < kDeepest) {
       const auto [a, b] = geom::split(piece, 0.5 * (piece.first_param() + piece.last_param()));
       self(a, depth + 1, self);
       self(b, depth + 1, self);
       return;
     }
+    const char why = static_cast<char>((narrow_u || !narrow_v ? kAcrossU : 0) | (narrow_v || !narrow_u ? kAcrossV : 0));
     for (int i = u0; i <= u1; ++i) {
-      for (int j = v0; j <= v1; ++j) held[static_cast<std::size_t>(i * cv + j)] = 1;
+      for (int j = v0; j <= v1; ++j) held[static_cast<std::size_t>(i * cv + j)] |= why;
     }
   };
   for (const geom::NurbsCurve2& c : curves) {
@@ -329,13 +355,15 @@ std::vector<char> free_unknowns(const Eigen::SparseMatrix<double>& map, const st
   return out;
 }
 
-// The largest distance between two surfaces along the curves (32 points per Bezier piece).
+// The largest distance between two surfaces along the curves, at kSteps + 1 points of every
+// Bezier piece.
 double distance_along(const NurbsSurface& a, const NurbsSurface& b, const std::vector<geom::NurbsCurve2>& curves) {
+  constexpr int kSteps = 32;
   double m = 0.0;
   for (const geom::NurbsCurve2& c : curves) {
     for (const geom::NurbsCurve2& piece : geom::bezier_segments(c)) {
-      for (int k = 0; k <= 32; ++k) {
-        const Vec2 uv = clamped(a, piece.evaluate(piece.first_param() + (piece.last_param() - piece.first_param()) * k / 32));
+      for (int k = 0; k <= kSteps; ++k) {
+        const Vec2 uv = clamped(a, piece.evaluate(piece.first_param() + (piece.last_param() - piece.first_param()) * k / kSteps));
         m = std::max(m, (a.evaluate(uv.x(), uv.y()) - b.evaluate(uv.x(), uv.y())).norm());
       }
     }

@@ -10,8 +10,8 @@
 // refined by knot insertion (shape unchanged) and the deformation is done again.
 //
 // The deformation is confined: only control points near the curve move (a margin of the face's
-// own knot spans), and none that could move a held curve (the face's other trims), so that the
-// face still meets its neighbours where it did. Where held points keep the curve off the face,
+// own knot spans), and none whose support meets a held curve (the face's other trims), so that
+// the face still meets its neighbours where it did. Where held points keep the curve off the face,
 // their supports are split too until they no longer reach it.
 
 #include <vector>
@@ -28,14 +28,14 @@ struct DeformationOptions {
   int max_refinements = 8;   // rounds of knot insertion
   int samples_per_span = 24;  // points per unit of curve parameter, for measuring the gap
   // Knot spans of the surface as given, beyond those the curve crosses, over which the
-  // deformation may spread (taking up the displacement smoothly); the face beyond stays exactly
-  // as it was.
+  // deformation may spread (taking up the displacement smoothly); the control points beyond
+  // stay where they are.
   int margin = 1;
   // > 0: the surface is unrolled (unrolled_face.hpp), two copies of a face closed in u each this
   // long; they deform alike, stay C1 where they meet, and are refined alike.
   double period_u = 0.0;
   // Curves in the surface's domain (the face's other trims) that must stay exactly where they
-  // are: every control point that can move a point of them is held.
+  // are: every control point whose support meets them is held.
   std::vector<geom::NurbsCurve2> held = {};
 };
 

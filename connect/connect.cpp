@@ -76,14 +76,19 @@ std::optional<double> seam_crossing(const geom::NurbsCurve2& d, const geom::Nurb
 }
 
 // Of a closed face's two ends (end_paths), the one on the kept side of the curve: the nearer
-// the domain's end `far_v` on average.
+// the domain's end `far_v` on average over u (each piece's mid v weighted by the u it spans).
 const std::vector<geom::NurbsCurve2>* end_beyond(const std::vector<std::vector<geom::NurbsCurve2>>& ends, double far_v) {
   const std::vector<geom::NurbsCurve2>* best = nullptr;
   double nearest = std::numeric_limits<double>::infinity();
   for (const auto& end : ends) {
-    double v = 0.0;
-    for (const geom::NurbsCurve2& piece : end) v += piece.evaluate(0.5 * (piece.first_param() + piece.last_param())).y();
-    const double distance = std::abs(v / static_cast<double>(end.size()) - far_v);
+    double v = 0.0, span = 0.0;
+    for (const geom::NurbsCurve2& piece : end) {
+      const double du = std::abs(piece.evaluate(piece.last_param()).x() - piece.evaluate(piece.first_param()).x());
+      v += du * piece.evaluate(0.5 * (piece.first_param() + piece.last_param())).y();
+      span += du;
+    }
+    if (!(span > 0.0)) continue;
+    const double distance = std::abs(v / span - far_v);
     if (distance < nearest) {
       nearest = distance;
       best = &end;
@@ -140,7 +145,7 @@ TrimLoop strip_beside(const geom::NurbsCurve2& d, const geom::NurbsSurface& face
   // A seam side is left out where the curve meets the far end itself (no room between them).
   const double none = 1e-12 * (period + face.last_v() - face.first_v());
   if ((a - end).norm() > none) segments.push_back({geom::line_segment<2>(end, a), {}});
-  // The end as one edge, as the face had it (its pieces were cut from the loop's segments).
+  // The end as one edge: its pieces (cut from the loop's segments) joined.
   for (std::size_t k = 0; k < far.size(); ++k) far[k] = geom::reparametrized(far[k], static_cast<double>(k), k + 1.0);
   segments.push_back({geom::join<2>(far, 1e-9 * period), {}});
   if ((start - b).norm() > none) segments.push_back({geom::line_segment<2>(b, start), {}});

@@ -74,6 +74,13 @@ Tube tube(const geom::NurbsSurface& s, double at, bool keep_below, double slant 
     const double f = static_cast<double>(k) / vertices;
     t.loop.polygon.emplace_back(keep_below ? s.last_u() - f * t.loop.period_u : s.first_u() + f * t.loop.period_u, at);
   }
+  // The wall's end on the kept side stays where it is (where the tube would meet the rest of
+  // its part).
+  for (const std::vector<geom::NurbsCurve2>& end : connect::end_paths(t.wall, 0)) {
+    if ((end.front().evaluate(end.front().first_param()).y() < at) == keep_below) {
+      t.loop.held.insert(t.loop.held.end(), end.begin(), end.end());
+    }
+  }
   return t;
 }
 

@@ -415,10 +415,12 @@ TopoDS_Shell started_at(const TopoDS_Shell& shell, int first) {
 // OCCT's BRepCheck_Solid tests each later shell's nesting point against every earlier shell with
 // its classifier, which misjudges a point now and then (shell_nesting.hpp): a file we wrote
 // would fail OCCT's own check. Where rays confirm the nesting at that point but the classifier
-// says outside, the shell is started at another face, the first whose point both judge inside;
-// where the rays find the point outside (a void that is not inside), nothing changes and the
-// check fails as it should.
+// says outside, the shell is started at another face, the first whose point both judge where it
+// should be (inside the outer shell, outside another void); where the rays find the point
+// outside (a void that is not inside), nothing changes and the check fails as it should.
 void started_where_occt_classifies_it(std::vector<TopoDS_Shell>& shells) {
+  // Other faces tried: each try classifies by every earlier shell and casts rays, and a
+  // misjudged point is rare (one void in some 2,800 stress cases).
   constexpr int kMostStarts = 16;
   if (shells.size() < 2) return;
   BRep_Builder builder;
@@ -453,7 +455,7 @@ void started_where_occt_classifies_it(std::vector<TopoDS_Shell>& shells) {
     if (!misjudged || !confirmed) continue;
     int faces = 0;
     for (TopoDS_Iterator it(shells[j]); it.More(); it.Next()) ++faces;
-    for (int first = 1; first < std::min(faces, kMostStarts); ++first) {
+    for (int first = 1; first < std::min(faces, kMostStarts + 1); ++first) {
       const TopoDS_Shell candidate = started_at(shells[j], first);
       const std::optional<NestingPoint> q = nesting_point(candidate);
       bool good = q.has_value();

@@ -215,6 +215,12 @@ TEST(Export, AVoidIsStartedWhereOcctsCheckClassifiesItRight) {
   const io::OracleCheck exported = io::oracle_check(m);
   EXPECT_TRUE(exported.valid);
   EXPECT_TRUE(exported.overruled.empty());
+  // And so read back from the STEP file, as another OCCT user would.
+  const std::string step = ::testing::TempDir() + "/void.step";
+  io::export_model(step, m);
+  const io::OracleCheck read_back = io::oracle_check_file(step);
+  EXPECT_TRUE(read_back.valid);
+  EXPECT_TRUE(read_back.overruled.empty());
   // The void's other starts, each as its own solid.
   TopExp_Explorer solid(shape, TopAbs_SOLID);
   ASSERT_TRUE(solid.More());
