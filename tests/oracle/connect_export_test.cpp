@@ -18,6 +18,24 @@ namespace {
 
 const TrimmedPatch& only_face(const Model& m) { return m.open_shells.at(0).patches().at(0); }
 
+constexpr double kTolerance = 1e-6;
+
+// The connected shell written to STEP: OCCT finds it valid, three faces open along two loops
+// (`open`); the file read back.
+Model exported_and_read_back(Solid shell, const std::string& name, const std::string& open) {
+  Model m;
+  m.tolerance = kTolerance;
+  m.open_shells.push_back(std::move(shell));
+  const std::string path = ::testing::TempDir() + "/" + name + ".step";
+  io::export_model(path, m);
+  const io::OracleCheck check = io::oracle_check_file(path);
+  EXPECT_TRUE(check.valid) << name;
+  for (const std::string& p : check.problems) ADD_FAILURE() << name << ": " << p;
+  EXPECT_EQ(check.faces, 3) << name;
+  EXPECT_EQ(check.free_edges, 2) << name << ": " << open;
+  return io::import_model(path);
+}
+
 TEST(ConnectExport, TheConnectedShellIsValidForOcct) {
   const std::string data = BREP_EXAMPLES_DATA;
   const Model lower = load_text(data + "/connect_lower.btx", 1e-7);
@@ -25,17 +43,8 @@ TEST(ConnectExport, TheConnectedShellIsValidForOcct) {
   const TrimmedPatch& a = only_face(lower);
   const TrimmedPatch& b = only_face(upper);
   const connect::Connection c = connect::connect_faces(connect::base_face(a, 1, 8, "lower"), connect::base_face(b, 1, 8, "upper"));
-  Model m;
-  m.tolerance = 1e-6;
-  m.open_shells.push_back(connect::connection_shell(c, a, 1, b, 1, m.tolerance));
-  const std::string path = ::testing::TempDir() + "/connected.step";
-  io::export_model(path, m);
-  const io::OracleCheck check = io::oracle_check_file(path);
-  EXPECT_TRUE(check.valid);
-  for (const std::string& p : check.problems) ADD_FAILURE() << p;
-  EXPECT_EQ(check.faces, 3);
-  EXPECT_EQ(check.free_edges, 2);  // the two faces' outer frames
-  const Model back = io::import_model(path);
+  const Model back = exported_and_read_back(connect::connection_shell(c, a, 1, b, 1, kTolerance), "connected",
+                                            "the two faces' outer frames");
   ASSERT_EQ(back.open_shells.size(), 1u);
   EXPECT_EQ(back.open_shells[0].patches().size(), 3u);
 }
@@ -52,19 +61,10 @@ TEST(ConnectExport, AConnectedTubeKeepsItsObliqueLowerEndAndIsValidForOcct) {
   connect::ConnectOptions options;
   options.tension = {0.4, 0.4};
   const connect::Connection c = connect::connect_faces(a, b, options);
-  Model m;
-  m.tolerance = 1e-6;
-  m.open_shells.push_back(connect::connection_shell(c, wall, 0, sheet, 1, m.tolerance));
-  const std::string path = ::testing::TempDir() + "/connected_tube.step";
-  io::export_model(path, m);
-  const io::OracleCheck check = io::oracle_check_file(path);
-  EXPECT_TRUE(check.valid);
-  for (const std::string& p : check.problems) ADD_FAILURE() << p;
-  EXPECT_EQ(check.faces, 3);
-  EXPECT_EQ(check.free_edges, 2);  // the tube's oblique lower end and the sheet's outer frame
+  const Model back = exported_and_read_back(connect::connection_shell(c, wall, 0, sheet, 1, kTolerance), "connected_tube",
+                                            "the tube's oblique lower end and the sheet's outer frame");
   // The wall read back is kept down to its oblique end (v = 0.15 (1 - cos 2 pi f) a fraction f
   // around), not to the domain's end v = 0.
-  const Model back = io::import_model(path);
   ASSERT_EQ(back.open_shells.size(), 1u);
   const std::vector<TrimmedPatch>& faces = back.open_shells[0].patches();
   const auto lowest = std::min_element(faces.begin(), faces.end(), [](const TrimmedPatch& x, const TrimmedPatch& y) {
