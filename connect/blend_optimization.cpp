@@ -1,10 +1,12 @@
 #include "connect/blend_optimization.hpp"
 
 #include <algorithm>
+#include <numeric>
 #include <utility>
 #include <vector>
 
 #include <fmt/format.h>
+#include <tbb/parallel_for.h>
 
 #include "connect/constrained_minimum.hpp"
 
@@ -110,16 +112,17 @@ std::vector<double> g1_constraint_parameters(int segments) {
 double shape_energy(const BlendNet& net, const EnergyWeights& weights) {
   const Eigen::SparseMatrix<double> a =
       thin_plate_matrix(net.piece(0), {.bending = weights.bending, .stretching = weights.stretching, .spring = 0.0});
-  double e = 0.0;
-  for (int i = 0; i < net.pieces(); ++i) {
+  // Each blend's in parallel, summed in order (the same sum whatever the threads).
+  std::vector<double> e(static_cast<std::size_t>(net.pieces()));
+  tbb::parallel_for(0, net.pieces(), [&](int i) {
     const geom::NurbsSurface p = net.piece(i);
     Eigen::MatrixXd q(4 * net.rows(), 3);
     for (int c = 0; c < 4; ++c) {
       for (int l = 0; l < net.rows(); ++l) q.row(c * net.rows() + l) = p.control_point(c, l).transpose();
     }
-    e += thin_plate_energy(a, q);
-  }
-  return e;
+    e[static_cast<std::size_t>(i)] = thin_plate_energy(a, q);
+  });
+  return std::accumulate(e.begin(), e.end(), 0.0);
 }
 
 OptimizedBlends optimize_blends(const BlendNet& initial, const ConnectionCurves& curves,

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include <tbb/parallel_for.h>
+
 #include "connect/blend_optimization.hpp"
 #include "geom/closest_point.hpp"
 
@@ -30,10 +32,14 @@ Vec3 normal_of(const geom::NurbsSurface& s, double u, double v) {
 ConnectionQuality measure_connection(const BlendNet& net, const ConnectionCurves& curves,
                                      const std::array<geom::NurbsSurface, 2>& bases, const EnergyWeights& weights,
                                      int samples) {
-  ConnectionQuality q;
-  double sum2 = 0.0;
-  int count = 0;
-  for (int i = 0; i < net.pieces(); ++i) {
+  // Each blend measured on its own (in parallel), then summed in order: the figures do not
+  // depend on the threads.
+  struct Blend {
+    double g0_max = 0.0, sum2 = 0.0, g1_max = 0.0, c1 = 0.0, g1_inside = 0.0;
+  };
+  std::vector<Blend> blends(static_cast<std::size_t>(net.pieces()));
+  tbb::parallel_for(0, net.pieces(), [&](int i) {
+    Blend& b = blends[static_cast<std::size_t>(i)];
     const geom::NurbsSurface piece = net.piece(i);
     for (int k = 0; k < samples; ++k) {
       const double u = static_cast<double>(k) / samples;
@@ -44,23 +50,30 @@ ConnectionQuality measure_connection(const BlendNet& net, const ConnectionCurves
         const geom::NurbsSurface& s = bases[static_cast<std::size_t>(side)];
         const double v = side;
         const double gap = (piece.evaluate(u, v) - s.evaluate(uv.x(), uv.y())).norm();
-        q.g0_max = std::max(q.g0_max, gap);
-        sum2 += gap * gap;
-        ++count;
-        const double angle = angle_degrees(normal_of(piece, u, v), s.normal(uv.x(), uv.y()));
-        q.g1_max_degrees = std::max(q.g1_max_degrees, angle);
+        b.g0_max = std::max(b.g0_max, gap);
+        b.sum2 += gap * gap;
+        b.g1_max = std::max(b.g1_max, angle_degrees(normal_of(piece, u, v), s.normal(uv.x(), uv.y())));
       }
     }
     // Across the boundary with the next blend.
     const geom::NurbsSurface next = net.piece((i + 1) % net.pieces());
     for (int l = 0; l < net.rows(); ++l) {
       const Vec3 jump = (net.at(3 * i + 3, l) - net.at(3 * i + 2, l)) - (net.at(3 * i + 4, l) - net.at(3 * i + 3, l));
-      q.interior_c1 = std::max(q.interior_c1, jump.norm());
+      b.c1 = std::max(b.c1, jump.norm());
     }
     for (int k = 1; k < samples; ++k) {
       const double v = static_cast<double>(k) / samples;
-      q.interior_g1_degrees = std::max(q.interior_g1_degrees, angle_degrees(normal_of(piece, 1.0, v), normal_of(next, 0.0, v)));
+      b.g1_inside = std::max(b.g1_inside, angle_degrees(normal_of(piece, 1.0, v), normal_of(next, 0.0, v)));
     }
+  });
+  ConnectionQuality q;
+  double sum2 = 0.0;
+  for (const Blend& b : blends) {
+    q.g0_max = std::max(q.g0_max, b.g0_max);
+    sum2 += b.sum2;
+    q.g1_max_degrees = std::max(q.g1_max_degrees, b.g1_max);
+    q.interior_c1 = std::max(q.interior_c1, b.c1);
+    q.interior_g1_degrees = std::max(q.interior_g1_degrees, b.g1_inside);
   }
   // The G1 constraint points: the blends' first columns (blend_optimization.hpp).
   const std::vector<double> g1_at = g1_constraint_parameters(curves.segments);
@@ -72,7 +85,7 @@ ConnectionQuality measure_connection(const BlendNet& net, const ConnectionCurves
       q.g1_constraint_degrees = std::max(q.g1_constraint_degrees, angle);
     }
   }
-  q.g0_rms = std::sqrt(sum2 / std::max(count, 1));
+  q.g0_rms = std::sqrt(sum2 / std::max(2 * samples * net.pieces(), 1));
   q.energy = shape_energy(net, weights);
   return q;
 }
