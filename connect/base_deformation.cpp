@@ -1,6 +1,7 @@
 #include "connect/base_deformation.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <optional>
 #include <set>
 
@@ -25,7 +26,7 @@ namespace {
 
 using geom::NurbsSurface;
 
-// How far the curve conditions outweigh the energy (relative to their traces).
+// How far the curve conditions outweigh the energy (relative to their diagonals, see penalty).
 constexpr double kPenalty = 1e3;
 using geom::Vec2;
 using geom::Vec3;
@@ -100,6 +101,24 @@ struct Gram {
   Eigen::MatrixXd moments;
 };
 
+// The weight of the curve's conditions against the energy: the constrained minimum in the
+// limit, and directions the curve hardly sees are left to the energy instead of being fitted to
+// rounding errors (a hard constraint would send their control points away). kPenalty times the
+// ratio of the two's diagonals over the control points the curve reaches: over the whole net,
+// the refined spans' stiff energy inflated it round by round (to 1e14 on the rational half
+// cylinder, BaseDeformation.ACylindersQuarterKnotStaysSmooth) until rounding, not the net,
+// decided the gap.
+double penalty(const Eigen::SparseMatrix<double>& a, const Eigen::SparseMatrix<double>& g) {
+  double energy = 0.0, conditions = 0.0;
+  for (int k = 0; k < g.outerSize(); ++k) {
+    const double c = g.coeff(k, k);
+    if (!(c > 0.0)) continue;
+    energy += a.coeff(k, k);
+    conditions += c;
+  }
+  return kPenalty * energy / std::max(conditions, 1e-300);
+}
+
 // Consecutive quadrature points mostly fall in one knot span: its basis functions' products are
 // summed in a dense block and written out once per run of points in it.
 struct SpanBlock {
@@ -158,13 +177,15 @@ constexpr double kHeldShare = 0.01;
 Gap measure_gap(const NurbsSurface& s, const std::vector<CurveSample>& samples, double tolerance,
                 const std::vector<char>& held) {
   const int p = s.degree_u(), q = s.degree_v(), cv = s.count_v();
-  auto midpoints = [](const std::vector<double>& knots, int first, int last, std::set<double>& out) {
+  // Spans first .. last each cut into `pieces` equal ones.
+  auto cut = [](const std::vector<double>& knots, int first, int last, int pieces, std::set<double>& out) {
     for (int k = first; k <= last; ++k) {
       const double a = knots[static_cast<std::size_t>(k)], b = knots[static_cast<std::size_t>(k) + 1];
-      if (b > a) out.insert(0.5 * (a + b));
+      for (int m = 1; m < pieces && b > a; ++m) out.insert(a + (b - a) * m / pieces);
     }
   };
   Gap g;
+  const double halving_gain = std::ldexp(1.0, std::max(p, q) + 1);
   std::vector<double> nu(static_cast<std::size_t>(p) + 1), nv(static_cast<std::size_t>(q) + 1);
   for (const CurveSample& sample : samples) {
     const Vec2& uv = sample.uv;
@@ -173,8 +194,12 @@ Gap measure_gap(const NurbsSurface& s, const std::vector<CurveSample>& samples, 
     if (e <= tolerance) continue;
     const int su = geom::find_span(s.knots_u(), p, uv.x());
     const int sv = geom::find_span(s.knots_v(), q, uv.y());
-    midpoints(s.knots_u(), su, su, g.refine_u);
-    midpoints(s.knots_v(), sv, sv, g.refine_v);
+    // Halving a span cuts the gap there by 2^(degree + 1) at best (h^4 for a cubic): farther
+    // above the tolerance than that, one halving cannot be enough and the span is cut in four,
+    // which saves a round on the larger net.
+    const int pieces = e > halving_gain * tolerance ? 4 : 2;
+    cut(s.knots_u(), su, su, pieces, g.refine_u);
+    cut(s.knots_v(), sv, sv, pieces, g.refine_v);
     // The held points' share of the surface there (polynomial basis, enough to tell).
     geom::basis_functions(s.knots_u(), su, p, uv.x(), nu.data());
     geom::basis_functions(s.knots_v(), sv, q, uv.y(), nv.data());
@@ -188,8 +213,8 @@ Gap measure_gap(const NurbsSurface& s, const std::vector<CurveSample>& samples, 
     for (int i = su - p; i <= su; ++i) {
       for (int j = sv - q; j <= sv; ++j) {
         const char why = held[static_cast<std::size_t>(i * cv + j)];
-        if (why & kAcrossU) midpoints(s.knots_u(), i, i + p, g.refine_u);
-        if (why & kAcrossV) midpoints(s.knots_v(), j, j + q, g.refine_v);
+        if (why & kAcrossU) cut(s.knots_u(), i, i + p, 2, g.refine_u);
+        if (why & kAcrossV) cut(s.knots_v(), j, j + q, 2, g.refine_v);
       }
     }
   }
@@ -493,10 +518,7 @@ DeformedBase deform_to_contain(const NurbsSurface& surface, const geom::NurbsCur
     const Eigen::SparseMatrix<double> a = thin_plate_matrix(refined, options.weights);
     const Gram g = gram_conditions(refined, quadrature);
     const Eigen::MatrixXd x0 = control_points(refined);
-    // The conditions as a penalty weighted far above the energy: the constrained minimum in the
-    // limit, and directions the curve hardly sees are left to the energy instead of being
-    // fitted to rounding errors (a hard constraint would send their control points away).
-    const double mu = kPenalty * a.diagonal().sum() / std::max(g.g.diagonal().sum(), 1e-300);
+    const double mu = penalty(a, g.g);
     // The right-hand side over displacements from x0: K (x - x0) = mu (m - G x0).
     const Eigen::MatrixXd r = mu * (g.moments - g.g * x0);
     const std::vector<char> band = band_around(surface, refined, quadrature, g.g, options.margin);
