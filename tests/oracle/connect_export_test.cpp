@@ -20,6 +20,8 @@ const TrimmedPatch& only_face(const Model& m) { return m.open_shells.at(0).patch
 
 constexpr double kTolerance = 1e-6;
 
+Model example_model(const std::string& name) { return load_text(std::string(BREP_EXAMPLES_DATA) + "/" + name, 1e-7); }
+
 // The connected shell written to STEP: OCCT finds it valid, three faces open along two loops
 // (`open`); the file read back.
 Model exported_and_read_back(Solid shell, const std::string& name, const std::string& open) {
@@ -37,9 +39,8 @@ Model exported_and_read_back(Solid shell, const std::string& name, const std::st
 }
 
 TEST(ConnectExport, TheConnectedShellIsValidForOcct) {
-  const std::string data = BREP_EXAMPLES_DATA;
-  const Model lower = load_text(data + "/connect_lower.btx", 1e-7);
-  const Model upper = load_text(data + "/connect_upper.btx", 1e-7);
+  const Model lower = example_model("connect_lower.btx");
+  const Model upper = example_model("connect_upper.btx");
   const TrimmedPatch& a = only_face(lower);
   const TrimmedPatch& b = only_face(upper);
   const connect::Connection c = connect::connect_faces(connect::base_face(a, 1, 8, "lower"), connect::base_face(b, 1, 8, "upper"));
@@ -52,9 +53,8 @@ TEST(ConnectExport, TheConnectedShellIsValidForOcct) {
 TEST(ConnectExport, AConnectedTubeKeepsItsObliqueLowerEndAndIsValidForOcct) {
   // The tube's wall (examples/data/connect_tube.btx): its loop is both ends and the seam twice,
   // its lower end a polygon cut obliquely; the upper end, facing the sheet's hole, is connected.
-  const std::string data = BREP_EXAMPLES_DATA;
-  const Model tube = load_text(data + "/connect_tube.btx", 1e-7);
-  const Model upper = load_text(data + "/connect_upper.btx", 1e-7);
+  const Model tube = example_model("connect_tube.btx");
+  const Model upper = example_model("connect_upper.btx");
   const TrimmedPatch& wall = only_face(tube);
   const TrimmedPatch& sheet = only_face(upper);
   const auto [a, b] = connect::facing(connect::ends_around(wall, 0, 8), {connect::base_face(sheet, 1, 8, "upper")});
