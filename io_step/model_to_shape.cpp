@@ -439,10 +439,7 @@ void started_where_occt_classifies_it(std::vector<TopoDS_Shell>& shells) {
     classifiers[i]->Perform(p.point, p.tolerance);
     return classifiers[i]->State() != TopAbs_OUT;
   };
-  auto by_rays = [&](std::size_t i, const NestingPoint& p) {
-    const std::optional<bool> inside = inside_by_rays(shells[i], p.point, p.tolerance);
-    return inside && (hole[i] ? !*inside : *inside);
-  };
+  auto by_rays = [&](std::size_t i, const NestingPoint& p) { return in_shell_solid_by_rays(shells[i], hole[i], p); };
   for (std::size_t j = 1; j < shells.size(); ++j) {
     const std::optional<NestingPoint> p = nesting_point(shells[j]);
     if (!p) continue;

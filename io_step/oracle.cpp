@@ -108,8 +108,7 @@ bool shells_nest_by_rays(const TopoDS_Shape& solid) {
   struct Shell {
     TopoDS_Shape shape;
     bool hole = false;
-    gp_Pnt point;
-    double tol = 0.0;
+    NestingPoint point;
   };
   std::vector<Shell> shells;
   for (TopoDS_Iterator it(solid); it.More(); it.Next()) {
@@ -125,17 +124,12 @@ bool shells_nest_by_rays(const TopoDS_Shape& solid) {
     sh.hole = classifier.State() == TopAbs_IN;
     const std::optional<NestingPoint> point = nesting_point(sh.shape);
     if (!point) return false;
-    sh.point = point->point;
-    sh.tol = point->tolerance;
+    sh.point = *point;
     shells.push_back(sh);
   }
   for (std::size_t i = 0; i < shells.size(); ++i) {
     for (std::size_t j = i + 1; j < shells.size(); ++j) {
-      const std::optional<bool> inside = inside_by_rays(shells[i].shape, shells[j].point, shells[j].tol);
-      if (!inside) return false;
-      // A hole's solid is the space outside its shell.
-      const bool out = shells[i].hole ? *inside : !*inside;
-      if (out) return false;
+      if (!in_shell_solid_by_rays(shells[i].shape, shells[i].hole, shells[j].point)) return false;
     }
   }
   return true;

@@ -36,8 +36,9 @@ constexpr double kRayDirections[][3] = {{0.3, 0.5, 0.8},     {-0.6, 0.2, 0.77}, 
 // Rays needed to agree, of those that cross the shell cleanly (not at an edge, not tangent).
 constexpr int kAgreeingRays = 5;
 
-}  // namespace
-
+// Whether p lies inside the closed shell, by the parity of crossings of rays from it in seven
+// directions; nullopt where fewer than five cross cleanly (not at an edge, not tangent) or they
+// disagree.
 std::optional<bool> inside_by_rays(const TopoDS_Shape& shell, const gp_Pnt& p, double tol) {
   IntCurvesFace_ShapeIntersector rays;
   rays.Load(shell, tol);
@@ -59,6 +60,13 @@ std::optional<bool> inside_by_rays(const TopoDS_Shape& shell, const gp_Pnt& p, d
   if (inside >= kAgreeingRays && outside == 0) return true;
   if (outside >= kAgreeingRays && inside == 0) return false;
   return std::nullopt;
+}
+
+}  // namespace
+
+bool in_shell_solid_by_rays(const TopoDS_Shape& shell, bool hole, const NestingPoint& p) {
+  const std::optional<bool> inside = inside_by_rays(shell, p.point, p.tolerance);
+  return inside && *inside != hole;
 }
 
 }  // namespace brep::io

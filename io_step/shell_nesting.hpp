@@ -22,9 +22,10 @@ struct NestingPoint {
 };
 std::optional<NestingPoint> nesting_point(const TopoDS_Shape& shell);
 
-// Whether p lies inside the closed shell, by the parity of crossings of rays from it in seven
-// directions; nullopt where fewer than five cross cleanly (not at an edge, not tangent) or they
-// disagree.
-std::optional<bool> inside_by_rays(const TopoDS_Shape& shell, const gp_Pnt& p, double tol);
+// Whether rays confirm that p lies in the solid the closed shell bounds: inside it, or outside
+// it for a hole's shell (`hole`: the infinite point classifies IN), by the parity of crossings
+// of rays from p in seven directions. False where fewer than five cross cleanly (not at an edge,
+// not tangent) or they disagree.
+bool in_shell_solid_by_rays(const TopoDS_Shape& shell, bool hole, const NestingPoint& p);
 
 }  // namespace brep::io
