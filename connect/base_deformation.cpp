@@ -119,21 +119,43 @@ double penalty(const Eigen::SparseMatrix<double>& a, const Eigen::SparseMatrix<d
   return kPenalty * energy / std::max(conditions, 1e-300);
 }
 
-// Consecutive quadrature points mostly fall in one knot span: its basis functions' products are
-// summed in a dense block and written out once per run of points in it.
-struct SpanBlock {
-  std::vector<int> index;
-  Eigen::MatrixXd products;
-
-  void flush(std::vector<Eigen::Triplet<double>>& t) {
-    for (std::size_t x = 0; x < index.size(); ++x) {
-      for (std::size_t y = 0; y < index.size(); ++y) {
-        const double p = products(static_cast<Eigen::Index>(x), static_cast<Eigen::Index>(y));
-        if (p != 0.0) t.emplace_back(index[x], index[y], p);
+// Consecutive quadrature points mostly fall in one knot span: the values of its basis functions
+// there are gathered, row by point, and their weighted products summed once per run of points
+// in it (one matrix product, not a rank-one update per point).
+class SpanRun {
+ public:
+  const std::vector<int>& index() const { return index_; }
+  void start(const std::vector<int>& index) {
+    index_ = index;
+    values_.clear();
+    weighted_points_.clear();
+    weights_.clear();
+  }
+  void add(const RationalBasis& r, const CurveSample& sample) {
+    values_.insert(values_.end(), r.value.begin(), r.value.end());
+    weights_.push_back(sample.weight);
+    for (int c = 0; c < 3; ++c) weighted_points_.push_back(sample.weight * sample.point[c]);
+  }
+  void flush(std::vector<Eigen::Triplet<double>>& t, Eigen::MatrixXd& moments) const {
+    const Eigen::Index m = static_cast<Eigen::Index>(index_.size()), n = static_cast<Eigen::Index>(weights_.size());
+    if (n == 0) return;
+    using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+    const Eigen::Map<const RowMajor> v(values_.data(), n, m);
+    const Eigen::Map<const RowMajor> wp(weighted_points_.data(), n, 3);
+    const Eigen::Map<const Eigen::VectorXd> w(weights_.data(), n);
+    const Eigen::MatrixXd products = v.transpose() * w.asDiagonal() * v;
+    const Eigen::MatrixXd pulled = v.transpose() * wp;
+    for (Eigen::Index x = 0; x < m; ++x) {
+      moments.row(index_[static_cast<std::size_t>(x)]) += pulled.row(x);
+      for (Eigen::Index y = 0; y < m; ++y) {
+        if (products(x, y) != 0.0) t.emplace_back(index_[static_cast<std::size_t>(x)], index_[static_cast<std::size_t>(y)], products(x, y));
       }
     }
-    index.clear();
   }
+
+ private:
+  std::vector<int> index_;
+  std::vector<double> values_, weighted_points_, weights_;
 };
 
 Gram gram_conditions(const NurbsSurface& s, const std::vector<CurveSample>& samples) {
@@ -141,21 +163,16 @@ Gram gram_conditions(const NurbsSurface& s, const std::vector<CurveSample>& samp
   std::vector<Eigen::Triplet<double>> t;
   Gram out{.g = Eigen::SparseMatrix<double>(n, n), .moments = Eigen::MatrixXd::Zero(n, 3)};
   RationalBasis r;
-  SpanBlock block;
+  SpanRun run;
   for (const CurveSample& sample : samples) {
     rational_basis_values(s, sample.uv.x(), sample.uv.y(), r);
-    if (block.index != r.index) {
-      block.flush(t);
-      block.index = r.index;
-      block.products.setZero(static_cast<Eigen::Index>(r.index.size()), static_cast<Eigen::Index>(r.index.size()));
+    if (run.index() != r.index) {
+      run.flush(t, out.moments);
+      run.start(r.index);
     }
-    const Eigen::Map<const Eigen::VectorXd> value(r.value.data(), static_cast<Eigen::Index>(r.value.size()));
-    block.products.noalias() += sample.weight * value * value.transpose();
-    for (std::size_t x = 0; x < r.index.size(); ++x) {
-      out.moments.row(r.index[x]) += sample.weight * r.value[x] * sample.point.transpose();
-    }
+    run.add(r, sample);
   }
-  block.flush(t);
+  run.flush(t, out.moments);
   out.g.setFromTriplets(t.begin(), t.end());
   return out;
 }
@@ -245,25 +262,35 @@ Eigen::MatrixXd free_minimum(const Eigen::SparseMatrix<double>& k, const Eigen::
   return x;
 }
 
-// The same in blocks of the net's shorter rows (BlockBandCholesky), K over a net of `rows` x
-// `columns` unknowns: unknown i * columns + j is in row i, or, where the net is longer the
-// other way, renumbered j * rows + i.
-Eigen::MatrixXd net_minimum(int rows, int columns, const Eigen::SparseMatrix<double>& k, const Eigen::MatrixXd& f) {
-  auto solved = [](const Eigen::SparseMatrix<double>& m, int block, const Eigen::MatrixXd& rhs) {
-    const BlockBandCholesky solver(m, block);
+// The same in blocks of the net's rows (BlockBandCholesky), K over some of the unknowns of a
+// net of `rows` x `columns` (`unknowns`, ascending; unknown i * columns + j is in row i), in
+// rows along the net's shorter side: where the net is longer the other way they are renumbered
+// by j, then i.
+Eigen::MatrixXd net_minimum(int rows, int columns, const std::vector<int>& unknowns, const Eigen::SparseMatrix<double>& k,
+                            const Eigen::MatrixXd& f) {
+  const bool turned = columns > rows;
+  auto block_of = [&](int unknown) { return turned ? unknown % columns : unknown / columns; };
+  std::vector<int> sizes(static_cast<std::size_t>(turned ? columns : rows), 0);
+  for (int u : unknowns) ++sizes[static_cast<std::size_t>(block_of(u))];
+  auto solved = [&](const Eigen::SparseMatrix<double>& m, const Eigen::MatrixXd& rhs) {
+    const BlockBandCholesky solver(m, sizes);
     if (!solver.ok()) {
       throw Error(ErrorCode::kSingular, "deforming a base surface: the energy and curve conditions are singular");
     }
     return solver.solve(rhs);
   };
-  if (columns <= rows) return solved(k, columns, f);
-  Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> turn(rows * columns);
-  for (int i = 0; i < rows; ++i) {
-    for (int j = 0; j < columns; ++j) turn.indices()[i * columns + j] = j * rows + i;
-  }
-  Eigen::SparseMatrix<double> turned;
-  turned = k.twistedBy(turn);
-  return turn.inverse() * solved(turned, rows, turn * f);
+  if (!turned) return solved(k, f);
+  const int n = static_cast<int>(unknowns.size());
+  std::vector<int> order(static_cast<std::size_t>(n));
+  for (int x = 0; x < n; ++x) order[static_cast<std::size_t>(x)] = x;
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+    return block_of(unknowns[static_cast<std::size_t>(a)]) < block_of(unknowns[static_cast<std::size_t>(b)]);
+  });
+  Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> turn(n);
+  for (int x = 0; x < n; ++x) turn.indices()[order[static_cast<std::size_t>(x)]] = x;
+  Eigen::SparseMatrix<double> turned_k;
+  turned_k = k.twistedBy(turn);
+  return turn.inverse() * solved(turned_k, turn * f);
 }
 
 // The control points the deformation may move (1, numbered i * count_v + j): those of the
@@ -396,46 +423,59 @@ double distance_along(const NurbsSurface& a, const NurbsSurface& b, const std::v
   return m;
 }
 
-// The system (A + mu G) d = r over displacements with the unknowns that are not free held at
-// zero (their rows and columns replaced by the identity's), in one pass over the columns: its
-// structure stays the net's. G may be empty (A is then the whole matrix).
+// The system (A + mu G) d = r over displacements, over the free unknowns only (the others held
+// at zero), built in one pass over the columns. G may be empty (A is then the whole matrix).
 struct Confined {
   Eigen::SparseMatrix<double> k;
   Eigen::MatrixXd r;
+  std::vector<int> unknowns;  // the free ones, ascending: row x of k and r is unknown unknowns[x]
+
+  // The displacements of all n unknowns, given those of the free ones.
+  Eigen::MatrixXd expanded(Eigen::Index n, const Eigen::MatrixXd& d) const {
+    Eigen::MatrixXd out = Eigen::MatrixXd::Zero(n, d.cols());
+    for (std::size_t x = 0; x < unknowns.size(); ++x) out.row(unknowns[x]) = d.row(static_cast<Eigen::Index>(x));
+    return out;
+  }
 };
-Confined confined(const Eigen::SparseMatrix<double>& a, const Eigen::SparseMatrix<double>& g, double mu, Eigen::MatrixXd r,
+Confined confined(const Eigen::SparseMatrix<double>& a, const Eigen::SparseMatrix<double>& g, double mu, const Eigen::MatrixXd& r,
                   const std::vector<char>& free) {
   using Iterator = Eigen::SparseMatrix<double>::InnerIterator;
   const bool with_g = g.nonZeros() > 0;
-  Eigen::SparseMatrix<double> k(a.rows(), a.cols());
-  k.reserve(a.nonZeros() + a.cols());
-  for (Eigen::Index c = 0; c < a.outerSize(); ++c) {
-    k.startVec(c);
-    if (!free[static_cast<std::size_t>(c)]) {
-      k.insertBack(c, c) = 1.0;
-      r.row(c).setZero();
-      continue;
-    }
+  Confined out;
+  std::vector<int> place(free.size(), -1);
+  for (std::size_t c = 0; c < free.size(); ++c) {
+    if (!free[c]) continue;
+    place[c] = static_cast<int>(out.unknowns.size());
+    out.unknowns.push_back(static_cast<int>(c));
+  }
+  const Eigen::Index n = static_cast<Eigen::Index>(out.unknowns.size());
+  out.k.resize(n, n);
+  out.r.resize(n, r.cols());
+  for (Eigen::Index x = 0; x < n; ++x) out.r.row(x) = r.row(out.unknowns[static_cast<std::size_t>(x)]);
+  for (Eigen::Index x = 0; x < n; ++x) {
+    const int c = out.unknowns[static_cast<std::size_t>(x)];
+    out.k.startVec(x);
     // Both columns' rows ascend: merged.
-    Iterator x(a, c);
-    std::optional<Iterator> y;
-    if (with_g) y.emplace(g, c);
-    while (x || (y && *y)) {
-      const Eigen::Index row = !x ? y->row() : (!(y && *y) ? x.row() : std::min(x.row(), y->row()));
+    Iterator p(a, c);
+    std::optional<Iterator> q;
+    if (with_g) q.emplace(g, c);
+    while (p || (q && *q)) {
+      const Eigen::Index row = !p ? q->row() : (!(q && *q) ? p.row() : std::min(p.row(), q->row()));
       double value = 0.0;
-      if (x && x.row() == row) {
-        value += x.value();
-        ++x;
+      if (p && p.row() == row) {
+        value += p.value();
+        ++p;
       }
-      if (y && *y && y->row() == row) {
-        value += mu * y->value();
-        ++*y;
+      if (q && *q && q->row() == row) {
+        value += mu * q->value();
+        ++*q;
       }
-      if (free[static_cast<std::size_t>(row)]) k.insertBack(row, c) = value;
+      const int y = place[static_cast<std::size_t>(row)];
+      if (y >= 0) out.k.insertBack(y, x) = value;
     }
   }
-  k.finalize();
-  return {.k = std::move(k), .r = std::move(r)};
+  out.k.finalize();
+  return out;
 }
 
 // The same confined to the band, with the control points at knots of full multiplicity
@@ -448,12 +488,12 @@ Eigen::MatrixXd smooth_minimum(const NurbsSurface& s, const Eigen::SparseMatrix<
   const std::vector<char> free = free_unknowns(m.map, band, held);
   if (m.empty()) {
     const Confined c = confined(a, g.g, mu, r, free);
-    return x0 + net_minimum(s.count_u(), s.count_v(), c.k, c.r);
+    return x0 + c.expanded(a.rows(), net_minimum(s.count_u(), s.count_v(), c.unknowns, c.k, c.r));
   }
   const Eigen::SparseMatrix<double> mt = m.map.transpose();
   const Eigen::SparseMatrix<double> k = a + mu * g.g;
   const Confined c = confined(mt * k * m.map, {}, 0.0, mt * r, free);
-  return x0 + m.map * net_minimum(m.rows, m.columns, c.k, c.r);
+  return x0 + m.map * c.expanded(m.map.cols(), net_minimum(m.rows, m.columns, c.unknowns, c.k, c.r));
 }
 
 // The same over the displacements an unrolled surface can take and stay one closed face
@@ -465,7 +505,7 @@ Eigen::MatrixXd unrolled_minimum(const NurbsSurface& s, const Eigen::SparseMatri
   const Eigen::SparseMatrix<double> mt = m.transpose();
   const Eigen::SparseMatrix<double> k = a + mu * g.g;
   const Confined c = confined(mt * k * m, {}, 0.0, mt * r, free_unknowns(m, band, held));
-  return x0 + m * free_minimum(c.k, c.r);
+  return x0 + m * c.expanded(m.cols(), free_minimum(c.k, c.r));
 }
 
 // Refining where the curve crosses, midpoints of those spans, on the twin copy too for an

@@ -1,6 +1,7 @@
 #include "connect/blend_optimization.hpp"
 
 #include <algorithm>
+#include <array>
 #include <numeric>
 #include <utility>
 #include <vector>
@@ -54,45 +55,58 @@ BlendEnergy blend_energy(const BlendNet& initial, const Unknowns& x, const Eigen
   const int local = 4 * rows, slots = 7 * inner;
   std::vector<double> band(static_cast<std::size_t>(n) * static_cast<std::size_t>(slots), 0.0);
   BlendEnergy out{.matrix = Eigen::SparseMatrix<double>(n, n), .linear = Eigen::MatrixXd::Zero(n, 3)};
+  // The local matrix's entries between free rows, with the band slot each goes to: the same for
+  // every blend.
+  struct Entry {
+    int r, slot;
+    double value;
+  };
+  std::vector<Entry> entries_of_free;
+  for (int r = 0; r < local; ++r) {
+    if (!x.free(r % rows)) continue;
+    for (int c = 0; c < local; ++c) {
+      if (x.free(c % rows)) entries_of_free.push_back({r, (c / rows - r / rows + 3) * inner + c % rows - 1, full(r, c)});
+    }
+  }
   Eigen::MatrixXd moving(local, 3), fixed(local, 3);
+  std::vector<int> unknown_of(static_cast<std::size_t>(local), -1);
   for (int i = 0; i < initial.pieces(); ++i) {
     for (int r = 0; r < local; ++r) {
       const int row = r % rows, column = 3 * i + r / rows;
+      unknown_of[static_cast<std::size_t>(r)] = x.free(row) ? x.of(column, row) : -1;
       moving.row(r) = x.free(row) ? Eigen::RowVector3d(x0.row(x.of(column, row))) : Eigen::RowVector3d::Zero();
       fixed.row(r) = x.free(row) ? Eigen::RowVector3d::Zero() : Eigen::RowVector3d(initial.at(column, row).transpose());
     }
     Eigen::MatrixXd pull = towards_x0 * moving;
     if (of_shape) pull.noalias() -= shape * fixed;
     for (int r = 0; r < local; ++r) {
-      if (!x.free(r % rows)) continue;
-      const int unknown = x.of(3 * i + r / rows, r % rows);
-      out.linear.row(unknown) += pull.row(r);
-      double* slot = &band[static_cast<std::size_t>(unknown) * static_cast<std::size_t>(slots)];
-      for (int c = 0; c < local; ++c) {
-        if (x.free(c % rows)) slot[(c / rows - r / rows + 3) * inner + c % rows - 1] += full(r, c);
-      }
+      if (unknown_of[static_cast<std::size_t>(r)] >= 0) out.linear.row(unknown_of[static_cast<std::size_t>(r)]) += pull.row(r);
+    }
+    for (const Entry& e : entries_of_free) {
+      band[static_cast<std::size_t>(unknown_of[static_cast<std::size_t>(e.r)]) * static_cast<std::size_t>(slots) +
+           static_cast<std::size_t>(e.slot)] += e.value;
     }
   }
-  // Column by column (A is symmetric: column k is row k), rows in order; on a ring of fewer
-  // than 7 columns two slots can name one unknown.
+  // Column by column (A is symmetric: column k is row k), rows in order: the seven neighbouring
+  // columns sorted by index (they wrap where the ring closes). On a ring of fewer than 7 columns
+  // two of them can be one column: their slots are summed.
   out.matrix.reserve(static_cast<Eigen::Index>(n) * slots);
-  std::vector<std::pair<int, double>> entries;
+  std::array<std::pair<int, int>, 7> neighbours;  // (column, dc + 3)
   for (int k = 0; k < n; ++k) {
-    entries.clear();
-    for (int dc = -3; dc <= 3; ++dc) {
-      for (int row = 1; row <= inner; ++row) {
-        const double value = band[static_cast<std::size_t>(k) * static_cast<std::size_t>(slots) +
-                                  static_cast<std::size_t>((dc + 3) * inner + row - 1)];
-        if (value != 0.0) entries.emplace_back(x.of(k / inner + dc, row), value);
-      }
-    }
-    std::sort(entries.begin(), entries.end());
+    const int column = k / inner;
+    for (int dc = -3; dc <= 3; ++dc) neighbours[static_cast<std::size_t>(dc + 3)] = {((column + dc) % x.columns + x.columns) % x.columns, dc + 3};
+    std::sort(neighbours.begin(), neighbours.end());
+    const double* slot = &band[static_cast<std::size_t>(k) * static_cast<std::size_t>(slots)];
     out.matrix.startVec(k);
-    for (std::size_t e = 0; e < entries.size(); ++e) {
-      if (e > 0 && entries[e].first == entries[e - 1].first) continue;
-      double value = entries[e].second;
-      for (std::size_t d = e + 1; d < entries.size() && entries[d].first == entries[e].first; ++d) value += entries[d].second;
-      out.matrix.insertBack(entries[e].first, k) = value;
+    for (std::size_t a = 0; a < neighbours.size(); ++a) {
+      if (a > 0 && neighbours[a].first == neighbours[a - 1].first) continue;
+      for (int row = 1; row <= inner; ++row) {
+        double value = 0.0;
+        for (std::size_t b = a; b < neighbours.size() && neighbours[b].first == neighbours[a].first; ++b) {
+          value += slot[neighbours[b].second * inner + row - 1];
+        }
+        if (value != 0.0) out.matrix.insertBack(x.of(neighbours[a].first, row), k) = value;
+      }
     }
   }
   out.matrix.finalize();
@@ -153,21 +167,33 @@ OptimizedBlends optimize_blends(const BlendNet& initial, const ConnectionCurves&
     f.row(k) += hold * x0.row(k);
   }
 
-  // Constraints, with a name for each.
+  // Constraints, with what each is (named only when one fails: thousands of names formatted
+  // would cost more than the solve's checks).
+  struct Condition {
+    bool c1;
+    int piece_or_side, row;  // C1: blend j and row l; G1: face side
+    double t;                // G1: the curve parameter
+  };
   std::vector<Eigen::Triplet<double>> b;
   std::vector<Vec3> rhs;
-  std::vector<std::string> names;
-  auto add = [&](std::vector<std::pair<int, double>> terms, const Vec3& value, std::string name) {
+  std::vector<Condition> conditions;
+  auto add = [&](std::initializer_list<std::pair<int, double>> terms, const Vec3& value, const Condition& condition) {
     for (auto [k, coefficient] : terms) b.emplace_back(static_cast<int>(rhs.size()), k, coefficient);
     rhs.push_back(value);
-    names.push_back(std::move(name));
+    conditions.push_back(condition);
+  };
+  auto name = [&](int r) {
+    const Condition& c = conditions[static_cast<std::size_t>(r)];
+    return c.c1 ? fmt::format("interior C1 between blends {} and {} at row {}",
+                              (c.piece_or_side + initial.pieces() - 1) % initial.pieces(), c.piece_or_side, c.row)
+                : fmt::format("G1 to face {} at t = {:.4g}", c.piece_or_side, c.t);
   };
   const double across = 3.0 * initial.spans_v();  // d/dv at v = 0 is 3 spans_v (Q1 - Q0)
   for (int j = 0; j < initial.pieces(); ++j) {
     const int c = 3 * j;
     for (int l = 1; l <= x.inner(); ++l) {
       add({{x.of(c - 1, l), 1.0}, {x.of(c + 1, l), 1.0}, {x.of(c, l), -2.0}}, Vec3::Zero(),
-          fmt::format("interior C1 between blends {} and {} at row {}", (j + initial.pieces() - 1) % initial.pieces(), j, l));
+          {.c1 = true, .piece_or_side = j, .row = l, .t = 0.0});
     }
   }
   // G1 where the seed puts it: at the images of the boundary control points of every segment's
@@ -181,7 +207,7 @@ OptimizedBlends optimize_blends(const BlendNet& initial, const ConnectionCurves&
       const Vec3 v = outward_derivative(bases[static_cast<std::size_t>(side)], curves.base[static_cast<std::size_t>(side)], g1_at[k]);
       const double w = side == 0 ? tension.w1 : tension.w2;
       add({{x.of(column, row), 1.0}}, initial.at(column, edge) + w / across * v,
-          fmt::format("G1 to face {} at t = {:.4g}", side, g1_at[k]));
+          {.c1 = false, .piece_or_side = side, .row = row, .t = g1_at[k]});
     }
   }
   Eigen::SparseMatrix<double> bm(static_cast<Eigen::Index>(rhs.size()), x.count());
@@ -193,7 +219,7 @@ OptimizedBlends optimize_blends(const BlendNet& initial, const ConnectionCurves&
   // check below stands guard.
   const ConstrainedSolution s =
       constrained_quadratic_minimum(a, f, bm, bv, {.dependence = 0.0, .residual = 1e-9},
-                                    [&](int r) { return names[static_cast<std::size_t>(r)]; });
+                                    name);
   // The displacement's energy, the hold left out.
   const Eigen::MatrixXd moved = s.x - x0;
   double held_energy = 0.0;

@@ -3,7 +3,8 @@
 // blocks of one net row each. Energies and conditions on a degree-p net couple a row of control
 // points only with the p rows on either side, so the matrix is block-banded and so is its factor;
 // dense blocks go at the speed of Eigen's matrix products, several times a simplicial sparse
-// factorisation's on the same band (which also fills it).
+// factorisation's on the same band (which also fills it). Rows may differ in size: a deformation
+// confined to the control points near a curve keeps only those of each net row.
 
 #include <vector>
 
@@ -14,8 +15,10 @@ namespace brep::connect {
 
 class BlockBandCholesky {
  public:
-  // `a`: n x n with n a multiple of `block`, unknown r in block row r / block; only its lower
-  // block band is read, the band's width taken from the entries themselves.
+  // `a`: n x n, unknowns numbered block row by block row, `sizes` the rows' sizes (summing to
+  // n; a row may be empty); only the lower block band is read, its width taken from the entries.
+  BlockBandCholesky(const Eigen::SparseMatrix<double>& a, const std::vector<int>& sizes);
+  // All rows of `block` unknowns (n a multiple of it).
   BlockBandCholesky(const Eigen::SparseMatrix<double>& a, int block);
 
   // False when a pivot block is not positive definite (to rounding): nothing can be solved.
@@ -32,7 +35,8 @@ class BlockBandCholesky {
   }
   void factorize();
 
-  int block_ = 0, rows_ = 0, width_ = 0;
+  int rows_ = 0, width_ = 0;
+  std::vector<int> start_;  // first unknown of each block row, and n at the end
   bool ok_ = false;
   std::vector<Eigen::MatrixXd> blocks_;  // L(i, j) for i - width <= j <= i, row by row
 };

@@ -164,10 +164,47 @@ std::optional<Elimination> eliminate(const Sparse& b_matrix, const Eigen::Matrix
   return out;
 }
 
+// M^T A M, a column at a time through a dense accumulator: M is mostly the identity's columns
+// (a few unknowns solved for), so each column of the product gathers a few of A's; Eigen's
+// general product (two passes, each sorting) took as long as the factorisation.
+Sparse reduced_matrix(const Sparse& a, const Sparse& m) {
+  const Eigen::SparseMatrix<double, Eigen::RowMajor> rows = m;
+  const Eigen::Index n = m.cols();
+  Sparse out(n, n);
+  std::vector<double> sum(static_cast<std::size_t>(n), 0.0);
+  std::vector<char> seen(static_cast<std::size_t>(n), 0);
+  std::vector<int> touched;
+  for (Eigen::Index q = 0; q < n; ++q) {
+    touched.clear();
+    for (Sparse::InnerIterator mq(m, q); mq; ++mq) {
+      for (Sparse::InnerIterator ai(a, mq.row()); ai; ++ai) {
+        const double aq = ai.value() * mq.value();
+        for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator mp(rows, ai.row()); mp; ++mp) {
+          const std::size_t p = static_cast<std::size_t>(mp.col());
+          if (!seen[p]) {
+            seen[p] = 1;
+            touched.push_back(static_cast<int>(p));
+          }
+          sum[p] += mp.value() * aq;
+        }
+      }
+    }
+    std::sort(touched.begin(), touched.end());
+    out.startVec(q);
+    for (int p : touched) {
+      out.insertBack(p, q) = sum[static_cast<std::size_t>(p)];
+      sum[static_cast<std::size_t>(p)] = 0.0;
+      seen[static_cast<std::size_t>(p)] = 0;
+    }
+  }
+  out.finalize();
+  return out;
+}
+
 // min 1/2 x^T A x - f^T x over x = map y + offset.
 Eigen::MatrixXd eliminated_minimum(const Sparse& a, const Eigen::MatrixXd& f, const Elimination& e) {
   const Sparse mt = e.map.transpose();
-  const Sparse reduced = mt * a * e.map;
+  const Sparse reduced = reduced_matrix(a, e.map);
   Eigen::SimplicialLDLT<Sparse> solver(reduced);
   if (solver.info() != Eigen::Success) {
     singular(fmt::format("constraints: the energy is singular on the {} unknowns they leave free", reduced.rows()));

@@ -1,6 +1,8 @@
 #include "connect/initial_blends.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include <Eigen/LU>
 
@@ -17,9 +19,32 @@ using geom::Vec3;
 
 using Patch = std::array<std::array<Vec3, 4>, 4>;  // [column along u][row across]
 
-std::array<Vec3, 4> bezier_of(const geom::NurbsCurve3& c, int i) {
-  const geom::NurbsCurve3 b = geom::bezier_segments(geom::segment(c, i, i + 1)).front();
-  return {b.control_point(0), b.control_point(1), b.control_point(2), b.control_point(3)};
+using Bezier = std::array<Vec3, 4>;
+
+// The cubic Bezier pieces of the curve on [i, i + 1], i < segments: its own pieces, taken apart
+// once, where its knots are those integers (extracting every piece from the whole curve would
+// cost the whole curve each time); else each cut out.
+std::vector<Bezier> unit_beziers(const geom::NurbsCurve3& c, int segments) {
+  std::vector<Bezier> out;
+  const std::vector<geom::BezierPolygon3> pieces = geom::bezier_polygons(c);
+  const bool on_units = c.degree() == 3 && static_cast<int>(pieces.size()) == segments &&
+                        std::all_of(pieces.begin(), pieces.end(), [&, i = 0](const geom::BezierPolygon3& b) mutable {
+                          const bool unit = b.first == i && b.last == i + 1;
+                          ++i;
+                          return unit;
+                        });
+  for (int i = 0; i < segments; ++i) {
+    if (on_units) {
+      const geom::BezierPolygon3& b = pieces[static_cast<std::size_t>(i)];
+      Bezier q;
+      for (std::size_t k = 0; k < 4; ++k) q[k] = b.points[k].head<3>() / b.points[k][3];
+      out.push_back(q);
+      continue;
+    }
+    const geom::NurbsCurve3 b = geom::bezier_segments(geom::segment(c, i, i + 1)).front();
+    out.push_back({b.control_point(0), b.control_point(1), b.control_point(2), b.control_point(3)});
+  }
+  return out;
 }
 
 // The 4 x 4 Bezier patch of segment i, split into thirds along u and refined across, into pieces
@@ -67,6 +92,7 @@ BlendNet initial_blends(const ConnectionCurves& curves, const std::array<NurbsSu
   BlendNet net(kBlendsPerSegment * curves.segments, spans_v);
   const CurveOnBase& c0 = curves.base[0];
   const CurveOnBase& c1 = curves.base[1];
+  const std::vector<Bezier> b0 = unit_beziers(c0.curve, curves.segments), b1 = unit_beziers(c1.curve, curves.segments);
   for (int i = 0; i < curves.segments; ++i) {
     const double mid = i + 0.5;
     const Vec3 v0 = outward_derivative(bases[0], c0, mid);
@@ -77,7 +103,8 @@ BlendNet initial_blends(const ConnectionCurves& curves, const std::array<NurbsSu
     const double sin0 = std::abs(v0.normalized().dot(c0.normal)), sin1 = std::abs(v1.normalized().dot(c1.normal));
     const std::array<double, 4> alpha{0.0, tension.w1 * sin0, 1.0 - tension.w2 * sin1, 1.0};
     const std::array<Vec3, 4> offset{Vec3::Zero(), offset1, offset2, Vec3::Zero()};
-    const std::array<Vec3, 4> p0 = bezier_of(c0.curve, i), p1 = bezier_of(c1.curve, i);
+    const Bezier& p0 = b0[static_cast<std::size_t>(i)];
+    const Bezier& p1 = b1[static_cast<std::size_t>(i)];
     Patch q;
     for (std::size_t j = 0; j < 4; ++j) {
       for (std::size_t l = 0; l < 4; ++l) q[j][l] = (1 - alpha[l]) * p0[j] + alpha[l] * p1[j] + offset[l];
@@ -132,6 +159,7 @@ BlendNet hermite_blends(const ConnectionCurves& curves, const std::array<NurbsSu
   BlendNet net(kBlendsPerSegment * curves.segments, spans_v);
   const CurveOnBase& c0 = curves.base[0];
   const CurveOnBase& c1 = curves.base[1];
+  const std::vector<Bezier> bz0 = unit_beziers(c0.curve, curves.segments), bz1 = unit_beziers(c1.curve, curves.segments);
   for (int i = 0; i < curves.segments; ++i) {
     std::array<Vec3, 4> t0, t1;
     for (int r = 0; r < 4; ++r) {
@@ -139,7 +167,8 @@ BlendNet hermite_blends(const ConnectionCurves& curves, const std::array<NurbsSu
       t1[static_cast<std::size_t>(r)] = -tension.w2 * outward_derivative(bases[1], c1, i + r / 3.0);
     }
     const std::array<Vec3, 4> b0 = cubic_through_thirds(t0), b1 = cubic_through_thirds(t1);
-    const std::array<Vec3, 4> p0 = bezier_of(c0.curve, i), p1 = bezier_of(c1.curve, i);
+    const Bezier& p0 = bz0[static_cast<std::size_t>(i)];
+    const Bezier& p1 = bz1[static_cast<std::size_t>(i)];
     Patch q;
     for (std::size_t j = 0; j < 4; ++j) {
       // Hermite in v to Bezier: the inner rows step a third of the end tangents in.

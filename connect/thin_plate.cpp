@@ -47,25 +47,57 @@ Moments moments_1d(const std::vector<double>& knots, int degree, int count) {
 }
 
 // A polynomial surface's basis is a tensor product: every entry is a sum of products of 1D
-// moments, no 2D quadrature needed.
+// moments, no 2D quadrature needed. Grouped by the u moment, the energy's terms are seven
+// products U_t(i, k) V_t(j, l):
+//   bending u22 v00 + u00 v22 + u11 v11 + (u20 v02 + u02 v20) / 2,
+//   stretching u11 v00 + u00 v11 + (u10 v01 + u01 v10) / 2, spring u00 v00.
+constexpr int kTerms = 7;
+
+// The seven factors of one direction for every pair (i, k), |i - k| <= degree, at
+// ((k * (2 degree + 1)) + i - k + degree) * kTerms: the u side's plain moments, the v side's
+// combined with the weights.
+std::vector<double> factors(const Moments& m, int count, int degree, const EnergyWeights* w) {
+  const int width = 2 * degree + 1;
+  std::vector<double> out(static_cast<std::size_t>(count) * width * kTerms, 0.0);
+  for (int k = 0; k < count; ++k) {
+    for (int i = std::max(0, k - degree); i <= std::min(count - 1, k + degree); ++i) {
+      auto at = [&](int a, int b) { return m[static_cast<std::size_t>(a)][static_cast<std::size_t>(b)](i, k); };
+      double* f = &out[(static_cast<std::size_t>(k) * width + static_cast<std::size_t>(i - k + degree)) * kTerms];
+      if (!w) {
+        const double u[kTerms] = {at(0, 0), at(2, 2), at(1, 1), at(2, 0), at(0, 2), at(1, 0), at(0, 1)};
+        std::copy(u, u + kTerms, f);
+        continue;
+      }
+      const double v[kTerms] = {w->bending * at(2, 2) + w->stretching * at(1, 1) + w->spring * at(0, 0),
+                                w->bending * at(0, 0),
+                                w->bending * at(1, 1) + w->stretching * at(0, 0),
+                                0.5 * w->bending * at(0, 2),
+                                0.5 * w->bending * at(2, 0),
+                                0.5 * w->stretching * at(0, 1),
+                                0.5 * w->stretching * at(1, 0)};
+      std::copy(v, v + kTerms, f);
+    }
+  }
+  return out;
+}
+
 Eigen::SparseMatrix<double> tensor_matrix(const geom::NurbsSurface& s, const EnergyWeights& w) {
   const int cu = s.count_u(), cv = s.count_v(), p = s.degree_u(), q = s.degree_v();
-  const Moments mu = moments_1d(s.knots_u(), p, cu);
-  const Moments mv = moments_1d(s.knots_v(), q, cv);
+  const std::vector<double> fu = factors(moments_1d(s.knots_u(), p, cu), cu, p, nullptr);
+  const std::vector<double> fv = factors(moments_1d(s.knots_v(), q, cv), cv, q, &w);
+  const int wu = 2 * p + 1, wv = 2 * q + 1;
   // Filled column by column, rows in order: no triplets to sort.
   Eigen::SparseMatrix<double> out(cu * cv, cu * cv);
-  out.reserve(static_cast<Eigen::Index>(cu) * cv * (2 * p + 1) * (2 * q + 1));
+  out.reserve(static_cast<Eigen::Index>(cu) * cv * wu * wv);
   for (int k = 0; k < cu; ++k) {
     for (int l = 0; l < cv; ++l) {
       out.startVec(k * cv + l);
       for (int i = std::max(0, k - p); i <= std::min(cu - 1, k + p); ++i) {
-        auto u = [&](int a, int b) { return mu[static_cast<std::size_t>(a)][static_cast<std::size_t>(b)](i, k); };
+        const double* u = &fu[(static_cast<std::size_t>(k) * wu + static_cast<std::size_t>(i - k + p)) * kTerms];
         for (int j = std::max(0, l - q); j <= std::min(cv - 1, l + q); ++j) {
-          auto v = [&](int a, int b) { return mv[static_cast<std::size_t>(a)][static_cast<std::size_t>(b)](j, l); };
-          const double bend = u(2, 2) * v(0, 0) + u(0, 0) * v(2, 2) + u(1, 1) * v(1, 1) +
-                              0.5 * (u(2, 0) * v(0, 2) + u(0, 2) * v(2, 0));
-          const double stretch = u(1, 1) * v(0, 0) + u(0, 0) * v(1, 1) + 0.5 * (u(1, 0) * v(0, 1) + u(0, 1) * v(1, 0));
-          const double value = w.bending * bend + w.stretching * stretch + w.spring * u(0, 0) * v(0, 0);
+          const double* v = &fv[(static_cast<std::size_t>(l) * wv + static_cast<std::size_t>(j - l + q)) * kTerms];
+          double value = 0.0;
+          for (int t = 0; t < kTerms; ++t) value += u[t] * v[t];
           if (value != 0.0) out.insertBack(i * cv + j, k * cv + l) = value;
         }
       }

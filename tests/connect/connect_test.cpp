@@ -230,6 +230,33 @@ TEST(BlockBandCholesky, SolvesLikeADenseCholeskyAndRefusesAnIndefiniteMatrix) {
   EXPECT_THROW(BlockBandCholesky(sparse, 4), Error);  // 45 unknowns are not whole blocks of 4
 }
 
+TEST(BlockBandCholesky, RowsOfDifferentSizesAndEmptyOnesSolveLikeADenseCholesky) {
+  // A deformation confined near a curve keeps a different number of each net row's control
+  // points, none of some rows: blocks of those sizes, coupled two rows apart.
+  const std::vector<int> sizes{3, 0, 5, 2, 0, 0, 4, 1, 6};
+  std::vector<int> row_of;
+  for (std::size_t r = 0; r < sizes.size(); ++r) row_of.insert(row_of.end(), static_cast<std::size_t>(sizes[r]), static_cast<int>(r));
+  const int n = static_cast<int>(row_of.size()), width = 2;
+  std::srand(11);
+  Eigen::MatrixXd dense = Eigen::MatrixXd::Zero(n, n);
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j <= i; ++j) {
+      if (row_of[static_cast<std::size_t>(i)] - row_of[static_cast<std::size_t>(j)] <= width) {
+        dense(i, j) = dense(j, i) = Eigen::internal::random<double>(-1, 1);
+      }
+    }
+  }
+  for (int i = 0; i < n; ++i) dense(i, i) = dense.row(i).cwiseAbs().sum() + 1.0;
+  const BlockBandCholesky factor(Eigen::SparseMatrix<double>(dense.sparseView()), sizes);
+  ASSERT_TRUE(factor.ok());
+  // Rows 1, 4 and 5 are empty: two rows apart in the net are at most two apart without them.
+  EXPECT_EQ(factor.bandwidth(), width);
+  const Eigen::MatrixXd b = Eigen::MatrixXd::Random(n, 3);
+  EXPECT_LE((factor.solve(b) - dense.llt().solve(b)).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_THROW(BlockBandCholesky(Eigen::SparseMatrix<double>(dense.sparseView()), std::vector<int>{3, 5}), Error);
+  EXPECT_THROW(factor.solve(Eigen::MatrixXd::Zero(n - 1, 1)), Error);
+}
+
 TEST(CurveFitToFace, TheTruedCurveHoldsItsFaceAndLiesInItsTangentPlaneAtTheG1Points) {
   const ConnectionCurves c = connection_curves(lower(), upper(), {.eps = 0.2});
   for (int k = 0; k < 2; ++k) {
