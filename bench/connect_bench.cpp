@@ -162,6 +162,11 @@ int main(int argc, char** argv) {
   const connect::Contact loft_contact = connect::measure_contact(lofted, method.curves, bases);
   row("engine: the method (w = 0.5), 1 thread", t_method_1, method_contact, method.quality.energy);
   row("engine: the method (w = 0.5), 2 threads", t_method, method_contact, method.quality.energy);
+  // OCCT's constructions are timed without measuring themselves: so is this row (the median
+  // run's steps, quality left out).
+  auto construction = [](const connect::StepTimes& t) { return t.curves + t.deformation + t.blends + t.optimisation; };
+  row("engine: the method, unmeasured, 1 thread", construction(steps_1), method_contact, method.quality.energy);
+  row("engine: the method, unmeasured, 2 threads", construction(steps), method_contact, method.quality.energy);
   row("engine: Hermite blending, 1 thread", t_hermite_1, hermite_contact, hermite.quality.energy);
   row("engine: Hermite blending, 2 threads", t_hermite, hermite_contact, hermite.quality.energy);
   row("OCCT ThruSections (loft)", t_loft, loft_contact, shape_energy_of(lofted));

@@ -566,11 +566,13 @@ DeformedBase deform_to_contain(const NurbsSurface& surface, const geom::NurbsCur
     const Eigen::MatrixXd x = options.period_u > 0.0 ? unrolled_minimum(refined, a, g, mu, r, x0, band, held)
                                                      : smooth_minimum(refined, a, g, mu, r, x0, band, held);
     out.surface = with_points(refined, x);
-    out.energy = thin_plate_energy(a, x - x0);
     out.refinements = round;
     const Gap gap = measure_gap(out.surface, checks, options.tolerance, held);
     out.gap = gap.largest;
-    if (gap.largest <= options.tolerance || round >= options.max_refinements) break;
+    if (gap.largest <= options.tolerance || round >= options.max_refinements) {
+      out.energy = thin_plate_energy(a, x - x0);
+      break;
+    }
     refined = refined_at(refined, gap.refine_u, gap.refine_v, options.period_u);
   }
   out.displacement = largest_displacement(surface, out.surface);
