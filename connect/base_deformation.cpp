@@ -253,6 +253,7 @@ double largest_displacement(const NurbsSurface& original, const NurbsSurface& de
 
 // min 1/2 x^T K x - f^T x.
 Eigen::MatrixXd free_minimum(const Eigen::SparseMatrix<double>& k, const Eigen::MatrixXd& f) {
+  if (k.rows() == 0) return Eigen::MatrixXd(0, f.cols());  // nothing free to move
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(k);
   if (solver.info() != Eigen::Success) {
     throw Error(ErrorCode::kSingular, "deforming a base surface: the energy and curve conditions are singular");
