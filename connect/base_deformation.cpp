@@ -296,14 +296,14 @@ Eigen::MatrixXd net_minimum(int rows, int columns, const std::vector<int>& unkno
 
 // The control points the deformation may move (1, numbered i * count_v + j): those of the
 // refined surface whose Greville points lie within `margin` knot spans (distinct knot values) of
-// the surface as it was given (`original`) of the spans the curve crosses, and those the curve's
-// conditions reach. The band is fixed in the domain whatever the refinement: a band of refined
-// rows would narrow round by round and squeeze the displacement into it. Control points beyond
-// it stay where they are (the surface beyond moves only as far as the moved points' supports
-// reach).
-std::vector<char> band_around(const NurbsSurface& original, const NurbsSurface& refined, const std::vector<CurveSample>& curve,
+// `coarse` (the surface split to the curve's scale, presized) of the spans the curve crosses, and
+// those the curve's conditions reach. The band is fixed in the domain whatever the refinement: a
+// band of refined rows would narrow round by round and squeeze the displacement into it.
+// Control points beyond it stay where they are (the surface beyond moves only as far as the
+// moved points' supports reach).
+std::vector<char> band_around(const NurbsSurface& coarse, const NurbsSurface& refined, const std::vector<CurveSample>& curve,
                               const Eigen::SparseMatrix<double>& g, int margin) {
-  // The original's non-empty spans along one direction, and each span index's place among them.
+  // The coarse net's non-empty spans along one direction, and each span index's place among them.
   struct Spans {
     std::vector<int> index, place;
   };
@@ -317,13 +317,13 @@ std::vector<char> band_around(const NurbsSurface& original, const NurbsSurface& 
     }
     return out;
   };
-  const int p = original.degree_u(), q = original.degree_v();
-  const Spans su = spans_of(original.knots_u(), p, original.count_u()), sv = spans_of(original.knots_v(), q, original.count_v());
+  const int p = coarse.degree_u(), q = coarse.degree_v();
+  const Spans su = spans_of(coarse.knots_u(), p, coarse.count_u()), sv = spans_of(coarse.knots_v(), q, coarse.count_v());
   const int nu = static_cast<int>(su.index.size()), nv = static_cast<int>(sv.index.size());
   std::vector<char> near(static_cast<std::size_t>(nu) * nv, 0);
   auto place_of = [&](const Vec2& uv) {
-    return std::pair{su.place[static_cast<std::size_t>(geom::find_span(original.knots_u(), p, uv.x()))],
-                     sv.place[static_cast<std::size_t>(geom::find_span(original.knots_v(), q, uv.y()))]};
+    return std::pair{su.place[static_cast<std::size_t>(geom::find_span(coarse.knots_u(), p, uv.x()))],
+                     sv.place[static_cast<std::size_t>(geom::find_span(coarse.knots_v(), q, uv.y()))]};
   };
   for (const CurveSample& sample : curve) {
     const auto [a0, b0] = place_of(sample.uv);
@@ -552,6 +552,9 @@ NurbsSurface presized(const NurbsSurface& s, const geom::NurbsCurve2& d, double 
 DeformedBase deform_to_contain(const NurbsSurface& surface, const geom::NurbsCurve3& curve,
                                const geom::NurbsCurve2& domain_curve, const DeformationOptions& options) {
   NurbsSurface refined = presized(surface, domain_curve, options.period_u);
+  // The band's spans are the presized net's: the curve's own scale, whatever the face's knots
+  // (a face of one Bezier patch would otherwise move all over, one of many spans hardly at all).
+  const NurbsSurface coarse = refined;
   DeformedBase out{.surface = surface};
   const std::vector<CurveSample> quadrature = quadrature_samples(surface, curve, domain_curve);
   const std::vector<CurveSample> checks = gap_samples(surface, curve, domain_curve, options.samples_per_span);
@@ -562,7 +565,7 @@ DeformedBase deform_to_contain(const NurbsSurface& surface, const geom::NurbsCur
     const double mu = penalty(a, g.g);
     // The right-hand side over displacements from x0: K (x - x0) = mu (m - G x0).
     const Eigen::MatrixXd r = mu * (g.moments - g.g * x0);
-    const std::vector<char> band = band_around(surface, refined, quadrature, g.g, options.margin);
+    const std::vector<char> band = band_around(coarse, refined, quadrature, g.g, options.margin);
     const std::vector<char> held = held_points(refined, options.held);
     const Eigen::MatrixXd x = options.period_u > 0.0 ? unrolled_minimum(refined, a, g, mu, r, x0, band, held)
                                                      : smooth_minimum(refined, a, g, mu, r, x0, band, held);

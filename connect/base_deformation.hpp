@@ -9,8 +9,8 @@
 // coarse for the curve to lie on it within the tolerance, the spans the curve crosses are
 // refined by knot insertion (shape unchanged) and the deformation is done again.
 //
-// The deformation is confined: only control points near the curve move (a margin of the face's
-// own knot spans), and none whose support meets a held curve (the face's other trims), so that
+// The deformation is confined: only control points near the curve move (a margin of a few of
+// the curve's segments), and none whose support meets a held curve (the face's other trims), so that
 // the face still meets its neighbours where it did. Where held points keep the curve off the face,
 // their supports are split too until they no longer reach it.
 
@@ -27,9 +27,10 @@ struct DeformationOptions {
   double tolerance = 1e-7;   // the largest distance left between the curve and the surface
   int max_refinements = 8;   // rounds of knot insertion
   int samples_per_span = 24;  // points per unit of curve parameter, for measuring the gap
-  // Knot spans of the surface as given, beyond those the curve crosses, over which the
-  // deformation may spread (taking up the displacement smoothly); the control points beyond
-  // stay where they are.
+  // Knot spans beyond those the curve crosses over which the deformation may spread (taking up
+  // the displacement smoothly), spans of the surface split to the curve's scale (none the curve
+  // crosses wider than four of its segments there); the control points beyond stay where they
+  // are.
   int margin = 1;
   // > 0: the surface is unrolled (unrolled_face.hpp), two copies of a face closed in u each this
   // long; they deform alike, stay C1 where they meet, and are refined alike.
