@@ -479,34 +479,50 @@ Confined confined(const Eigen::SparseMatrix<double>& a, const Eigen::SparseMatri
   return out;
 }
 
-// The same confined to the band, with the control points at knots of full multiplicity
+// The displacements the surface may take, x - x0 = M d: on an unrolled surface those that keep
+// it one closed face (unrolled_map), else with the control points at knots of full multiplicity
 // following their neighbours (knot_continuity_map), so that the surface stays as smooth there
-// as it was: over their displacements from x0.
-Eigen::MatrixXd smooth_minimum(const NurbsSurface& s, const Eigen::SparseMatrix<double>& a, const Gram& g, double mu,
-                               const Eigen::MatrixXd& r, const Eigen::MatrixXd& x0, const std::vector<char>& band,
-                               const std::vector<char>& held) {
-  const KnotContinuityMap m = knot_continuity_map(s);
-  const std::vector<char> free = free_unknowns(m.map, band, held);
-  if (m.empty()) {
-    const Confined c = confined(a, g.g, mu, r, free);
-    return x0 + c.expanded(a.rows(), net_minimum(s.count_u(), s.count_v(), c.unknowns, c.k, c.r));
-  }
-  const Eigen::SparseMatrix<double> mt = m.map.transpose();
-  const Eigen::SparseMatrix<double> k = a + mu * g.g;
-  const Confined c = confined(mt * k * m.map, {}, 0.0, mt * r, free);
-  return x0 + m.map * c.expanded(m.map.cols(), net_minimum(m.rows, m.columns, c.unknowns, c.k, c.r));
+// as it was; `net_rows` x `net_columns` the net of d for the block solve (0: none, a sparse
+// solve). The identity, `identity`, on most faces.
+struct Displacements {
+  Eigen::SparseMatrix<double> map;
+  bool identity = false;
+  int net_rows = 0, net_columns = 0;
+};
+
+Displacements displacements(const NurbsSurface& s, bool unrolled) {
+  if (unrolled) return {.map = unrolled_map(s)};
+  KnotContinuityMap m = knot_continuity_map(s);
+  const bool identity = m.empty();
+  return {.map = std::move(m.map), .identity = identity, .net_rows = m.rows, .net_columns = m.columns};
 }
 
-// The same over the displacements an unrolled surface can take and stay one closed face
-// (unrolled_map): x - x0 = M d (x0 is M r0 + o itself).
-Eigen::MatrixXd unrolled_minimum(const NurbsSurface& s, const Eigen::SparseMatrix<double>& a, const Gram& g, double mu,
-                                 const Eigen::MatrixXd& r, const Eigen::MatrixXd& x0, const std::vector<char>& band,
-                                 const std::vector<char>& held) {
-  const Eigen::SparseMatrix<double> m = unrolled_map(s);
-  const Eigen::SparseMatrix<double> mt = m.transpose();
+// The control points whose columns of the energy the solve reads: those the free unknowns move
+// and those the curve's conditions reach (for the penalty's weighing).
+std::vector<char> energy_columns(const Displacements& d, const std::vector<char>& free, const Eigen::SparseMatrix<double>& g) {
+  std::vector<char> out(static_cast<std::size_t>(d.map.rows()), 0);
+  for (int c = 0; c < d.map.outerSize(); ++c) {
+    if (!free[static_cast<std::size_t>(c)]) continue;
+    for (Eigen::SparseMatrix<double>::InnerIterator it(d.map, c); it; ++it) out[static_cast<std::size_t>(it.row())] = 1;
+  }
+  for (int k = 0; k < g.outerSize(); ++k) {
+    if (g.coeff(k, k) > 0.0) out[static_cast<std::size_t>(k)] = 1;
+  }
+  return out;
+}
+
+// The minimum over the free unknowns, as displacements from x0 added to it.
+Eigen::MatrixXd confined_minimum(const Displacements& d, const Eigen::SparseMatrix<double>& a, const Gram& g, double mu,
+                                 const Eigen::MatrixXd& r, const Eigen::MatrixXd& x0, const std::vector<char>& free) {
+  if (d.identity) {
+    const Confined c = confined(a, g.g, mu, r, free);
+    return x0 + c.expanded(a.rows(), net_minimum(d.net_rows, d.net_columns, c.unknowns, c.k, c.r));
+  }
+  const Eigen::SparseMatrix<double> mt = d.map.transpose();
   const Eigen::SparseMatrix<double> k = a + mu * g.g;
-  const Confined c = confined(mt * k * m, {}, 0.0, mt * r, free_unknowns(m, band, held));
-  return x0 + m * c.expanded(m.cols(), free_minimum(c.k, c.r));
+  const Confined c = confined(mt * k * d.map, {}, 0.0, mt * r, free);
+  const Eigen::MatrixXd moved = d.net_rows > 0 ? net_minimum(d.net_rows, d.net_columns, c.unknowns, c.k, c.r) : free_minimum(c.k, c.r);
+  return x0 + d.map * c.expanded(d.map.cols(), moved);
 }
 
 // Refining where the curve crosses, midpoints of those spans, on the twin copy too for an
@@ -559,16 +575,18 @@ DeformedBase deform_to_contain(const NurbsSurface& surface, const geom::NurbsCur
   const std::vector<CurveSample> quadrature = quadrature_samples(surface, curve, domain_curve);
   const std::vector<CurveSample> checks = gap_samples(surface, curve, domain_curve, options.samples_per_span);
   for (int round = 0;; ++round) {
-    const Eigen::SparseMatrix<double> a = thin_plate_matrix(refined, options.weights);
     const Gram g = gram_conditions(refined, quadrature);
+    const std::vector<char> band = band_around(coarse, refined, quadrature, g.g, options.margin);
+    const std::vector<char> held = held_points(refined, options.held);
+    const Displacements d = displacements(refined, options.period_u > 0.0);
+    const std::vector<char> free = free_unknowns(d.map, band, held);
+    const std::vector<char> columns = energy_columns(d, free, g.g);
+    const Eigen::SparseMatrix<double> a = thin_plate_matrix(refined, options.weights, &columns);
     const Eigen::MatrixXd x0 = control_points(refined);
     const double mu = penalty(a, g.g);
     // The right-hand side over displacements from x0: K (x - x0) = mu (m - G x0).
     const Eigen::MatrixXd r = mu * (g.moments - g.g * x0);
-    const std::vector<char> band = band_around(coarse, refined, quadrature, g.g, options.margin);
-    const std::vector<char> held = held_points(refined, options.held);
-    const Eigen::MatrixXd x = options.period_u > 0.0 ? unrolled_minimum(refined, a, g, mu, r, x0, band, held)
-                                                     : smooth_minimum(refined, a, g, mu, r, x0, band, held);
+    const Eigen::MatrixXd x = confined_minimum(d, a, g, mu, r, x0, free);
     out.surface = with_points(refined, x);
     out.refinements = round;
     const Gap gap = measure_gap(out.surface, checks, options.tolerance, held);

@@ -81,7 +81,7 @@ std::vector<double> factors(const Moments& m, int count, int degree, const Energ
   return out;
 }
 
-Eigen::SparseMatrix<double> tensor_matrix(const geom::NurbsSurface& s, const EnergyWeights& w) {
+Eigen::SparseMatrix<double> tensor_matrix(const geom::NurbsSurface& s, const EnergyWeights& w, const std::vector<char>* columns) {
   const int cu = s.count_u(), cv = s.count_v(), p = s.degree_u(), q = s.degree_v();
   const std::vector<double> fu = factors(moments_1d(s.knots_u(), p, cu), cu, p, nullptr);
   const std::vector<double> fv = factors(moments_1d(s.knots_v(), q, cv), cv, q, &w);
@@ -92,6 +92,7 @@ Eigen::SparseMatrix<double> tensor_matrix(const geom::NurbsSurface& s, const Ene
   for (int k = 0; k < cu; ++k) {
     for (int l = 0; l < cv; ++l) {
       out.startVec(k * cv + l);
+      if (columns && !(*columns)[static_cast<std::size_t>(k * cv + l)]) continue;
       for (int i = std::max(0, k - p); i <= std::min(cu - 1, k + p); ++i) {
         const double* u = &fu[(static_cast<std::size_t>(k) * wu + static_cast<std::size_t>(i - k + p)) * kTerms];
         for (int j = std::max(0, l - q); j <= std::min(cv - 1, l + q); ++j) {
@@ -109,14 +110,18 @@ Eigen::SparseMatrix<double> tensor_matrix(const geom::NurbsSurface& s, const Ene
 
 }  // namespace
 
-Eigen::SparseMatrix<double> thin_plate_matrix(const geom::NurbsSurface& s, const EnergyWeights& w) {
+Eigen::SparseMatrix<double> thin_plate_matrix(const geom::NurbsSurface& s, const EnergyWeights& w,
+                                              const std::vector<char>* columns) {
   if (!(w.bending >= 0.0 && w.stretching >= 0.0 && w.spring >= 0.0) ||
       w.bending + w.stretching + w.spring <= 0.0) {
     throw Error(ErrorCode::kInvalidArgument,
                 fmt::format("thin-plate weights {}, {}, {}: each must be non-negative and one positive", w.bending,
                             w.stretching, w.spring));
   }
-  if (!s.is_rational()) return tensor_matrix(s, w);
+  if (columns && columns->size() != static_cast<std::size_t>(s.count_u()) * static_cast<std::size_t>(s.count_v())) {
+    throw Error(ErrorCode::kInvalidArgument, "thin-plate matrix: the column flags do not match the control net");
+  }
+  if (!s.is_rational()) return tensor_matrix(s, w, columns);
   const int p = s.degree_u(), q = s.degree_v();
   const geom::QuadratureRule rule = geom::gauss_legendre(std::max(p, q) + 2);
   const std::vector<double> bu = geom::interior_breaks(s.knots_u(), p);

@@ -5,6 +5,8 @@
 // F3 = V^2 (spring), for V(u, v) = sum_j R_j(u, v) dQ_j, R_j the surface's rational basis
 // functions (weights held fixed). It is the quadratic form E = 1/2 dQ^T A dQ, per coordinate.
 
+#include <vector>
+
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
 
@@ -20,8 +22,11 @@ struct EnergyWeights {
 
 // A, count_u * count_v square, control point (i, j) at i * count_v + j. Gauss-Legendre on every
 // knot span (exact for polynomial surfaces). Throws brep::Error for negative weights or all
-// three zero.
-Eigen::SparseMatrix<double> thin_plate_matrix(const geom::NurbsSurface& s, const EnergyWeights& weights);
+// three zero. With `columns` (one flag per control point) a polynomial surface's matrix has only
+// those columns filled, the others empty: for a solve that reads no more (a rational one is
+// filled whole).
+Eigen::SparseMatrix<double> thin_plate_matrix(const geom::NurbsSurface& s, const EnergyWeights& weights,
+                                              const std::vector<char>* columns = nullptr);
 
 // 1/2 sum over the columns d of displacement (one per coordinate) of d^T A d.
 double thin_plate_energy(const Eigen::SparseMatrix<double>& a, const Eigen::MatrixXd& displacement);

@@ -343,6 +343,18 @@ TEST(ThinPlate, TranslationsAndLinearDisplacementsHaveTheirClosedFormEnergy) {
                               std::vector<double>(points.size(), 2.0));
   ASSERT_TRUE(rational.is_rational());
   EXPECT_LE((Eigen::MatrixXd(thin_plate_matrix(rational, w)) - Eigen::MatrixXd(a)).cwiseAbs().maxCoeff(), 1e-12);
+  // Only some columns asked for (a deformation's free control points): those are the whole
+  // matrix's, the others empty.
+  std::vector<char> columns(static_cast<std::size_t>(n), 0);
+  for (int k = 0; k < n; k += 3) columns[static_cast<std::size_t>(k)] = 1;
+  const Eigen::MatrixXd some(thin_plate_matrix(s, w, &columns)), whole(a);
+  for (int k = 0; k < n; ++k) {
+    const Eigen::VectorXd expected = columns[static_cast<std::size_t>(k)] ? Eigen::VectorXd(whole.col(k)) : Eigen::VectorXd::Zero(n);
+    const double off = (some.col(k) - expected).cwiseAbs().maxCoeff();
+    ASSERT_EQ(off, 0.0) << "column " << k;
+  }
+  columns.pop_back();
+  EXPECT_THROW(thin_plate_matrix(s, w, &columns), Error);
 }
 
 TEST(ConstrainedMinimum, ImpliedConstraintsAreDroppedAndInconsistentOnesNamed) {
