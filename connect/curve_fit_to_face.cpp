@@ -36,30 +36,37 @@ struct Layout {
 geom::NurbsCurve3 curve_fit_to_face(const CurveOnBase& curve, const geom::NurbsSurface& face, int segments) {
   const Layout x{kBlendsPerSegment * segments};
   const int n = 6 * x.joints;
-  // The fit: the face's points at kSamples parameters of every piece, least squares.
-  std::vector<Eigen::Triplet<double>> fit;
-  std::vector<double> target;
+  // The fit: the face's points at kSamples parameters of every piece, least squares. Every
+  // piece has the same Hermite coefficients at its samples, so its share of the normal
+  // equations is one 4 x 4 matrix, per coordinate, over (J_m, T_m, J_m+1, T_m+1).
+  Eigen::Matrix4d local = Eigen::Matrix4d::Zero();
+  std::array<Eigen::Vector4d, kSamples> h;
+  for (int k = 0; k < kSamples; ++k) {
+    const std::array<double, 4> b = hermite(static_cast<double>(k) / kSamples);
+    h[static_cast<std::size_t>(k)] = Eigen::Vector4d(b[0], b[1] * kPieceSpan, b[2], b[3] * kPieceSpan);
+    local += h[static_cast<std::size_t>(k)] * h[static_cast<std::size_t>(k)].transpose();
+  }
+  std::vector<Eigen::Triplet<double>> equations;
+  equations.reserve(static_cast<std::size_t>(x.joints) * 3 * 16);
+  Eigen::MatrixXd f = Eigen::MatrixXd::Zero(n, 1);
   for (int piece = 0; piece < x.joints; ++piece) {
+    std::array<Vec3, kSamples> p;
     for (int k = 0; k < kSamples; ++k) {
-      const double s = static_cast<double>(k) / kSamples;
-      const Vec2 uv = curve.domain_curve.evaluate(kPieceSpan * (piece + s));
-      const Vec3 p = face.evaluate(uv.x(), uv.y());
-      const std::array<double, 4> h = hermite(s);
-      for (int c = 0; c < 3; ++c) {
-        const int row = static_cast<int>(target.size());
-        fit.emplace_back(row, x.point(piece, c), h[0]);
-        fit.emplace_back(row, x.tangent(piece, c), h[1] * kPieceSpan);
-        fit.emplace_back(row, x.point(piece + 1, c), h[2]);
-        fit.emplace_back(row, x.tangent(piece + 1, c), h[3] * kPieceSpan);
-        target.push_back(p[c]);
+      const Vec2 uv = curve.domain_curve.evaluate(kPieceSpan * (piece + static_cast<double>(k) / kSamples));
+      p[static_cast<std::size_t>(k)] = face.evaluate(uv.x(), uv.y());
+    }
+    for (int c = 0; c < 3; ++c) {
+      const std::array<int, 4> unknown{x.point(piece, c), x.tangent(piece, c), x.point(piece + 1, c), x.tangent(piece + 1, c)};
+      for (int a = 0; a < 4; ++a) {
+        for (int b = 0; b < 4; ++b) equations.emplace_back(unknown[static_cast<std::size_t>(a)], unknown[static_cast<std::size_t>(b)], local(a, b));
+        for (int k = 0; k < kSamples; ++k) {
+          f(unknown[static_cast<std::size_t>(a)], 0) += h[static_cast<std::size_t>(k)][a] * p[static_cast<std::size_t>(k)][c];
+        }
       }
     }
   }
-  Eigen::SparseMatrix<double> m(static_cast<Eigen::Index>(target.size()), n);
-  m.setFromTriplets(fit.begin(), fit.end());
-  const Eigen::Map<const Eigen::VectorXd> y(target.data(), static_cast<Eigen::Index>(target.size()));
-  const Eigen::SparseMatrix<double> a = m.transpose() * m;
-  const Eigen::MatrixXd f = m.transpose() * y;
+  Eigen::SparseMatrix<double> a(n, n);
+  a.setFromTriplets(equations.begin(), equations.end());
   // Held: normal . dC/dt = 0 at every joint, the face's unit normal there.
   std::vector<Eigen::Triplet<double>> held;
   for (int joint = 0; joint < x.joints; ++joint) {
