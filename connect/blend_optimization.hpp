@@ -11,6 +11,7 @@
 // displacement from the initial blends.
 
 #include <array>
+#include <memory>
 #include <vector>
 
 #include "connect/blend_net.hpp"
@@ -40,8 +41,32 @@ struct OptimizedBlends {
 // tangents exactly there too, so that G1 is exact at them.
 std::vector<double> g1_constraint_parameters(int segments);
 
-// `initial` from initial_blends on the same curves and bases. Throws brep::Error when the
-// constraints cannot be met.
+// The optimisation's system before any geometry: the energy over the inner rows' control
+// points, the constraints' pattern, and the energy on what they leave free factored. It depends
+// only on the number of segments, the spans across, the weights and the target, so that
+// connect_faces sets it up while the faces deform. Throws brep::Error when the energy is singular
+// there.
+class BlendSystem {
+ public:
+  BlendSystem(int segments, int spans_v, const EnergyWeights& weights, EnergyTarget target);
+  ~BlendSystem();
+  BlendSystem(BlendSystem&&) noexcept;
+  BlendSystem& operator=(BlendSystem&&) noexcept;
+
+  int pieces() const;
+  int spans_v() const;
+
+  // `initial` from initial_blends on the curves and bases, with as many segments and spans as
+  // the system. Throws brep::Error when the constraints cannot be met or the sizes differ.
+  OptimizedBlends optimize(const BlendNet& initial, const ConnectionCurves& curves,
+                           const std::array<geom::NurbsSurface, 2>& bases, const Tension& tension) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// The system set up and used once.
 OptimizedBlends optimize_blends(const BlendNet& initial, const ConnectionCurves& curves,
                                 const std::array<geom::NurbsSurface, 2>& bases, const Tension& tension,
                                 const EnergyWeights& weights, EnergyTarget target = EnergyTarget::kDisplacement);

@@ -186,9 +186,16 @@ Connection connect_faces(const BaseFace& a, const BaseFace& b, const ConnectOpti
         .weights = options.weights, .tolerance = options.gap_tolerance * size, .period_u = f.period_u, .held = f.held};
     return deform_to_contain(f.surface, c.curve, c.domain_curve, o);
   };
-  // The faces are deformed and their curves trued up independently: a thread each.
+  // The faces are deformed independently, a thread each; the optimisation's system, which does
+  // not depend on the geometry (BlendSystem), is set up beside them.
   std::optional<DeformedBase> da, db;
-  tbb::parallel_invoke([&] { da = deformed(ua, curves.base[0]); }, [&] { db = deformed(ub, curves.base[1]); });
+  std::optional<BlendSystem> system;
+  tbb::parallel_invoke([&] { da = deformed(ua, curves.base[0]); }, [&] { db = deformed(ub, curves.base[1]); },
+                       [&] {
+                         if (options.method == BlendMethod::kOptimized) {
+                           system.emplace(curves.segments, options.spans_v, options.weights, options.target);
+                         }
+                       });
   std::array<DeformedBase, 2> bases{std::move(*da), std::move(*db)};
   const std::array<geom::NurbsSurface, 2> surfaces{bases[0].surface, bases[1].surface};
   lap(times.deformation);
@@ -203,7 +210,7 @@ Connection connect_faces(const BaseFace& a, const BaseFace& b, const ConnectOpti
   double displacement = 0.0;
   int unknowns = 0, constraints = 0;
   if (options.method == BlendMethod::kOptimized) {
-    OptimizedBlends o = optimize_blends(net, curves, surfaces, options.tension, options.weights, options.target);
+    OptimizedBlends o = system->optimize(net, curves, surfaces, options.tension);
     net = std::move(o.net);
     displacement = o.energy;
     unknowns = o.unknowns;

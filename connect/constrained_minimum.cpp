@@ -83,10 +83,11 @@ std::pair<Eigen::MatrixXd, int> kkt_minimum(const Sparse& a, const Eigen::Matrix
   return {solution.topRows(n), static_cast<int>(b_matrix.rows() - m)};
 }
 
-// x = map y + offset over the unknowns y the constraints leave free.
+// x = map y + offset b over the unknowns y the constraints leave free, b the constraints'
+// right-hand sides.
 struct Elimination {
   Sparse map;
-  Eigen::MatrixXd offset;
+  Sparse offset;
 };
 
 // The constraints solved for an unknown each, where their pattern allows it: a row with one
@@ -94,7 +95,7 @@ struct Elimination {
 // not fixed; the largest such coefficient). Rows of that pattern are independent by
 // construction. None when a row has no unknown of its own, an unknown is fixed twice, or a
 // pivot is below `smallest_pivot` x its row's largest coefficient.
-std::optional<Elimination> eliminate(const Sparse& b_matrix, const Eigen::MatrixXd& b, double smallest_pivot) {
+std::optional<Elimination> eliminate(const Sparse& b_matrix, double smallest_pivot) {
   const Eigen::Index n = b_matrix.cols();
   const Eigen::SparseMatrix<double, Eigen::RowMajor> rows = b_matrix;
   using RowIterator = Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator;
@@ -139,28 +140,33 @@ std::optional<Elimination> eliminate(const Sparse& b_matrix, const Eigen::Matrix
   for (Eigen::Index k = 0; k < n; ++k) {
     if (fixed_by[static_cast<std::size_t>(k)] < 0 && !pivot[static_cast<std::size_t>(k)]) free_index[static_cast<std::size_t>(k)] = free_count++;
   }
-  Elimination out{.map = Sparse(n, free_count), .offset = Eigen::MatrixXd::Zero(n, b.cols())};
-  std::vector<Eigen::Triplet<double>> t;
+  Elimination out{.map = Sparse(n, free_count), .offset = Sparse(n, rows.rows())};
+  std::vector<Eigen::Triplet<double>> t, o;
   for (Eigen::Index k = 0; k < n; ++k) {
     const int y = free_index[static_cast<std::size_t>(k)];
     if (y >= 0) t.emplace_back(k, y, 1.0);
     const int r = fixed_by[static_cast<std::size_t>(k)];
-    if (r >= 0) out.offset.row(k) = b.row(r) / rows.coeff(r, k);
+    if (r >= 0) o.emplace_back(k, r, 1.0 / rows.coeff(r, k));
   }
   // A pivot's row holds, besides it, only free and fixed unknowns (pivots are their rows' own).
   for (Eigen::Index r = 0; r < rows.rows(); ++r) {
     const int p = pivot_of[static_cast<std::size_t>(r)];
     if (p < 0) continue;
     const double c = rows.coeff(r, p);
-    out.offset.row(p) = b.row(r) / c;
+    o.emplace_back(p, r, 1.0 / c);
     for (RowIterator it(rows, r); it; ++it) {
       const std::size_t k = static_cast<std::size_t>(it.col());
       if (static_cast<int>(k) == p || it.value() == 0.0) continue;
-      if (free_index[k] >= 0) t.emplace_back(p, free_index[k], -it.value() / c);
-      else out.offset.row(p) -= it.value() / c * out.offset.row(it.col());
+      if (free_index[k] >= 0) {
+        t.emplace_back(p, free_index[k], -it.value() / c);
+      } else {
+        const int fixing = fixed_by[k];
+        o.emplace_back(p, fixing, -it.value() / c / rows.coeff(fixing, static_cast<Eigen::Index>(k)));
+      }
     }
   }
   out.map.setFromTriplets(t.begin(), t.end());
+  out.offset.setFromTriplets(o.begin(), o.end());
   return out;
 }
 
@@ -201,20 +207,68 @@ Sparse reduced_matrix(const Sparse& a, const Sparse& m) {
   return out;
 }
 
-// min 1/2 x^T A x - f^T x over x = map y + offset.
-Eigen::MatrixXd eliminated_minimum(const Sparse& a, const Eigen::MatrixXd& f, const Elimination& e) {
-  const Sparse mt = e.map.transpose();
-  const Sparse reduced = reduced_matrix(a, e.map);
-  Eigen::SimplicialLDLT<Sparse> solver(reduced);
-  if (solver.info() != Eigen::Success) {
-    singular(fmt::format("constraints: the energy is singular on the {} unknowns they leave free", reduced.rows()));
+}  // namespace
+
+struct PreparedMinimum::Impl {
+  Sparse a, b_matrix;
+  ConstraintTolerances tolerances;
+  // Where the constraints are eliminated: the map, M^T, and the factored energy on y.
+  std::optional<Elimination> elimination;
+  Sparse map_t;
+  Eigen::SimplicialLDLT<Sparse> factor;
+};
+
+PreparedMinimum::PreparedMinimum(const Sparse& a, const Sparse& b_matrix, const ConstraintTolerances& tolerances)
+    : impl_(std::make_unique<Impl>()) {
+  if (a.rows() != a.cols() || b_matrix.cols() != a.rows()) {
+    throw Error(ErrorCode::kInvalidArgument, "constrained_minimum: the matrix sizes disagree");
   }
-  const Eigen::MatrixXd y = solver.solve(mt * (f - a * e.offset));
-  if (solver.info() != Eigen::Success || !y.allFinite()) singular("constraints: the solve on the free unknowns failed");
-  return e.map * y + e.offset;
+  impl_->a = a;
+  impl_->b_matrix = b_matrix;
+  impl_->tolerances = tolerances;
+  if (b_matrix.rows() > 0) impl_->elimination = eliminate(b_matrix, tolerances.smallest_pivot);
+  if (!impl_->elimination) return;
+  impl_->map_t = impl_->elimination->map.transpose();
+  impl_->factor.compute(reduced_matrix(a, impl_->elimination->map));
+  if (impl_->factor.info() != Eigen::Success) {
+    singular(fmt::format("constraints: the energy is singular on the {} unknowns they leave free",
+                         impl_->elimination->map.cols()));
+  }
 }
 
-}  // namespace
+PreparedMinimum::~PreparedMinimum() = default;
+PreparedMinimum::PreparedMinimum(PreparedMinimum&&) noexcept = default;
+PreparedMinimum& PreparedMinimum::operator=(PreparedMinimum&&) noexcept = default;
+
+ConstrainedSolution PreparedMinimum::solve(const Eigen::MatrixXd& f, const Eigen::MatrixXd& b,
+                                           const std::function<std::string(int)>& describe) const {
+  const Impl& m = *impl_;
+  if (f.rows() != m.a.rows() || b.rows() != m.b_matrix.rows() || b.cols() != f.cols()) {
+    throw Error(ErrorCode::kInvalidArgument, "constrained_minimum: the matrix sizes disagree");
+  }
+  ConstrainedSolution out;
+  if (m.elimination) {
+    // min 1/2 x^T A x - f^T x over x = map y + offset b.
+    const Eigen::MatrixXd offset = m.elimination->offset * b;
+    const Eigen::MatrixXd y = m.factor.solve(m.map_t * (f - m.a * offset));
+    if (m.factor.info() != Eigen::Success || !y.allFinite()) singular("constraints: the solve on the free unknowns failed");
+    out.x = m.elimination->map * y + offset;
+  } else {
+    std::tie(out.x, out.dropped) = kkt_minimum(m.a, f, m.b_matrix, b, m.tolerances.dependence);
+  }
+  if (m.b_matrix.rows() > 0) {
+    const Eigen::MatrixXd r = m.b_matrix * out.x - b;
+    const double scale = std::max(1.0, b.cwiseAbs().maxCoeff());
+    Eigen::Index worst_row = 0, worst_col = 0;
+    out.residual = r.cwiseAbs().maxCoeff(&worst_row, &worst_col);
+    if (out.residual > m.tolerances.residual * scale) {
+      singular(fmt::format("constraints are inconsistent: {} is off by {:.3g} ({} of {} constraints were implied by "
+                           "the others)",
+                           describe(static_cast<int>(worst_row)), out.residual, out.dropped, m.b_matrix.rows()));
+    }
+  }
+  return out;
+}
 
 ConstrainedSolution constrained_minimum(const Sparse& a, const Eigen::MatrixXd& x0, const Sparse& b_matrix,
                                         const Eigen::MatrixXd& b, const ConstraintTolerances& tolerances,
@@ -226,30 +280,7 @@ ConstrainedSolution constrained_minimum(const Sparse& a, const Eigen::MatrixXd& 
 ConstrainedSolution constrained_quadratic_minimum(const Sparse& a, const Eigen::MatrixXd& f, const Sparse& b_matrix,
                                                   const Eigen::MatrixXd& b, const ConstraintTolerances& tolerances,
                                                   const std::function<std::string(int)>& describe) {
-  const Eigen::Index n = a.rows();
-  if (a.cols() != n || f.rows() != n || b_matrix.cols() != n || b.rows() != b_matrix.rows() || b.cols() != f.cols()) {
-    throw Error(ErrorCode::kInvalidArgument, "constrained_minimum: the matrix sizes disagree");
-  }
-  ConstrainedSolution out;
-  const std::optional<Elimination> elimination =
-      b_matrix.rows() > 0 ? eliminate(b_matrix, b, tolerances.smallest_pivot) : std::nullopt;
-  if (elimination) {
-    out.x = eliminated_minimum(a, f, *elimination);
-  } else {
-    std::tie(out.x, out.dropped) = kkt_minimum(a, f, b_matrix, b, tolerances.dependence);
-  }
-  if (b_matrix.rows() > 0) {
-    const Eigen::MatrixXd r = b_matrix * out.x - b;
-    const double scale = std::max(1.0, b.cwiseAbs().maxCoeff());
-    Eigen::Index worst_row = 0, worst_col = 0;
-    out.residual = r.cwiseAbs().maxCoeff(&worst_row, &worst_col);
-    if (out.residual > tolerances.residual * scale) {
-      singular(fmt::format("constraints are inconsistent: {} is off by {:.3g} ({} of {} constraints were implied by "
-                           "the others)",
-                           describe(static_cast<int>(worst_row)), out.residual, out.dropped, b_matrix.rows()));
-    }
-  }
-  return out;
+  return PreparedMinimum(a, b_matrix, tolerances).solve(f, b, describe);
 }
 
 }  // namespace brep::connect

@@ -16,6 +16,7 @@
 // sparse Cholesky instead of an LU; such rows are independent, so none is dropped.
 
 #include <functional>
+#include <memory>
 #include <string>
 
 #include <Eigen/Core>
@@ -48,9 +49,33 @@ ConstrainedSolution constrained_minimum(const Eigen::SparseMatrix<double>& a, co
                                         const std::function<std::string(int)>& describe);
 
 // The same for min 1/2 x^T A x - f^T x (constrained_minimum is f = A x0).
+class PreparedMinimum;
 ConstrainedSolution constrained_quadratic_minimum(const Eigen::SparseMatrix<double>& a, const Eigen::MatrixXd& f,
                                                   const Eigen::SparseMatrix<double>& b_matrix, const Eigen::MatrixXd& b,
                                                   const ConstraintTolerances& tolerances,
                                                   const std::function<std::string(int)>& describe);
+
+// The same system prepared for many right-hand sides: A and B known first, f and b later (the
+// connection's blends: the energy and the constraints' pattern depend only on how many blends
+// there are, their geometry only on the curves). Where the constraints can be eliminated the
+// energy on what they leave free is factored here, and each solve is a pair of triangular
+// solves; else each solve is the KKT system's. Throws brep::Error (kSingular) where the energy
+// is singular on what the constraints leave free.
+class PreparedMinimum {
+ public:
+  PreparedMinimum(const Eigen::SparseMatrix<double>& a, const Eigen::SparseMatrix<double>& b_matrix,
+                  const ConstraintTolerances& tolerances);
+  ~PreparedMinimum();
+  PreparedMinimum(PreparedMinimum&&) noexcept;
+  PreparedMinimum& operator=(PreparedMinimum&&) noexcept;
+
+  // f: n x k, b: m x k; checked and named as constrained_minimum.
+  ConstrainedSolution solve(const Eigen::MatrixXd& f, const Eigen::MatrixXd& b,
+                            const std::function<std::string(int)>& describe) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
 
 }  // namespace brep::connect

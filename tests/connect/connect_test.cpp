@@ -10,6 +10,7 @@
 #include "brep/user_trimming.hpp"
 #include "brep/validity.hpp"
 #include "connect/base_deformation.hpp"
+#include "connect/blend_optimization.hpp"
 #include "connect/block_band_cholesky.hpp"
 #include "connect/connect.hpp"
 #include "connect/connection_curves.hpp"
@@ -413,6 +414,16 @@ TEST(ConstrainedMinimum, EliminatedConstraintsGiveTheKktMinimum) {
   EXPECT_EQ(s.dropped, 0);
   EXPECT_LE((s.x - expected).cwiseAbs().maxCoeff(), 1e-10);
   EXPECT_LE(s.residual, 1e-12);
+  // Prepared once, solved for other right-hand sides: each the KKT system's minimum.
+  const PreparedMinimum prepared(Eigen::SparseMatrix<double>(a.sparseView()), Eigen::SparseMatrix<double>(bd.sparseView()), {});
+  for (int trial = 0; trial < 2; ++trial) {
+    const Eigen::MatrixXd f2 = Eigen::MatrixXd::Random(n, 3), rhs2 = Eigen::MatrixXd::Random(4, 3);
+    Eigen::MatrixXd full2(n + 4, 3);
+    full2 << f2, rhs2;
+    const ConstrainedSolution again = prepared.solve(f2, rhs2, [](int r) { return std::to_string(r); });
+    EXPECT_LE((again.x - kkt.fullPivLu().solve(full2).topRows(n)).cwiseAbs().maxCoeff(), 1e-10) << "trial " << trial;
+  }
+  EXPECT_THROW(prepared.solve(f, Eigen::MatrixXd::Zero(3, 2), [](int r) { return std::to_string(r); }), Error);
   // x3 fixed twice, inconsistently: the KKT path (no unknown of their own) names the conflict.
   Eigen::MatrixXd twice = Eigen::MatrixXd::Zero(2, n);
   twice(0, 3) = 1.0;
@@ -475,6 +486,28 @@ TEST(Connection, G1BetweenConstraintPointsShrinksWithEps) {
   const double fine = connect_faces(lower(), upper(), o).quality.g1_max_degrees;
   EXPECT_LT(fine, 0.75 * coarse) << coarse << " -> " << fine;
   EXPECT_LE(fine, 0.5);
+}
+
+// The optimisation's system does not depend on the geometry: set up once, it gives for every
+// tension what a system set up for that call gives, and refuses a net of another size.
+TEST(BlendSystem, SetUpOnceItServesEveryTensionOnTheSameSegments) {
+  const ConnectionCurves c = connection_curves(lower(), upper(), {.eps = 0.2});
+  const std::array<NurbsSurface, 2> bases{lower().surface, upper().surface};
+  const EnergyWeights w;
+  const BlendSystem system(c.segments, 4, w, EnergyTarget::kShape);
+  for (const Tension t : {Tension{0.1, 0.1}, Tension{0.5, 1.0}}) {
+    const BlendNet initial = initial_blends(c, bases, t, 4);
+    const OptimizedBlends once = optimize_blends(initial, c, bases, t, w, EnergyTarget::kShape);
+    const OptimizedBlends reused = system.optimize(initial, c, bases, t);
+    double off = 0.0;
+    for (int col = 0; col < initial.columns(); ++col) {
+      for (int row = 0; row < initial.rows(); ++row) off = std::max(off, (once.net.at(col, row) - reused.net.at(col, row)).norm());
+    }
+    EXPECT_EQ(off, 0.0) << "w " << t.w1 << ", " << t.w2;
+    EXPECT_EQ(once.energy, reused.energy);
+    EXPECT_LE(reused.residual, 1e-9);
+  }
+  EXPECT_THROW(system.optimize(initial_blends(c, bases, {}, 3), c, bases, {}), Error);
 }
 
 TEST(Connection, TensionScalesTheCrossTangentsAndTheGuidelineWarns) {
