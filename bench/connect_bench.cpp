@@ -170,7 +170,9 @@ int main(int argc, char** argv) {
   row("engine: Hermite blending, 1 thread", t_hermite_1, hermite_contact, hermite.quality.energy);
   row("engine: Hermite blending, 2 threads", t_hermite, hermite_contact, hermite.quality.energy);
   row("OCCT ThruSections (loft)", t_loft, loft_contact, shape_energy_of(lofted));
-  row("OCCT loft + the engine's curves it lofts, 1 t.", t_loft + steps_1.curves + steps_1.deformation, loft_contact,
+  // The method's deformation step also sets up its optimisation: the Hermite run's is the
+  // deformation alone.
+  row("OCCT loft + the engine's curves it lofts, 1 t.", t_loft + hermite_steps_1.curves + hermite_steps_1.deformation, loft_contact,
       shape_energy_of(lofted));
   row(fmt::format("OCCT MakeFilling G1 ({} failed)", failed), t_fill, connect::measure_contact(filled, method.curves, bases),
       shape_energy_of(filled));
