@@ -133,12 +133,16 @@ int main(int argc, char** argv) {
   hermite_options.method = connect::BlendMethod::kHermite;
   const connect::Connection method = connect::connect_faces(ba, bb);
   const connect::Connection hermite = connect::connect_faces(ba, bb, hermite_options);
+  // A run's construction time: its steps without the quality measure (OCCT's constructions are
+  // timed without measuring themselves).
+  auto construction = [](const connect::StepTimes& t) { return t.curves + t.deformation + t.blends + t.optimisation; };
   // Medians of the whole construction and of its steps, on `threads` threads.
   auto timed = [&](const connect::ConnectOptions& options, int threads) {
     const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
     std::vector<connect::StepTimes> steps;
     const double total = seconds_of([&] { steps.push_back(connect::connect_faces(ba, bb, options).times); }, 5);
-    std::sort(steps.begin(), steps.end(), [](const auto& x, const auto& y) { return x.deformation < y.deformation; });
+    // The run of median construction time.
+    std::sort(steps.begin(), steps.end(), [&](const auto& x, const auto& y) { return construction(x) < construction(y); });
     return std::pair{total, steps[steps.size() / 2]};
   };
   const auto [t_method, steps] = timed({}, 2);
@@ -162,9 +166,6 @@ int main(int argc, char** argv) {
   const connect::Contact loft_contact = connect::measure_contact(lofted, method.curves, bases);
   row("engine: the method (w = 0.5), 1 thread", t_method_1, method_contact, method.quality.energy);
   row("engine: the method (w = 0.5), 2 threads", t_method, method_contact, method.quality.energy);
-  // OCCT's constructions are timed without measuring themselves: so is this row (the median
-  // run's steps, quality left out).
-  auto construction = [](const connect::StepTimes& t) { return t.curves + t.deformation + t.blends + t.optimisation; };
   row("engine: the method, unmeasured, 1 thread", construction(steps_1), method_contact, method.quality.energy);
   row("engine: the method, unmeasured, 2 threads", construction(steps), method_contact, method.quality.energy);
   row("engine: Hermite blending, 1 thread", t_hermite_1, hermite_contact, hermite.quality.energy);

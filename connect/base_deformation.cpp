@@ -1,6 +1,7 @@
 #include "connect/base_deformation.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <optional>
 #include <set>
@@ -64,23 +65,92 @@ struct CurveSample {
   double weight = 0.0;  // quadrature weight (0 for the gap's samples)
 };
 
-// Gauss-Legendre on quarters of unit parameter steps (the integrand has kinks where the curve
-// crosses knot lines).
-std::vector<CurveSample> quadrature_samples(const NurbsSurface& s, const geom::NurbsCurve3& c, const geom::NurbsCurve2& d) {
-  const geom::QuadratureRule rule = geom::gauss_legendre(6);
-  const double t0 = c.first_param(), t1 = c.last_param();
-  const int pieces = std::max(4, static_cast<int>(std::ceil(4 * (t1 - t0))));
-  std::vector<CurveSample> out;
-  out.reserve(static_cast<std::size_t>(pieces) * rule.nodes.size());
-  for (int k = 0; k < pieces; ++k) {
-    const double a = t0 + (t1 - t0) * k / pieces, len = (t1 - t0) / pieces;
-    for (std::size_t q = 0; q < rule.nodes.size(); ++q) {
-      const double at = a + len * rule.nodes[q];
-      out.push_back({clamped(s, d.evaluate(at)), c.evaluate(at), len * rule.weights[q]});
+// The Celniker-Welch integrals along the curve by Gauss-Legendre on quarters of unit parameter
+// steps, taken once. Where the net grows finer than that, a quarter that crosses two or more of
+// its knot lines in a direction is cut where it crosses them, each cut piece getting a rule of
+// its own: a net with more control points than samples near the curve leaves the fit there to
+// the energy, and the gap stalls above the tolerance (a polynomial face with a full knot,
+// BaseDeformation.APolynomialFullKnotStaysSmooth: 4e-7 after eight rounds).
+class CurveQuadrature {
+ public:
+  CurveQuadrature(const NurbsSurface& s, const geom::NurbsCurve3& c, const geom::NurbsCurve2& d)
+      : s_(s), c_(c), d_(d), rule_(geom::gauss_legendre(6)) {
+    const double t0 = c.first_param(), t1 = c.last_param();
+    const int count = std::max(4, static_cast<int>(std::ceil(4 * (t1 - t0))));
+    for (int k = 0; k < count; ++k) {
+      Quarter q{.a = t0 + (t1 - t0) * k / count, .b = t0 + (t1 - t0) * (k + 1) / count, .probes = {}, .samples = {}};
+      for (int p = 0; p < 3; ++p) q.probes[static_cast<std::size_t>(p)] = domain_point(q.a + (q.b - q.a) * p / 2);
+      integrate(q.a, q.b, q.samples);
+      quarters_.push_back(std::move(q));
     }
   }
-  return out;
-}
+
+  // The samples on `net` (the surface refined: the same domain).
+  std::vector<CurveSample> samples(const NurbsSurface& net) const {
+    std::vector<CurveSample> out;
+    out.reserve(quarters_.size() * rule_.nodes.size());
+    for (const Quarter& q : quarters_) {
+      const Spans first = spans_of(net, q.probes[0]), middle = spans_of(net, q.probes[1]), last = spans_of(net, q.probes[2]);
+      if (apart(first, middle) < 2 && apart(middle, last) < 2) {
+        out.insert(out.end(), q.samples.begin(), q.samples.end());
+      } else {
+        cut(net, q.a, q.b, out);
+      }
+    }
+    return out;
+  }
+
+ private:
+  using Spans = std::pair<int, int>;
+  struct Quarter {
+    double a, b;
+    std::array<Vec2, 3> probes;  // the domain points at a, the middle, b
+    std::vector<CurveSample> samples;
+  };
+
+  Vec2 domain_point(double t) const { return clamped(s_, d_.evaluate(t)); }
+  static Spans spans_of(const NurbsSurface& net, const Vec2& uv) {
+    return {geom::find_span(net.knots_u(), net.degree_u(), uv.x()), geom::find_span(net.knots_v(), net.degree_v(), uv.y())};
+  }
+  static int apart(const Spans& x, const Spans& y) { return std::max(std::abs(x.first - y.first), std::abs(x.second - y.second)); }
+
+  void integrate(double a, double b, std::vector<CurveSample>& out) const {
+    for (std::size_t q = 0; q < rule_.nodes.size(); ++q) {
+      const double at = a + (b - a) * rule_.nodes[q];
+      out.push_back({domain_point(at), c_.evaluate(at), (b - a) * rule_.weights[q]});
+    }
+  }
+
+  // [a, b] cut at every change of span found between kProbes probes, each by bisection.
+  void cut(const NurbsSurface& net, double a, double b, std::vector<CurveSample>& out) const {
+    constexpr int kProbes = 4;
+    constexpr int kBisections = 12;     // a crossing placed within 2^-12 of a probe's step
+    constexpr int kMostCrossings = 64;  // per probe's step (a curve along a knot line flickers)
+    auto spans_at = [&](double t) { return spans_of(net, domain_point(t)); };
+    double from = a;
+    Spans spans = spans_at(a);
+    for (int probe = 1; probe <= kProbes; ++probe) {
+      const double to = a + (b - a) * probe / kProbes;
+      for (int crossing = 0; crossing < kMostCrossings && spans_at(to) != spans; ++crossing) {
+        double low = from, high = to;
+        for (int i = 0; i < kBisections; ++i) {
+          const double mid = 0.5 * (low + high);
+          (spans_at(mid) == spans ? low : high) = mid;
+        }
+        integrate(from, high, out);
+        from = high;
+        spans = spans_at(high);
+      }
+    }
+    integrate(from, b, out);
+  }
+
+  const NurbsSurface& s_;
+  const geom::NurbsCurve3& c_;
+  const geom::NurbsCurve2& d_;
+  geom::QuadratureRule rule_;
+  std::vector<Quarter> quarters_;
+};
 
 std::vector<CurveSample> gap_samples(const NurbsSurface& s, const geom::NurbsCurve3& c, const geom::NurbsCurve2& d,
                                      int per_span) {
@@ -572,9 +642,10 @@ DeformedBase deform_to_contain(const NurbsSurface& surface, const geom::NurbsCur
   // (a face of one Bezier patch would otherwise move all over, one of many spans hardly at all).
   const NurbsSurface coarse = refined;
   DeformedBase out{.surface = surface};
-  const std::vector<CurveSample> quadrature = quadrature_samples(surface, curve, domain_curve);
+  const CurveQuadrature integrals(surface, curve, domain_curve);
   const std::vector<CurveSample> checks = gap_samples(surface, curve, domain_curve, options.samples_per_span);
   for (int round = 0;; ++round) {
+    const std::vector<CurveSample> quadrature = integrals.samples(refined);
     const Gram g = gram_conditions(refined, quadrature);
     const std::vector<char> band = band_around(coarse, refined, quadrature, g.g, options.margin);
     const std::vector<char> held = held_points(refined, options.held);

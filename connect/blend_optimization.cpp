@@ -48,7 +48,7 @@ LocalEnergy local_energy(const BlendNet& layout, const EnergyWeights& weights, E
   const geom::NurbsSurface basis = layout.piece(0);
   LocalEnergy out;
   out.full = thin_plate_matrix(basis, weights);
-  out.shape = thin_plate_matrix(basis, {.bending = weights.bending, .stretching = weights.stretching, .spring = 0.0});
+  out.shape = thin_plate_matrix(basis, weights.of_shape());
   out.of_shape = target == EnergyTarget::kShape;
   out.towards_x0 = out.of_shape ? Eigen::MatrixXd(out.full - out.shape) : out.full;
   return out;
@@ -144,8 +144,7 @@ std::vector<double> g1_constraint_parameters(int segments) {
 }
 
 double shape_energy(const BlendNet& net, const EnergyWeights& weights) {
-  const Eigen::SparseMatrix<double> a =
-      thin_plate_matrix(net.piece(0), {.bending = weights.bending, .stretching = weights.stretching, .spring = 0.0});
+  const Eigen::SparseMatrix<double> a = thin_plate_matrix(net.piece(0), weights.of_shape());
   // Each blend's in parallel, summed in order (the same sum whatever the threads).
   std::vector<double> e(static_cast<std::size_t>(net.pieces()));
   tbb::parallel_for(0, net.pieces(), [&](int i) {
@@ -163,13 +162,11 @@ struct BlendSystem::Impl {
   int pieces = 0, spans_v = 0;
   Unknowns x;
   LocalEnergy local;
-  Eigen::SparseMatrix<double> a;  // the hold included
   double hold = 0.0;
   std::vector<int> held;
   std::vector<double> g1_at;
-  Eigen::SparseMatrix<double> b;  // C1 rows, then G1 rows (g1_at by side)
-  std::vector<Condition> conditions;
-  std::optional<PreparedMinimum> prepared;
+  std::vector<Condition> conditions;  // C1 rows, then G1 rows (g1_at by side)
+  std::optional<PreparedMinimum> prepared;  // over the energy, the hold included
 
   std::string name(int r) const {
     const Condition& c = conditions[static_cast<std::size_t>(r)];
@@ -188,16 +185,16 @@ BlendSystem::BlendSystem(int segments, int spans_v, const EnergyWeights& weights
   m.x = Unknowns{layout.columns(), layout.rows()};
   const Unknowns& x = m.x;
   m.local = local_energy(layout, weights, target);
-  m.a = energy_matrix(x, m.pieces, m.local);
+  Eigen::SparseMatrix<double> a = energy_matrix(x, m.pieces, m.local);
   // The rows next to the curves held to the start's (the faces' cross tangents, interpolated
   // through four points per blend) by a spring kCrossTangentHold times the energy's mean
   // diagonal: G1 is exact only at the blends' corners, and the energy alone bends the cross
   // tangent away between them (0.08 degrees on the example, 0.0006 with the spring).
-  m.hold = kCrossTangentHold * m.a.diagonal().sum() / static_cast<double>(m.a.rows());
+  m.hold = kCrossTangentHold * a.diagonal().sum() / static_cast<double>(a.rows());
   for (int c = 0; c < x.columns; ++c) {
     for (int l : {1, x.inner()}) m.held.push_back(x.of(c, l));
   }
-  for (int k : m.held) m.a.coeffRef(k, k) += m.hold;
+  for (int k : m.held) a.coeffRef(k, k) += m.hold;
 
   std::vector<Eigen::Triplet<double>> t;
   auto add = [&](std::initializer_list<std::pair<int, double>> terms, const Condition& condition) {
@@ -220,12 +217,12 @@ BlendSystem::BlendSystem(int segments, int spans_v, const EnergyWeights& weights
       add({{x.of(3 * static_cast<int>(k), row), 1.0}}, {.c1 = false, .piece_or_side = side, .row = row, .t = m.g1_at[k]});
     }
   }
-  m.b = Eigen::SparseMatrix<double>(static_cast<Eigen::Index>(m.conditions.size()), x.count());
-  m.b.setFromTriplets(t.begin(), t.end());
+  Eigen::SparseMatrix<double> b(static_cast<Eigen::Index>(m.conditions.size()), x.count());
+  b.setFromTriplets(t.begin(), t.end());
   // Per segment and outer inner row: 9 unknowns against 3 G1 and 3 C1 rows (three blends per
   // segment); independent for any curves, so the dense rank test is skipped and the residual
   // check of every solve stands guard.
-  m.prepared.emplace(m.a, m.b, ConstraintTolerances{.dependence = 0.0, .residual = 1e-9});
+  m.prepared.emplace(a, b, ConstraintTolerances{.dependence = 0.0, .residual = 1e-9});
 }
 
 BlendSystem::~BlendSystem() = default;
@@ -253,7 +250,7 @@ OptimizedBlends BlendSystem::optimize(const BlendNet& initial, const ConnectionC
   Eigen::MatrixXd f = energy_linear(x, initial, x0, m.local);
   for (int k : m.held) f.row(k) += m.hold * x0.row(k);
   // The constraints' right-hand sides, in their rows' order: C1 rows zero, then G1.
-  Eigen::MatrixXd b = Eigen::MatrixXd::Zero(m.b.rows(), 3);
+  Eigen::MatrixXd b = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(m.conditions.size()), 3);
   const double across = 3.0 * initial.spans_v();  // d/dv at v = 0 is 3 spans_v (Q1 - Q0)
   Eigen::Index r = static_cast<Eigen::Index>(m.pieces) * x.inner();
   for (std::size_t k = 0; k < m.g1_at.size(); ++k) {
@@ -269,8 +266,8 @@ OptimizedBlends BlendSystem::optimize(const BlendNet& initial, const ConnectionC
   const Eigen::MatrixXd moved = s.x - x0;
   double held_energy = 0.0;
   for (int k : m.held) held_energy += 0.5 * m.hold * moved.row(k).squaredNorm();
-  OptimizedBlends out{.net = initial, .energy = thin_plate_energy(m.a, moved) - held_energy, .unknowns = x.count(),
-                      .constraints = static_cast<int>(m.b.rows()), .residual = s.residual};
+  OptimizedBlends out{.net = initial, .energy = thin_plate_energy(m.prepared->energy(), moved) - held_energy,
+                      .unknowns = x.count(), .constraints = static_cast<int>(m.conditions.size()), .residual = s.residual};
   for (int c = 0; c < x.columns; ++c) {
     for (int l = 1; l <= x.inner(); ++l) out.net.at(c, l) = s.x.row(x.of(c, l)).transpose();
   }

@@ -42,7 +42,8 @@ struct OptimizedBlends {
 std::vector<double> g1_constraint_parameters(int segments);
 
 // The optimisation's system before any geometry: the energy over the inner rows' control
-// points, the constraints' pattern, and the energy on what they leave free factored. It depends
+// points, the constraints' pattern, and (where they can be eliminated, as the connection's G1
+// and C1 rows can) the energy on what they leave free factored. It depends
 // only on the number of segments, the spans across, the weights and the target, so that
 // connect_faces sets it up while the faces deform. Throws brep::Error when the energy is singular
 // there.
@@ -51,7 +52,7 @@ class BlendSystem {
   BlendSystem(int segments, int spans_v, const EnergyWeights& weights, EnergyTarget target);
   ~BlendSystem();
   BlendSystem(BlendSystem&&) noexcept;
-  BlendSystem& operator=(BlendSystem&&) noexcept;
+  BlendSystem& operator=(BlendSystem&&) noexcept;  // a moved-from one is not to be used
 
   int pieces() const;
   int spans_v() const;

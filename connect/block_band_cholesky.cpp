@@ -8,20 +8,6 @@
 
 namespace brep::connect {
 
-namespace {
-
-std::vector<int> uniform(Eigen::Index n, int block) {
-  if (block <= 0 || n % block != 0) {
-    throw Error(ErrorCode::kInvalidArgument, "block band Cholesky: the matrix is not square in whole blocks");
-  }
-  return std::vector<int>(static_cast<std::size_t>(n / block), block);
-}
-
-}  // namespace
-
-BlockBandCholesky::BlockBandCholesky(const Eigen::SparseMatrix<double>& a, int block)
-    : BlockBandCholesky(a, uniform(a.rows(), block)) {}
-
 BlockBandCholesky::BlockBandCholesky(const Eigen::SparseMatrix<double>& a, const std::vector<int>& given) {
   // Empty rows dropped (Eigen's products divide by their sizes); rows either side of one are
   // then neighbours, and the band only narrows.

@@ -18,8 +18,6 @@ class BlockBandCholesky {
   // `a`: n x n, unknowns numbered block row by block row, `sizes` the rows' sizes (summing to
   // n; a row may be empty); only the lower block band is read, its width taken from the entries.
   BlockBandCholesky(const Eigen::SparseMatrix<double>& a, const std::vector<int>& sizes);
-  // All rows of `block` unknowns (n a multiple of it).
-  BlockBandCholesky(const Eigen::SparseMatrix<double>& a, int block);
 
   // False when a pivot block is not positive definite (to rounding): nothing can be solved.
   bool ok() const { return ok_; }

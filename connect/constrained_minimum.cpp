@@ -240,6 +240,8 @@ PreparedMinimum::~PreparedMinimum() = default;
 PreparedMinimum::PreparedMinimum(PreparedMinimum&&) noexcept = default;
 PreparedMinimum& PreparedMinimum::operator=(PreparedMinimum&&) noexcept = default;
 
+const Sparse& PreparedMinimum::energy() const { return impl_->a; }
+
 ConstrainedSolution PreparedMinimum::solve(const Eigen::MatrixXd& f, const Eigen::MatrixXd& b,
                                            const std::function<std::string(int)>& describe) const {
   const Impl& m = *impl_;

@@ -49,7 +49,6 @@ ConstrainedSolution constrained_minimum(const Eigen::SparseMatrix<double>& a, co
                                         const std::function<std::string(int)>& describe);
 
 // The same for min 1/2 x^T A x - f^T x (constrained_minimum is f = A x0).
-class PreparedMinimum;
 ConstrainedSolution constrained_quadratic_minimum(const Eigen::SparseMatrix<double>& a, const Eigen::MatrixXd& f,
                                                   const Eigen::SparseMatrix<double>& b_matrix, const Eigen::MatrixXd& b,
                                                   const ConstraintTolerances& tolerances,
@@ -67,7 +66,9 @@ class PreparedMinimum {
                   const ConstraintTolerances& tolerances);
   ~PreparedMinimum();
   PreparedMinimum(PreparedMinimum&&) noexcept;
-  PreparedMinimum& operator=(PreparedMinimum&&) noexcept;
+  PreparedMinimum& operator=(PreparedMinimum&&) noexcept;  // a moved-from one is not to be used
+
+  const Eigen::SparseMatrix<double>& energy() const;  // A
 
   // f: n x k, b: m x k; checked and named as constrained_minimum.
   ConstrainedSolution solve(const Eigen::MatrixXd& f, const Eigen::MatrixXd& b,

@@ -1,6 +1,5 @@
 #include "connect/initial_blends.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -27,12 +26,10 @@ using Bezier = std::array<Vec3, 4>;
 std::vector<Bezier> unit_beziers(const geom::NurbsCurve3& c, int segments) {
   std::vector<Bezier> out;
   const std::vector<geom::BezierPolygon3> pieces = geom::bezier_polygons(c);
-  const bool on_units = c.degree() == 3 && static_cast<int>(pieces.size()) == segments &&
-                        std::all_of(pieces.begin(), pieces.end(), [&, i = 0](const geom::BezierPolygon3& b) mutable {
-                          const bool unit = b.first == i && b.last == i + 1;
-                          ++i;
-                          return unit;
-                        });
+  bool on_units = c.degree() == 3 && static_cast<int>(pieces.size()) == segments;
+  for (std::size_t i = 0; on_units && i < pieces.size(); ++i) {
+    on_units = pieces[i].first == static_cast<double>(i) && pieces[i].last == static_cast<double>(i + 1);
+  }
   for (int i = 0; i < segments; ++i) {
     if (on_units) {
       const geom::BezierPolygon3& b = pieces[static_cast<std::size_t>(i)];

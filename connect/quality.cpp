@@ -27,19 +27,6 @@ Vec3 normal_of(const geom::NurbsSurface& s, double u, double v) {
   return d.du.cross(d.dv);
 }
 
-// The point and the normal from one evaluation; at a pole (the first derivatives' cross product
-// vanishing) the normal is the surface's limit there (NurbsSurface::normal).
-struct PointNormal {
-  Vec3 point, normal;
-};
-PointNormal point_and_normal(const geom::NurbsSurface& s, double u, double v) {
-  constexpr double kPole = 1e-12;  // |Su x Sv| against (|Su| + |Sv|)^2, NurbsSurface::normal's test
-  const geom::SurfaceD1 d = s.evaluate_d1(u, v);
-  const Vec3 n = d.du.cross(d.dv);
-  const double scale = d.du.norm() + d.dv.norm();
-  return {d.point, n.norm() > kPole * scale * scale ? n : s.normal(u, v)};
-}
-
 }  // namespace
 
 ConnectionQuality measure_connection(const BlendNet& net, const ConnectionCurves& curves,
@@ -61,11 +48,12 @@ ConnectionQuality measure_connection(const BlendNet& net, const ConnectionCurves
         const CurveOnBase& c = curves.base[static_cast<std::size_t>(side)];
         const Vec2 uv = c.domain_curve.evaluate(t);
         const geom::NurbsSurface& s = bases[static_cast<std::size_t>(side)];
-        const PointNormal blend = point_and_normal(piece, u, side), base = point_and_normal(s, uv.x(), uv.y());
+        const geom::SurfaceD1 blend = piece.evaluate_d1(u, side);
+        const geom::SurfacePointNormal base = s.point_and_normal(uv.x(), uv.y());
         const double gap = (blend.point - base.point).norm();
         b.g0_max = std::max(b.g0_max, gap);
         b.sum2 += gap * gap;
-        b.g1_max = std::max(b.g1_max, angle_degrees(blend.normal, base.normal));
+        b.g1_max = std::max(b.g1_max, angle_degrees(blend.du.cross(blend.dv), base.normal));
       }
     }
     // Across the boundary with the next blend.

@@ -18,6 +18,9 @@ struct EnergyWeights {
   double bending = 1.0;     // alpha
   double stretching = 0.1;  // beta
   double spring = 0.01;     // gamma; positive keeps the matrix definite
+
+  // The surface's own shape: the spring left out (it depends on where the origin is).
+  EnergyWeights of_shape() const { return {.bending = bending, .stretching = stretching, .spring = 0.0}; }
 };
 
 // A, count_u * count_v square, control point (i, j) at i * count_v + j. Gauss-Legendre on every

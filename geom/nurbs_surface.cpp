@@ -217,13 +217,17 @@ void NurbsSurface::derivatives(double u, double v, int order, Vec3 (&out)[4][4])
   euclidean(skl, order, rational_, out);
 }
 
+namespace {
+// A pole: |Su| or |Sv| (or |Su x Sv| against their sum squared) below this x the sum of the two.
+constexpr double kDegenerate = 1e-12;
+}  // namespace
+
 Vec3 NurbsSurface::normal(double u, double v) const {
   const SurfaceD2 d = evaluate_d2(u, v);
   Vec3 n = d.du.cross(d.dv);
   const double scale = d.du.norm() + d.dv.norm();
   // A pole: one first derivative vanishes. Near it Su ~ Suv (v - v0), so the normal's limit
   // is Suv x Sv, with the sign of the side of the domain the surface lies on.
-  constexpr double kDegenerate = 1e-12;  // relative: |Su| or |Sv| against their sum
   if (n.norm() <= kDegenerate * scale * scale) {
     if (d.du.norm() <= kDegenerate * scale) {
       const double side = (v - first_v()) <= (last_v() - v) ? 1.0 : -1.0;
@@ -235,6 +239,14 @@ Vec3 NurbsSurface::normal(double u, double v) const {
   }
   const double len = n.norm();
   return len > 0.0 ? Vec3(n / len) : Vec3(Vec3::Zero());
+}
+
+SurfacePointNormal NurbsSurface::point_and_normal(double u, double v) const {
+  const SurfaceD1 d = evaluate_d1(u, v);
+  const Vec3 n = d.du.cross(d.dv);
+  const double scale = d.du.norm() + d.dv.norm();
+  if (n.norm() > kDegenerate * scale * scale) return {d.point, n.normalized()};
+  return {d.point, normal(u, v)};
 }
 
 }  // namespace brep::geom

@@ -14,6 +14,11 @@ struct SurfaceD1 {
   Vec3 point, du, dv;
 };
 
+// A point with its unit normal.
+struct SurfacePointNormal {
+  Vec3 point, normal;
+};
+
 // A point with its first and second derivatives (mixed included).
 struct SurfaceD2 {
   Vec3 point, du, dv, duu, duv, dvv;
@@ -61,6 +66,9 @@ class NurbsSurface {
   // Unit normal Su x Sv. Where the surface is degenerate (a pole: Su or Sv vanishes) the
   // limit normal from the mixed derivative; zero only where no normal exists.
   Vec3 normal(double u, double v) const;
+  // The point and normal() from one evaluation of the first derivatives where the surface is
+  // regular (the second derivatives only at a pole): for samplers that need both.
+  SurfacePointNormal point_and_normal(double u, double v) const;
 
  private:
   NurbsSurface() = default;

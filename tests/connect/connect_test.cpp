@@ -154,8 +154,12 @@ TEST(BaseDeformation, SwappingUAndVGivesTheSameSurfaceSwapped) {
 // A rational half cylinder, two quarter arcs whose knot between them is twofold: deformed to
 // hold a wavy loop around that knot, it must stay as smooth across it as it was (C1), the
 // control points there following their neighbours.
-TEST(BaseDeformation, ACylindersQuarterKnotStaysSmooth) {
-  const double w = std::sqrt(0.5);
+// A surface of degree 2 in u with a knot of full multiplicity at u = 1, whose net is tangent-
+// continuous across it: deformed to hold a loop that crosses the knot, it must stay smooth there
+// (the control points at the knot follow their neighbours, knot_continuity_map), also with u and v
+// swapped. Rational: a half cylinder of quarter arcs; else the same net unweighted.
+void expect_smooth_across_the_full_knot(bool rational) {
+  const double w = rational ? std::sqrt(0.5) : 1.0;
   const std::vector<double> ku{0, 0, 0, 1, 1, 2, 2, 2}, kv{0, 0, 0, 0, 1, 2, 3, 3, 3, 3};
   const Vec2 arc[5] = {{1, 0}, {1, 1}, {0, 1}, {-1, 1}, {-1, 0}};
   const double arc_weight[5] = {1, w, 1, w, 1};
@@ -167,7 +171,8 @@ TEST(BaseDeformation, ACylindersQuarterKnotStaysSmooth) {
       weights.push_back(arc_weight[i]);
     }
   }
-  const NurbsSurface s(2, 3, ku, kv, 5, 6, points, weights);
+  const NurbsSurface s(2, 3, ku, kv, 5, 6, points, rational ? weights : std::vector<double>{});
+  ASSERT_EQ(s.is_rational(), rational);
   // A loop about (1, 1.5) in the domain, its 3D curve waving off the surface along the normal.
   const int n = 24;
   Eigen::MatrixXd values(n, 5);
@@ -200,9 +205,15 @@ TEST(BaseDeformation, ACylindersQuarterKnotStaysSmooth) {
       const Vec3 left = (at(1.0, v) - at(1.0 - h, v)) / h, right = (at(1.0 + h, v) - at(1.0, v)) / h;
       jump = std::max(jump, (right - left).norm() / right.norm());
     }
-    EXPECT_LE(jump, 1e-5) << (swapped ? "knot in v" : "knot in u");
+    EXPECT_LE(jump, 1e-5) << (swapped ? "knot in v" : "knot in u") << (rational ? ", rational" : ", polynomial");
   }
 }
+
+TEST(BaseDeformation, ACylindersQuarterKnotStaysSmooth) { expect_smooth_across_the_full_knot(true); }
+
+// The polynomial surface's energy matrix is filled only in the columns the solve reads: through
+// the knot's map too.
+TEST(BaseDeformation, APolynomialFullKnotStaysSmooth) { expect_smooth_across_the_full_knot(false); }
 
 TEST(BlockBandCholesky, SolvesLikeADenseCholeskyAndRefusesAnIndefiniteMatrix) {
   // Block rows of 5, coupled two block rows apart: a random band B^T B plus the identity.
@@ -217,7 +228,8 @@ TEST(BlockBandCholesky, SolvesLikeADenseCholeskyAndRefusesAnIndefiniteMatrix) {
   // Diagonally dominant: positive definite.
   for (int i = 0; i < n; ++i) dense(i, i) = dense.row(i).cwiseAbs().sum() + 1.0;
   const Eigen::SparseMatrix<double> sparse = dense.sparseView();
-  const BlockBandCholesky factor(sparse, block);
+  const std::vector<int> rows_of_5(static_cast<std::size_t>(rows), block);
+  const BlockBandCholesky factor(sparse, rows_of_5);
   ASSERT_TRUE(factor.ok());
   EXPECT_EQ(factor.bandwidth(), width);
   const Eigen::MatrixXd b = Eigen::MatrixXd::Random(n, 3);
@@ -225,10 +237,10 @@ TEST(BlockBandCholesky, SolvesLikeADenseCholeskyAndRefusesAnIndefiniteMatrix) {
   EXPECT_LE((x - dense.llt().solve(b)).cwiseAbs().maxCoeff(), 1e-12);
   EXPECT_LE((dense * x - b).cwiseAbs().maxCoeff(), 1e-12);
   dense(n - 1, n - 1) = -1.0;
-  const BlockBandCholesky indefinite(Eigen::SparseMatrix<double>(dense.sparseView()), block);
+  const BlockBandCholesky indefinite(Eigen::SparseMatrix<double>(dense.sparseView()), rows_of_5);
   EXPECT_FALSE(indefinite.ok());
   EXPECT_THROW(indefinite.solve(b), Error);
-  EXPECT_THROW(BlockBandCholesky(sparse, 4), Error);  // 45 unknowns are not whole blocks of 4
+  EXPECT_THROW(BlockBandCholesky(sparse, std::vector<int>(11, 4)), Error);  // 44 unknowns for a matrix of 45
 }
 
 TEST(BlockBandCholesky, RowsOfDifferentSizesAndEmptyOnesSolveLikeADenseCholesky) {
@@ -505,7 +517,26 @@ TEST(BlendSystem, SetUpOnceItServesEveryTensionOnTheSameSegments) {
     }
     EXPECT_EQ(off, 0.0) << "w " << t.w1 << ", " << t.w2;
     EXPECT_EQ(once.energy, reused.energy);
-    EXPECT_LE(reused.residual, 1e-9);
+    // Its constraints, checked here on the net itself: G1 at the first column of every blend
+    // (the cross tangent w V / (3 spans)), C1 across every blend boundary.
+    const BlendNet& net = reused.net;
+    const std::vector<double> g1_at = g1_constraint_parameters(c.segments);
+    double g1 = 0.0, c1 = 0.0;
+    for (std::size_t k = 0; k < g1_at.size(); ++k) {
+      const int col = 3 * static_cast<int>(k);
+      for (int side = 0; side < 2; ++side) {
+        const int edge = side == 0 ? 0 : net.rows() - 1, inner = side == 0 ? 1 : net.rows() - 2;
+        const Vec3 v = outward_derivative(bases[static_cast<std::size_t>(side)], c.base[static_cast<std::size_t>(side)], g1_at[k]);
+        const Vec3 expected = net.at(col, edge) + (side == 0 ? t.w1 : t.w2) / 12.0 * v;
+        g1 = std::max(g1, (net.at(col, inner) - expected).norm());
+      }
+      for (int l = 1; l + 1 < net.rows(); ++l) {
+        const int before = (col + net.columns() - 1) % net.columns();
+        c1 = std::max(c1, (net.at(before, l) + net.at(col + 1, l) - 2.0 * net.at(col, l)).norm());
+      }
+    }
+    EXPECT_LE(g1, 1e-9) << "w " << t.w1 << ", " << t.w2;
+    EXPECT_LE(c1, 1e-9) << "w " << t.w1 << ", " << t.w2;
   }
   EXPECT_THROW(system.optimize(initial_blends(c, bases, {}, 3), c, bases, {}), Error);
 }
