@@ -60,23 +60,26 @@ Eigen::SparseMatrix<double> energy_matrix(const Unknowns& x, int pieces, const L
   // of A is a band of 7 x inner slots.
   const int local = 4 * rows, slots = 7 * inner;
   std::vector<double> band(static_cast<std::size_t>(n) * static_cast<std::size_t>(slots), 0.0);
-  // The local matrix's entries between free rows, with the band slot each goes to: the same for
-  // every blend.
+  // The local matrix's entries between free rows, with the blend's column (0 to 3) and row of
+  // the unknown and the band slot each goes to: the same for every blend.
   struct Entry {
-    int r, slot;
+    int column, row, slot;
     double value;
   };
   std::vector<Entry> entries_of_free;
   for (int r = 0; r < local; ++r) {
     if (!x.free(r % rows)) continue;
     for (int c = 0; c < local; ++c) {
-      if (x.free(c % rows)) entries_of_free.push_back({r, (c / rows - r / rows + 3) * inner + c % rows - 1, e.full(r, c)});
+      if (x.free(c % rows)) {
+        entries_of_free.push_back({r / rows, r % rows - 1, (c / rows - r / rows + 3) * inner + c % rows - 1, e.full(r, c)});
+      }
     }
   }
   for (int i = 0; i < pieces; ++i) {
+    std::array<std::size_t, 4> first{};  // each of the blend's columns' first slot
+    for (int c = 0; c < 4; ++c) first[static_cast<std::size_t>(c)] = static_cast<std::size_t>(x.of(3 * i + c, 1)) * slots;
     for (const Entry& entry : entries_of_free) {
-      const int unknown = x.of(3 * i + entry.r / rows, entry.r % rows);
-      band[static_cast<std::size_t>(unknown) * static_cast<std::size_t>(slots) + static_cast<std::size_t>(entry.slot)] += entry.value;
+      band[first[static_cast<std::size_t>(entry.column)] + static_cast<std::size_t>(entry.row * slots + entry.slot)] += entry.value;
     }
   }
   // Column by column (A is symmetric: column k is row k), rows in order: the seven neighbouring
@@ -85,20 +88,21 @@ Eigen::SparseMatrix<double> energy_matrix(const Unknowns& x, int pieces, const L
   Eigen::SparseMatrix<double> out(n, n);
   out.reserve(static_cast<Eigen::Index>(n) * slots);
   std::array<std::pair<int, int>, 7> neighbours;  // (column, dc + 3)
-  for (int k = 0; k < n; ++k) {
-    const int column = k / inner;
+  for (int column = 0; column < x.columns; ++column) {
     for (int dc = -3; dc <= 3; ++dc) neighbours[static_cast<std::size_t>(dc + 3)] = {((column + dc) % x.columns + x.columns) % x.columns, dc + 3};
     std::sort(neighbours.begin(), neighbours.end());
-    const double* slot = &band[static_cast<std::size_t>(k) * static_cast<std::size_t>(slots)];
-    out.startVec(k);
-    for (std::size_t a = 0; a < neighbours.size(); ++a) {
-      if (a > 0 && neighbours[a].first == neighbours[a - 1].first) continue;
-      for (int row = 1; row <= inner; ++row) {
-        double value = 0.0;
-        for (std::size_t b = a; b < neighbours.size() && neighbours[b].first == neighbours[a].first; ++b) {
-          value += slot[neighbours[b].second * inner + row - 1];
+    for (int k = column * inner; k < (column + 1) * inner; ++k) {
+      const double* slot = &band[static_cast<std::size_t>(k) * static_cast<std::size_t>(slots)];
+      out.startVec(k);
+      for (std::size_t a = 0; a < neighbours.size(); ++a) {
+        if (a > 0 && neighbours[a].first == neighbours[a - 1].first) continue;
+        for (int row = 0; row < inner; ++row) {
+          double value = 0.0;
+          for (std::size_t b = a; b < neighbours.size() && neighbours[b].first == neighbours[a].first; ++b) {
+            value += slot[neighbours[b].second * inner + row];
+          }
+          if (value != 0.0) out.insertBack(neighbours[a].first * inner + row, k) = value;
         }
-        if (value != 0.0) out.insertBack(x.of(neighbours[a].first, row), k) = value;
       }
     }
   }

@@ -14,6 +14,7 @@
 #include <fmt/format.h>
 
 #include "base/error.hpp"
+#include "connect/cuthill_mckee_ordering.hpp"
 
 namespace brep::connect {
 
@@ -215,7 +216,7 @@ struct PreparedMinimum::Impl {
   // Where the constraints are eliminated: the map, M^T, and the factored energy on y.
   std::optional<Elimination> elimination;
   Sparse map_t;
-  Eigen::SimplicialLDLT<Sparse> factor;
+  Eigen::SimplicialLDLT<Sparse, Eigen::Lower, CuthillMcKeeOrdering> factor;
 };
 
 PreparedMinimum::PreparedMinimum(const Sparse& a, const Sparse& b_matrix, const ConstraintTolerances& tolerances)

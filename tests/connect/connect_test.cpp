@@ -1,9 +1,12 @@
 // Smooth connection (connect/): connection curves on both faces, aligned; base surfaces
 // deformed to hold them; the connection surface pseudo-G1 to both and C1 inside; bad input
 // refused with a clear error.
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <random>
 
+#include <Eigen/SparseCholesky>
 #include <gtest/gtest.h>
 
 #include "base/error.hpp"
@@ -15,6 +18,7 @@
 #include "connect/connect.hpp"
 #include "connect/connection_curves.hpp"
 #include "connect/constrained_minimum.hpp"
+#include "connect/cuthill_mckee_ordering.hpp"
 #include "connect/curve_fit_to_face.hpp"
 #include "connect/thin_plate.hpp"
 #include "geom/bounding_box.hpp"
@@ -268,6 +272,54 @@ TEST(BlockBandCholesky, RowsOfDifferentSizesAndEmptyOnesSolveLikeADenseCholesky)
   EXPECT_LE((factor.solve(b) - dense.llt().solve(b)).cwiseAbs().maxCoeff(), 1e-12);
   EXPECT_THROW(BlockBandCholesky(Eigen::SparseMatrix<double>(dense.sparseView()), std::vector<int>{3, 5}), Error);
   EXPECT_THROW(factor.solve(Eigen::MatrixXd::Zero(n - 1, 1)), Error);
+}
+
+TEST(CuthillMcKee, TurnsShuffledRingsIntoNarrowBandsAndFactorsLikeADenseCholesky) {
+  // Two rings (the blends' closed systems), each unknown coupled to the three on either side,
+  // numbered at random: the numbering's band is as wide as the matrix, the ordering's at most
+  // three times a ring's half width (breadth-first search numbers a ring from both sides).
+  const int ring = 40, half = 3, n = 2 * ring;
+  std::vector<int> shuffled(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) shuffled[static_cast<std::size_t>(i)] = i;
+  std::mt19937 random(5);
+  std::shuffle(shuffled.begin(), shuffled.end(), random);
+  Eigen::MatrixXd dense = Eigen::MatrixXd::Zero(n, n);
+  for (int r = 0; r < 2; ++r) {
+    for (int i = 0; i < ring; ++i) {
+      for (int d = 1; d <= half; ++d) {
+        const int a = shuffled[static_cast<std::size_t>(r * ring + i)];
+        const int b = shuffled[static_cast<std::size_t>(r * ring + (i + d) % ring)];
+        dense(a, b) = dense(b, a) = Eigen::internal::random<double>(-1, 1);
+      }
+    }
+  }
+  for (int i = 0; i < n; ++i) dense(i, i) = dense.row(i).cwiseAbs().sum() + 1.0;
+  const Eigen::SparseMatrix<double> sparse = dense.sparseView();
+  auto bandwidth = [&](const Eigen::MatrixXd& m) {
+    int w = 0;
+    for (int i = 0; i < n; ++i) {
+      for (int j = 0; j < n; ++j) {
+        if (m(i, j) != 0.0) w = std::max(w, std::abs(i - j));
+      }
+    }
+    return w;
+  };
+  const auto p = reverse_cuthill_mckee(sparse);
+  std::vector<int> seen(p.indices().data(), p.indices().data() + n);
+  std::sort(seen.begin(), seen.end());
+  for (int i = 0; i < n; ++i) ASSERT_EQ(seen[static_cast<std::size_t>(i)], i);  // a permutation
+  // Row i of the ordered matrix is unknown p[i].
+  Eigen::MatrixXd ordered(n, n);
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) ordered(i, j) = dense(p.indices()[i], p.indices()[j]);
+  }
+  EXPECT_GT(bandwidth(dense), n / 2);
+  EXPECT_LE(bandwidth(ordered), 3 * half);
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, CuthillMcKeeOrdering> factor(sparse);
+  ASSERT_EQ(factor.info(), Eigen::Success);
+  const Eigen::MatrixXd b = Eigen::MatrixXd::Random(n, 3);
+  EXPECT_LE((Eigen::MatrixXd(factor.solve(b)) - dense.llt().solve(b)).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_THROW(reverse_cuthill_mckee(Eigen::SparseMatrix<double>(3, 4)), Error);
 }
 
 TEST(CurveFitToFace, TheTruedCurveHoldsItsFaceAndLiesInItsTangentPlaneAtTheG1Points) {
