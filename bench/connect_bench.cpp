@@ -45,9 +45,9 @@ geom::NurbsSurface as_nurbs(const TopoDS_Face& f) {
   return io::from_occt(*b);
 }
 
-std::vector<geom::NurbsSurface> loft(const connect::Connection& c) {
+std::vector<geom::NurbsSurface> loft(const connect::ConnectionCurves& curves) {
   BRepOffsetAPI_ThruSections ts(Standard_False, Standard_False, 1e-7);
-  for (const auto& base : c.curves.base) {
+  for (const auto& base : curves.base) {
     ts.AddWire(BRepBuilderAPI_MakeWire(BRepBuilderAPI_MakeEdge(io::to_occt(base.curve)).Edge()).Wire());
   }
   ts.Build();
@@ -148,17 +148,26 @@ int main(int argc, char** argv) {
   const auto [t_method, steps] = timed({}, 2);
   const auto [t_method_1, steps_1] = timed({}, 1);
   const auto [t_hermite_1, hermite_steps_1] = timed(hermite_options, 1);
-  const double t_hermite = timed(hermite_options, 2).first;
+  const auto [t_hermite, hermite_steps] = timed(hermite_options, 2);
   const std::array<geom::NurbsSurface, 2> bases{method.bases[0].surface, method.bases[1].surface};
 
   std::vector<geom::NurbsSurface> lofted;
-  const double t_loft = seconds_of([&] { lofted = loft(method); }, 5);
+  const double t_loft = seconds_of([&] { lofted = loft(method.curves); }, 5);
+  // The loft from the method's own input, the faces as given: the curves of step 1, no
+  // deformation (it is what makes the faces hold the curves).
+  const connect::CurveOptions curve_options{.eps = connect::default_alignment_distance(ba, bb)};
+  const connect::ConnectionCurves raw = connect::connection_curves(ba, bb, curve_options);
+  const double t_raw_curves = seconds_of([&] { (void)connect::connection_curves(ba, bb, curve_options); }, 5);
+  std::vector<geom::NurbsSurface> lofted_raw;
+  const double t_loft_raw = seconds_of([&] { lofted_raw = loft(raw); }, 5);
   int failed = 0;
   std::vector<geom::NurbsSurface> filled;
   const double t_fill = seconds_of([&] { filled = fillings(method, &failed); }, 1);
 
-  fmt::print("{} aligned segments; engine times include building and aligning the curves and deforming the faces\n",
-             method.curves.segments);
+  const double size = connect::connection_size(raw);  // the G0 target is 1e-7 of it
+  fmt::print("{} aligned segments; engine times include building and aligning the curves and deforming the faces; "
+             "model size {:.3g}, G0 target {:.2g}\n",
+             method.curves.segments, size, 1e-7 * size);
   fmt::print("{:<44} {:>10} {:>12} {:>12} {:>12} {:>12} {:>14}\n", "construction", "seconds", "G0 max", "G0 rms",
              "G1 max deg", "G1 median", "energy");
   const connect::Contact method_contact = connect::measure_contact({method.surface}, method.curves, bases);
@@ -175,6 +184,10 @@ int main(int argc, char** argv) {
   // deformation alone.
   row("OCCT loft + the engine's curves it lofts, 1 t.", t_loft + hermite_steps_1.curves + hermite_steps_1.deformation, loft_contact,
       shape_energy_of(lofted));
+  row("OCCT loft + the engine's curves it lofts, 2 t.", t_loft + hermite_steps.curves + hermite_steps.deformation, loft_contact,
+      shape_energy_of(lofted));
+  row("OCCT loft of the step-1 curves, faces as given", t_raw_curves + t_loft_raw,
+      connect::measure_contact(lofted_raw, raw, {ba.surface, bb.surface}), shape_energy_of(lofted_raw));
   row(fmt::format("OCCT MakeFilling G1 ({} failed)", failed), t_fill, connect::measure_contact(filled, method.curves, bases),
       shape_energy_of(filled));
   fmt::print("\nthe method's steps (ms), median run:  curves  deformation  blends  optimisation  quality\n");

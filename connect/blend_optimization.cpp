@@ -226,7 +226,7 @@ BlendSystem::BlendSystem(int segments, int spans_v, const EnergyWeights& weights
   // Per segment and outer inner row: 9 unknowns against 3 G1 and 3 C1 rows (three blends per
   // segment); independent for any curves, so the dense rank test is skipped and the residual
   // check of every solve stands guard.
-  m.prepared.emplace(a, b, ConstraintTolerances{.dependence = 0.0, .residual = 1e-9});
+  m.prepared.emplace(std::move(a), std::move(b), ConstraintTolerances{.dependence = 0.0, .residual = 1e-9});
 }
 
 BlendSystem::~BlendSystem() = default;

@@ -154,6 +154,11 @@ TrimLoop strip_beside(const geom::NurbsCurve2& d, const geom::NurbsSurface& face
 
 }  // namespace
 
+double default_alignment_distance(const BaseFace& a, const BaseFace& b) {
+  constexpr double kSegmentsOfTheShorter = 48.0;
+  return std::min(polygon_length(a), polygon_length(b)) / kSegmentsOfTheShorter;
+}
+
 Connection connect_faces(const BaseFace& a, const BaseFace& b, const ConnectOptions& options) {
   for (double w : {options.tension.w1, options.tension.w2}) {
     if (!(w > 0.0 && w <= 1.0)) {
@@ -164,7 +169,7 @@ Connection connect_faces(const BaseFace& a, const BaseFace& b, const ConnectOpti
     throw Error(ErrorCode::kInvalidArgument, fmt::format("connection: {} spans across is outside [1, 64]", options.spans_v));
   }
   // A bad polygon gives a bad eps here; connection_curves checks the polygons before eps.
-  const double eps = options.eps > 0.0 ? options.eps : std::min(polygon_length(a), polygon_length(b)) / 48;
+  const double eps = options.eps > 0.0 ? options.eps : default_alignment_distance(a, b);
   // Faces closed in u are unrolled (two copies side by side) for loops that run around them.
   const double closure = options.gap_tolerance;
   const BaseFace ua = a.period_u > 0.0 ? unrolled_face(a, closure) : a;
@@ -177,10 +182,7 @@ Connection connect_faces(const BaseFace& a, const BaseFace& b, const ConnectOpti
   };
   ConnectionCurves curves = connection_curves(ua, ub, {.eps = eps});
   lap(times.curves);
-  double size = 0.0;
-  for (const auto& c : curves.base) {
-    for (const Vec3& p : c.points) size = std::max(size, (p - curves.base[0].centroid).norm());
-  }
+  const double size = connection_size(curves);
   auto deformed = [&](const BaseFace& f, const CurveOnBase& c) {
     const DeformationOptions o{
         .weights = options.weights, .tolerance = options.gap_tolerance * size, .period_u = f.period_u, .held = f.held};

@@ -55,6 +55,10 @@ struct Connection {
   StepTimes times;
 };
 
+// The alignment distance connect_faces takes when ConnectOptions::eps is 0: 1/48 of the shorter
+// of the two trim polygons' images on their faces.
+double default_alignment_distance(const BaseFace& a, const BaseFace& b);
+
 // Throws brep::Error (naming face 0 or 1 where it is one face's fault) for bad polygons, tension
 // outside (0, 1], faces that cannot be connected, or constraints that cannot be met.
 Connection connect_faces(const BaseFace& a, const BaseFace& b, const ConnectOptions& options = {});

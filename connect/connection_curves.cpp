@@ -295,4 +295,12 @@ ConnectionCurves connection_curves(const BaseFace& a, const BaseFace& b, const C
                           .segments = n};
 }
 
+double connection_size(const ConnectionCurves& curves) {
+  double size = 0.0;
+  for (const auto& c : curves.base) {
+    for (const Vec3& p : c.points) size = std::max(size, (p - curves.base[0].centroid).norm());
+  }
+  return size;
+}
+
 }  // namespace brep::connect

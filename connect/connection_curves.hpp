@@ -51,4 +51,8 @@ struct CurveOptions {
 // meets its curve fewer than twice) or when eps asks for more than max_points points.
 ConnectionCurves connection_curves(const BaseFace& a, const BaseFace& b, const CurveOptions& options);
 
+// The connection's size, what its tolerances are relative to: the largest distance of the
+// aligned points from the first face's centroid.
+double connection_size(const ConnectionCurves& curves);
+
 }  // namespace brep::connect

@@ -219,18 +219,18 @@ struct PreparedMinimum::Impl {
   Eigen::SimplicialLDLT<Sparse, Eigen::Lower, CuthillMcKeeOrdering> factor;
 };
 
-PreparedMinimum::PreparedMinimum(const Sparse& a, const Sparse& b_matrix, const ConstraintTolerances& tolerances)
+PreparedMinimum::PreparedMinimum(Sparse a, Sparse b_matrix, const ConstraintTolerances& tolerances)
     : impl_(std::make_unique<Impl>()) {
   if (a.rows() != a.cols() || b_matrix.cols() != a.rows()) {
     throw Error(ErrorCode::kInvalidArgument, "constrained_minimum: the matrix sizes disagree");
   }
-  impl_->a = a;
-  impl_->b_matrix = b_matrix;
+  impl_->a = std::move(a);
+  impl_->b_matrix = std::move(b_matrix);
   impl_->tolerances = tolerances;
-  if (b_matrix.rows() > 0) impl_->elimination = eliminate(b_matrix, tolerances.smallest_pivot);
+  if (impl_->b_matrix.rows() > 0) impl_->elimination = eliminate(impl_->b_matrix, tolerances.smallest_pivot);
   if (!impl_->elimination) return;
   impl_->map_t = impl_->elimination->map.transpose();
-  impl_->factor.compute(reduced_matrix(a, impl_->elimination->map));
+  impl_->factor.compute(reduced_matrix(impl_->a, impl_->elimination->map));
   if (impl_->factor.info() != Eigen::Success) {
     singular(fmt::format("constraints: the energy is singular on the {} unknowns they leave free",
                          impl_->elimination->map.cols()));

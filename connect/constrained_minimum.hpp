@@ -62,8 +62,8 @@ ConstrainedSolution constrained_quadratic_minimum(const Eigen::SparseMatrix<doub
 // is singular on what the constraints leave free.
 class PreparedMinimum {
  public:
-  PreparedMinimum(const Eigen::SparseMatrix<double>& a, const Eigen::SparseMatrix<double>& b_matrix,
-                  const ConstraintTolerances& tolerances);
+  // A and B by value: kept (moved in where the caller has no more use for them).
+  PreparedMinimum(Eigen::SparseMatrix<double> a, Eigen::SparseMatrix<double> b_matrix, const ConstraintTolerances& tolerances);
   ~PreparedMinimum();
   PreparedMinimum(PreparedMinimum&&) noexcept;
   PreparedMinimum& operator=(PreparedMinimum&&) noexcept;  // a moved-from one is not to be used
