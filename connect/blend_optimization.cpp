@@ -246,7 +246,8 @@ OptimizedBlends BlendSystem::optimize(const BlendNet& initial, const ConnectionC
                             m.pieces, m.spans_v, initial.pieces(), initial.spans_v(), curves.segments));
   }
   BlendNet start = initial;
-  set_boundary_tangents(start, curves, bases, tension);
+  const BlendThirds thirds = blend_thirds(curves, bases);
+  set_boundary_tangents(start, thirds, tension);
   Eigen::MatrixXd x0(x.count(), 3);
   for (int c = 0; c < x.columns; ++c) {
     for (int l = 1; l <= x.inner(); ++l) x0.row(x.of(c, l)) = start.at(c, l).transpose();
@@ -260,7 +261,8 @@ OptimizedBlends BlendSystem::optimize(const BlendNet& initial, const ConnectionC
   for (std::size_t k = 0; k < m.g1_at.size(); ++k) {
     for (int side = 0; side < 2; ++side, ++r) {
       const int edge = side == 0 ? 0 : x.rows - 1;
-      const Vec3 v = outward_derivative(bases[static_cast<std::size_t>(side)], curves.base[static_cast<std::size_t>(side)], m.g1_at[k]);
+      // g1_at[k] = k / 3: the thirds' 3k-th.
+      const Vec3& v = thirds.derivatives[static_cast<std::size_t>(side)][3 * k];
       const double w = side == 0 ? tension.w1 : tension.w2;
       b.row(r) = (initial.at(3 * static_cast<int>(k), edge) + w / across * v).transpose();
     }

@@ -4,6 +4,10 @@
 #include <vector>
 
 #include <Eigen/LU>
+#include <fmt/format.h>
+#include <tbb/parallel_for.h>
+
+#include "base/error.hpp"
 
 #include "geom/knot_insertion.hpp"
 #include "geom/splitting.hpp"
@@ -44,16 +48,17 @@ std::vector<Bezier> unit_beziers(const geom::NurbsCurve3& c, int segments) {
   return out;
 }
 
-// The 4 x 4 Bezier patch of segment i, split into thirds along u and refined across, into pieces
-// 3i, 3i + 1, 3i + 2 of the net.
-void store(BlendNet& net, int i, const Patch& q) {
+// The 4 x 4 Bezier patch of a segment, split into thirds along u and refined across: the
+// control nets of its kBlendsPerSegment pieces, each 4 x rows ([piece][column][row]).
+std::vector<std::vector<std::vector<Vec3>>> pieces_of(const Patch& q, int spans_v) {
   std::vector<Vec3> points;
   for (int c = 0; c < 4; ++c) {
     for (int l = 0; l < 4; ++l) points.push_back(q[static_cast<std::size_t>(c)][static_cast<std::size_t>(l)]);
   }
   const NurbsSurface patch(3, 3, {0, 0, 0, 0, 1, 1, 1, 1}, {0, 0, 0, 0, 1, 1, 1, 1}, 4, 4, points);
   std::vector<double> across;
-  for (int s = 1; s < net.spans_v(); ++s) across.push_back(static_cast<double>(s) / net.spans_v());
+  for (int s = 1; s < spans_v; ++s) across.push_back(static_cast<double>(s) / spans_v);
+  std::vector<std::vector<std::vector<Vec3>>> out;
   NurbsSurface rest = patch;
   for (int h = 0; h < kBlendsPerSegment; ++h) {
     NurbsSurface piece = rest;
@@ -63,11 +68,56 @@ void store(BlendNet& net, int i, const Patch& q) {
       rest = std::move(second);
     }
     if (!across.empty()) piece = geom::refine_knots(piece, geom::Direction::kV, across);
+    out.emplace_back(4, std::vector<Vec3>(static_cast<std::size_t>(piece.count_v())));
     for (int c = 0; c < 4; ++c) {
-      for (int l = 0; l < net.rows(); ++l) net.at(3 * (kBlendsPerSegment * i + h) + c, l) = piece.control_point(c, l);
+      for (int l = 0; l < piece.count_v(); ++l) out.back()[static_cast<std::size_t>(c)][static_cast<std::size_t>(l)] = piece.control_point(c, l);
     }
   }
+  return out;
 }
+
+// Segment patches into the net's pieces 3i, 3i + 1, 3i + 2. Splitting and refining are linear in
+// the control points, the same for every segment: the map is taken once from the unit patches
+// (pieces_of on each), and each segment is then a sum of products, not a patch split and
+// refined (that was most of the initial blends' time).
+class SegmentToPieces {
+ public:
+  explicit SegmentToPieces(int spans_v) : rows_(3 + spans_v) {
+    weights_.assign(static_cast<std::size_t>(kBlendsPerSegment * 4 * rows_ * 16), 0.0);
+    for (int k = 0; k < 16; ++k) {
+      Patch unit{};
+      for (auto& column : unit) column.fill(Vec3::Zero());
+      unit[static_cast<std::size_t>(k / 4)][static_cast<std::size_t>(k % 4)] = Vec3(1, 0, 0);
+      const auto pieces = pieces_of(unit, spans_v);
+      for (int h = 0; h < kBlendsPerSegment; ++h) {
+        for (int c = 0; c < 4; ++c) {
+          for (int l = 0; l < rows_; ++l) weights_[index(h, c, l) + static_cast<std::size_t>(k)] = pieces[static_cast<std::size_t>(h)][static_cast<std::size_t>(c)][static_cast<std::size_t>(l)].x();
+        }
+      }
+    }
+  }
+
+  void store(BlendNet& net, int i, const Patch& q) const {
+    for (int h = 0; h < kBlendsPerSegment; ++h) {
+      for (int c = 0; c < 4; ++c) {
+        for (int l = 0; l < rows_; ++l) {
+          const double* w = &weights_[index(h, c, l)];
+          Vec3 p = Vec3::Zero();
+          for (int k = 0; k < 16; ++k) {
+            if (w[k] != 0.0) p += w[k] * q[static_cast<std::size_t>(k / 4)][static_cast<std::size_t>(k % 4)];
+          }
+          net.at(3 * (kBlendsPerSegment * i + h) + c, l) = p;
+        }
+      }
+    }
+  }
+
+ private:
+  std::size_t index(int h, int c, int l) const { return static_cast<std::size_t>(((h * 4 + c) * rows_ + l) * 16); }
+
+  int rows_;
+  std::vector<double> weights_;  // per piece, column and row of it: the 16 weights of the patch's points
+};
 
 }  // namespace
 
@@ -87,6 +137,7 @@ Vec3 outward_derivative(const NurbsSurface& s, const CurveOnBase& c, double t) {
 BlendNet initial_blends(const ConnectionCurves& curves, const std::array<NurbsSurface, 2>& bases,
                         const Tension& tension, int spans_v) {
   BlendNet net(kBlendsPerSegment * curves.segments, spans_v);
+  const SegmentToPieces into_net(spans_v);
   const CurveOnBase& c0 = curves.base[0];
   const CurveOnBase& c1 = curves.base[1];
   const std::vector<Bezier> b0 = unit_beziers(c0.curve, curves.segments), b1 = unit_beziers(c1.curve, curves.segments);
@@ -106,7 +157,7 @@ BlendNet initial_blends(const ConnectionCurves& curves, const std::array<NurbsSu
     for (std::size_t j = 0; j < 4; ++j) {
       for (std::size_t l = 0; l < 4; ++l) q[j][l] = (1 - alpha[l]) * p0[j] + alpha[l] * p1[j] + offset[l];
     }
-    store(net, i, q);
+    into_net.store(net, i, q);
   }
   return net;
 }
@@ -128,20 +179,34 @@ std::array<Vec3, 4> cubic_through_thirds(const std::array<Vec3, 4>& values) {
   return out;
 }
 
-void set_boundary_tangents(BlendNet& net, const ConnectionCurves& curves, const std::array<NurbsSurface, 2>& bases,
-                           const Tension& tension) {
+std::vector<Vec3> outward_derivatives(const NurbsSurface& s, const CurveOnBase& c, int segments, int per_segment) {
+  std::vector<Vec3> out(static_cast<std::size_t>(segments * per_segment) + 1);
+  for (std::size_t j = 0; j < out.size(); ++j) out[j] = outward_derivative(s, c, static_cast<double>(j) / per_segment);
+  return out;
+}
+
+BlendThirds blend_thirds(const ConnectionCurves& curves, const std::array<NurbsSurface, 2>& bases) {
+  BlendThirds out;
+  tbb::parallel_for(0, 2, [&](int side) {
+    const std::size_t k = static_cast<std::size_t>(side);
+    out.derivatives[k] = outward_derivatives(bases[k], curves.base[k], curves.segments, 3 * kBlendsPerSegment);
+  });
+  return out;
+}
+
+void set_boundary_tangents(BlendNet& net, const BlendThirds& thirds, const Tension& tension) {
   const double across = 3.0 * net.spans_v();
-  for (int piece = 0; piece < net.pieces(); ++piece) {
-    for (int side = 0; side < 2; ++side) {
-      const double sign = side == 0 ? tension.w1 : -tension.w2;
+  for (int side = 0; side < 2; ++side) {
+    const std::vector<Vec3>& v = thirds.derivatives[static_cast<std::size_t>(side)];
+    if (v.size() != static_cast<std::size_t>(3 * net.pieces()) + 1) {
+      throw Error(ErrorCode::kInvalidArgument, fmt::format("boundary tangents: {} derivatives for {} blends", v.size(), net.pieces()));
+    }
+    const double sign = side == 0 ? tension.w1 : -tension.w2;
+    const int edge = side == 0 ? 0 : net.rows() - 1, inner = side == 0 ? 1 : net.rows() - 2;
+    for (int piece = 0; piece < net.pieces(); ++piece) {
       std::array<Vec3, 4> values;
-      for (int r = 0; r < 4; ++r) {
-        values[static_cast<std::size_t>(r)] =
-            sign * outward_derivative(bases[static_cast<std::size_t>(side)], curves.base[static_cast<std::size_t>(side)],
-                                      (piece + r / 3.0) / kBlendsPerSegment);
-      }
+      for (int r = 0; r < 4; ++r) values[static_cast<std::size_t>(r)] = sign * v[static_cast<std::size_t>(3 * piece + r)];
       const std::array<Vec3, 4> d = cubic_through_thirds(values);
-      const int edge = side == 0 ? 0 : net.rows() - 1, inner = side == 0 ? 1 : net.rows() - 2;
       for (int c = 0; c < 4; ++c) {
         // Shared columns get the same value from both blends up to rounding: the cross tangent
         // is one function along the curve.
@@ -151,17 +216,25 @@ void set_boundary_tangents(BlendNet& net, const ConnectionCurves& curves, const 
   }
 }
 
+void set_boundary_tangents(BlendNet& net, const ConnectionCurves& curves, const std::array<NurbsSurface, 2>& bases,
+                           const Tension& tension) {
+  set_boundary_tangents(net, blend_thirds(curves, bases), tension);
+}
+
 BlendNet hermite_blends(const ConnectionCurves& curves, const std::array<NurbsSurface, 2>& bases,
                         const Tension& tension, int spans_v) {
   BlendNet net(kBlendsPerSegment * curves.segments, spans_v);
+  const SegmentToPieces into_net(spans_v);
   const CurveOnBase& c0 = curves.base[0];
   const CurveOnBase& c1 = curves.base[1];
   const std::vector<Bezier> bz0 = unit_beziers(c0.curve, curves.segments), bz1 = unit_beziers(c1.curve, curves.segments);
+  const std::vector<Vec3> v0 = outward_derivatives(bases[0], c0, curves.segments, 3);
+  const std::vector<Vec3> v1 = outward_derivatives(bases[1], c1, curves.segments, 3);
   for (int i = 0; i < curves.segments; ++i) {
     std::array<Vec3, 4> t0, t1;
     for (int r = 0; r < 4; ++r) {
-      t0[static_cast<std::size_t>(r)] = tension.w1 * outward_derivative(bases[0], c0, i + r / 3.0);
-      t1[static_cast<std::size_t>(r)] = -tension.w2 * outward_derivative(bases[1], c1, i + r / 3.0);
+      t0[static_cast<std::size_t>(r)] = tension.w1 * v0[static_cast<std::size_t>(3 * i + r)];
+      t1[static_cast<std::size_t>(r)] = -tension.w2 * v1[static_cast<std::size_t>(3 * i + r)];
     }
     const std::array<Vec3, 4> b0 = cubic_through_thirds(t0), b1 = cubic_through_thirds(t1);
     const Bezier& p0 = bz0[static_cast<std::size_t>(i)];
@@ -171,7 +244,7 @@ BlendNet hermite_blends(const ConnectionCurves& curves, const std::array<NurbsSu
       // Hermite in v to Bezier: the inner rows step a third of the end tangents in.
       q[j] = {p0[j], p0[j] + b0[j] / 3, p1[j] - b1[j] / 3, p1[j]};
     }
-    store(net, i, q);
+    into_net.store(net, i, q);
   }
   return net;
 }

@@ -6,6 +6,7 @@
 // subdivision the optimisation needs to have more unknowns than constraints.
 
 #include <array>
+#include <vector>
 
 #include "connect/blend_net.hpp"
 #include "connect/connection_curves.hpp"
@@ -34,9 +35,21 @@ BlendNet initial_blends(const ConnectionCurves& curves, const std::array<geom::N
 // The Bezier control points of the cubic through values[r] at r / 3, r = 0 .. 3.
 std::array<geom::Vec3, 4> cubic_through_thirds(const std::array<geom::Vec3, 4>& values);
 
+// outward_derivative at t = j / per_segment, j = 0 .. segments x per_segment.
+std::vector<geom::Vec3> outward_derivatives(const geom::NurbsSurface& s, const CurveOnBase& c, int segments, int per_segment);
+
+// Both faces' outward derivatives at the thirds of every blend, t = j / 9 (kBlendsPerSegment
+// blends a segment); every third of them is a G1 point (g1_constraint_parameters). Taken once
+// for the boundary tangents and the G1 conditions.
+struct BlendThirds {
+  std::array<std::vector<geom::Vec3>, 2> derivatives;
+};
+BlendThirds blend_thirds(const ConnectionCurves& curves, const std::array<geom::NurbsSurface, 2>& bases);
+
 // The cross-boundary tangent of the blends at each curve as it should be (w1 V0, -w2 V1, eq.
 // 18-19), interpolated at the thirds of every blend: rows 1 and rows - 2 of `net` set so that
 // the cross derivative is that cubic. The optimisation starts from blends so corrected.
+void set_boundary_tangents(BlendNet& net, const BlendThirds& thirds, const Tension& tension);
 void set_boundary_tangents(BlendNet& net, const ConnectionCurves& curves, const std::array<geom::NurbsSurface, 2>& bases,
                            const Tension& tension);
 
