@@ -175,9 +175,12 @@ std::optional<Elimination> eliminate(const Sparse& b_matrix, double smallest_piv
 // (a few unknowns solved for), so each column of the product gathers a few of A's; Eigen's
 // general product (two passes, each sorting) took as long as the factorisation.
 Sparse reduced_matrix(const Sparse& a, const Sparse& m) {
+  constexpr int kScanPerRow = 4;
   const Eigen::SparseMatrix<double, Eigen::RowMajor> rows = m;
   const Eigen::Index n = m.cols();
   Sparse out(n, n);
+  // About A's own count (M mostly selects): reserved, or the fill reallocates as it grows.
+  out.reserve(a.nonZeros());
   std::vector<double> sum(static_cast<std::size_t>(n), 0.0);
   std::vector<char> seen(static_cast<std::size_t>(n), 0);
   std::vector<int> touched;
@@ -196,12 +199,22 @@ Sparse reduced_matrix(const Sparse& a, const Sparse& m) {
         }
       }
     }
-    std::sort(touched.begin(), touched.end());
     out.startVec(q);
-    for (int p : touched) {
+    auto take = [&](int p) {
       out.insertBack(p, q) = sum[static_cast<std::size_t>(p)];
       sum[static_cast<std::size_t>(p)] = 0.0;
       seen[static_cast<std::size_t>(p)] = 0;
+    };
+    // In row order: a band's rows are found by scanning their range, cheaper than sorting
+    // them; the rest (a ring's wrap) are sorted.
+    const auto [low, high] = std::minmax_element(touched.begin(), touched.end());
+    if (!touched.empty() && *high - *low < kScanPerRow * static_cast<int>(touched.size())) {
+      for (int p = *low; p <= *high; ++p) {
+        if (seen[static_cast<std::size_t>(p)]) take(p);
+      }
+    } else {
+      std::sort(touched.begin(), touched.end());
+      for (int p : touched) take(p);
     }
   }
   out.finalize();

@@ -1,6 +1,7 @@
 #include "connect/cuthill_mckee_ordering.hpp"
 
 #include <algorithm>
+#include <optional>
 #include <vector>
 
 #include <fmt/format.h>
@@ -60,8 +61,9 @@ Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> reverse_cuthill_mc
     throw Error(ErrorCode::kInvalidArgument,
                 fmt::format("ordering: the matrix is {} x {}, not square", pattern.rows(), pattern.cols()));
   }
-  Sparse a = pattern;
-  a.makeCompressed();
+  std::optional<Sparse> compressed;  // degree() reads the outer index: a compressed copy where it is not
+  if (!pattern.isCompressed()) compressed.emplace(pattern).makeCompressed();
+  const Sparse& a = compressed ? *compressed : pattern;
   const int n = static_cast<int>(a.rows());
   std::vector<int> order;
   std::vector<char> visited(static_cast<std::size_t>(n), 0);

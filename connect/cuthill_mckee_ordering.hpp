@@ -20,7 +20,7 @@ Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> reverse_cuthill_mc
 struct CuthillMcKeeOrdering {
   template <typename Matrix>
   void operator()(const Matrix& a, Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int>& perm) const {
-    perm = reverse_cuthill_mckee(Eigen::SparseMatrix<double>(a));
+    perm = reverse_cuthill_mckee(a);  // no copy when `a` is already a compressed SparseMatrix<double>
   }
 };
 
