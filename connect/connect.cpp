@@ -188,11 +188,17 @@ Connection connect_faces(const BaseFace& a, const BaseFace& b, const ConnectOpti
         .weights = options.weights, .tolerance = options.gap_tolerance * size, .period_u = f.period_u, .held = f.held};
     return deform_to_contain(f.surface, c.curve, c.domain_curve, o);
   };
-  // The faces are deformed independently, a thread each; the optimisation's system, which does
-  // not depend on the geometry (BlendSystem), is set up beside them.
+  // The faces are deformed independently, a thread each, and each curve is trued up to its
+  // deformed face (curve_fit_to_face) as soon as that face is done; the optimisation's system,
+  // which does not depend on the geometry (BlendSystem), is set up beside them.
   std::optional<DeformedBase> da, db;
+  std::array<std::optional<geom::NurbsCurve3>, 2> trued;
   std::optional<BlendSystem> system;
-  tbb::parallel_invoke([&] { da = deformed(ua, curves.base[0]); }, [&] { db = deformed(ub, curves.base[1]); },
+  auto deform_and_true_up = [&](std::size_t k, const BaseFace& f, std::optional<DeformedBase>& out) {
+    out = deformed(f, curves.base[k]);
+    trued[k] = curve_fit_to_face(curves.base[k], out->surface, curves.segments);
+  };
+  tbb::parallel_invoke([&] { deform_and_true_up(0, ua, da); }, [&] { deform_and_true_up(1, ub, db); },
                        [&] {
                          if (options.method == BlendMethod::kOptimized) {
                            system.emplace(curves.segments, options.spans_v, options.weights, options.target);
@@ -201,12 +207,11 @@ Connection connect_faces(const BaseFace& a, const BaseFace& b, const ConnectOpti
   std::array<DeformedBase, 2> bases{std::move(*da), std::move(*db)};
   const std::array<geom::NurbsSurface, 2> surfaces{bases[0].surface, bases[1].surface};
   lap(times.deformation);
+  // The blends start from the curves as aligned, then move onto the trued ones.
   BlendNet net = options.method == BlendMethod::kHermite
                      ? hermite_blends(curves, surfaces, options.tension, options.spans_v)
                      : initial_blends(curves, surfaces, options.tension, options.spans_v);
-  // The curves trued up to the deformed faces at the G1 points, and the blends moved onto them.
-  auto true_up = [&](std::size_t k) { curves.base[k].curve = curve_fit_to_face(curves.base[k], surfaces[k], curves.segments); };
-  tbb::parallel_invoke([&] { true_up(0); }, [&] { true_up(1); });
+  for (std::size_t k = 0; k < 2; ++k) curves.base[k].curve = std::move(*trued[k]);
   move_onto_curves(net, curves.base[0].curve, curves.base[1].curve);
   lap(times.blends);
   double displacement = 0.0;

@@ -36,8 +36,9 @@ struct ConnectOptions {
 // Wall seconds of each step of connect_faces.
 struct StepTimes {
   double curves = 0.0;        // connection curves, aligned
-  double deformation = 0.0;   // both faces deformed to hold them, and the optimisation's system set up (in parallel)
-  double blends = 0.0;        // initial blends, curves trued up to the deformed faces
+  double deformation = 0.0;   // both faces deformed to hold them, each curve trued up to its face, and the
+                              // optimisation's system set up (in parallel)
+  double blends = 0.0;        // initial blends, moved onto the trued curves
   double optimisation = 0.0;  // continuity constraints and thin-plate optimisation solved (0 for Hermite)
   double quality = 0.0;       // measure_connection
 };
