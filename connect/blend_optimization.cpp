@@ -113,15 +113,17 @@ Eigen::SparseMatrix<double> energy_matrix(const Unknowns& x, int pieces, const L
 Eigen::MatrixXd energy_linear(const Unknowns& x, const BlendNet& initial, const Eigen::MatrixXd& x0, const LocalEnergy& e) {
   const int rows = x.rows, local = 4 * rows;
   Eigen::MatrixXd out = Eigen::MatrixXd::Zero(x.count(), 3);
-  Eigen::MatrixXd moving(local, 3), fixed(local, 3);
+  Eigen::MatrixXd moving(local, 3), fixed(local, 3), pull(local, 3);
   for (int i = 0; i < initial.pieces(); ++i) {
     for (int r = 0; r < local; ++r) {
       const int row = r % rows, column = 3 * i + r / rows;
       moving.row(r) = x.free(row) ? Eigen::RowVector3d(x0.row(x.of(column, row))) : Eigen::RowVector3d::Zero();
       fixed.row(r) = x.free(row) ? Eigen::RowVector3d::Zero() : Eigen::RowVector3d(initial.at(column, row).transpose());
     }
-    Eigen::MatrixXd pull = e.towards_x0 * moving;
-    if (e.of_shape) pull.noalias() -= e.shape * fixed;
+    // Small products, summed coefficient by coefficient (a general product's blocking costs
+    // more than these sizes).
+    pull.noalias() = e.towards_x0.lazyProduct(moving);
+    if (e.of_shape) pull.noalias() -= e.shape.lazyProduct(fixed);
     for (int r = 0; r < local; ++r) {
       if (x.free(r % rows)) out.row(x.of(3 * i + r / rows, r % rows)) += pull.row(r);
     }
@@ -267,15 +269,28 @@ OptimizedBlends BlendSystem::optimize(const BlendNet& initial, const ConnectionC
       b.row(r) = (initial.at(3 * static_cast<int>(k), edge) + w / across * v).transpose();
     }
   }
-  const ConstrainedSolution s = m.prepared->solve(f, b, [&](int row) { return m.name(row); });
+  // The coordinates are independent: each solved, and its displacement's energy taken, on its
+  // own thread (the prepared system is only read).
+  std::array<ConstrainedSolution, 3> solved;
+  std::array<double, 3> energy{};
+  tbb::parallel_for(0, 3, [&](int c) {
+    const std::size_t k = static_cast<std::size_t>(c);
+    solved[k] = m.prepared->solve(f.col(c), b.col(c), [&](int row) { return m.name(row); });
+    energy[k] = thin_plate_energy(m.prepared->energy(), solved[k].x - x0.col(c));
+  });
+  Eigen::MatrixXd moved(x0.rows(), 3);
+  double residual = 0.0;
+  for (int c = 0; c < 3; ++c) {
+    moved.col(c) = solved[static_cast<std::size_t>(c)].x.col(0) - x0.col(c);
+    residual = std::max(residual, solved[static_cast<std::size_t>(c)].residual);
+  }
   // The displacement's energy, the hold left out.
-  const Eigen::MatrixXd moved = s.x - x0;
   double held_energy = 0.0;
   for (int k : m.held) held_energy += 0.5 * m.hold * moved.row(k).squaredNorm();
-  OptimizedBlends out{.net = initial, .energy = thin_plate_energy(m.prepared->energy(), moved) - held_energy,
-                      .unknowns = x.count(), .constraints = static_cast<int>(m.conditions.size()), .residual = s.residual};
+  OptimizedBlends out{.net = initial, .energy = energy[0] + energy[1] + energy[2] - held_energy,
+                      .unknowns = x.count(), .constraints = static_cast<int>(m.conditions.size()), .residual = residual};
   for (int c = 0; c < x.columns; ++c) {
-    for (int l = 1; l <= x.inner(); ++l) out.net.at(c, l) = s.x.row(x.of(c, l)).transpose();
+    for (int l = 1; l <= x.inner(); ++l) out.net.at(c, l) = (x0.row(x.of(c, l)) + moved.row(x.of(c, l))).transpose();
   }
   return out;
 }
