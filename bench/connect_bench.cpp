@@ -188,8 +188,15 @@ int main(int argc, char** argv) {
       shape_energy_of(lofted));
   row("OCCT loft of the step-1 curves, faces as given", t_raw_curves + t_loft_raw,
       connect::measure_contact(lofted_raw, raw, {ba.surface, bb.surface}), shape_energy_of(lofted_raw));
-  row(fmt::format("OCCT MakeFilling G1 ({} failed)", failed), t_fill, connect::measure_contact(filled, method.curves, bases),
-      shape_energy_of(filled));
+  const connect::Contact fill_contact = connect::measure_contact(filled, method.curves, bases);
+  row(fmt::format("OCCT MakeFilling G1 ({} failed)", failed), t_fill, fill_contact, shape_energy_of(filled));
+  // The target: better G1 than either OCCT construction, in less time (the method
+  // unmeasured on two threads, as OCCT's rows are timed).
+  const double t = construction(steps);
+  fmt::print("\ntarget: G1 better than the loft's and the filling's: {}; time against the loft {:.1f}x, against the "
+             "filling {:.2f}x (below 1 is faster)\n",
+             method_contact.g1_max_degrees < std::min(loft_contact.g1_max_degrees, fill_contact.g1_max_degrees) ? "yes" : "no",
+             t / t_loft, t / t_fill);
   fmt::print("\nthe method's steps (ms), median run:  curves  deformation  blends  optimisation  quality\n");
   for (const auto& [name, s] : {std::pair{"1 thread", steps_1}, std::pair{"2 threads", steps}}) {
     fmt::print("{:<36} {:>7.1f} {:>12.1f} {:>7.1f} {:>13.1f} {:>8.1f}\n", name, 1e3 * s.curves, 1e3 * s.deformation,
