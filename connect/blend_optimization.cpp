@@ -278,19 +278,20 @@ OptimizedBlends BlendSystem::optimize(const BlendNet& initial, const ConnectionC
     solved[k] = m.prepared->solve(f.col(c), b.col(c), [&](int row) { return m.name(row); });
     energy[k] = thin_plate_energy(m.prepared->energy(), solved[k].x - x0.col(c));
   });
-  Eigen::MatrixXd moved(x0.rows(), 3);
+  Eigen::MatrixXd optimal(x0.rows(), 3);
   double residual = 0.0;
   for (int c = 0; c < 3; ++c) {
-    moved.col(c) = solved[static_cast<std::size_t>(c)].x.col(0) - x0.col(c);
+    optimal.col(c) = solved[static_cast<std::size_t>(c)].x.col(0);
     residual = std::max(residual, solved[static_cast<std::size_t>(c)].residual);
   }
   // The displacement's energy, the hold left out.
+  const Eigen::MatrixXd moved = optimal - x0;
   double held_energy = 0.0;
   for (int k : m.held) held_energy += 0.5 * m.hold * moved.row(k).squaredNorm();
   OptimizedBlends out{.net = initial, .energy = energy[0] + energy[1] + energy[2] - held_energy,
                       .unknowns = x.count(), .constraints = static_cast<int>(m.conditions.size()), .residual = residual};
   for (int c = 0; c < x.columns; ++c) {
-    for (int l = 1; l <= x.inner(); ++l) out.net.at(c, l) = (x0.row(x.of(c, l)) + moved.row(x.of(c, l))).transpose();
+    for (int l = 1; l <= x.inner(); ++l) out.net.at(c, l) = optimal.row(x.of(c, l)).transpose();
   }
   return out;
 }

@@ -175,7 +175,6 @@ std::optional<Elimination> eliminate(const Sparse& b_matrix, double smallest_piv
 // (a few unknowns solved for), so each column of the product gathers a few of A's; Eigen's
 // general product (two passes, each sorting) took as long as the factorisation.
 Sparse reduced_matrix(const Sparse& a, const Sparse& m) {
-  constexpr int kScanPerRow = 4;
   const Eigen::SparseMatrix<double, Eigen::RowMajor> rows = m;
   const Eigen::Index n = m.cols();
   Sparse out(n, n);
@@ -199,22 +198,12 @@ Sparse reduced_matrix(const Sparse& a, const Sparse& m) {
         }
       }
     }
+    std::sort(touched.begin(), touched.end());
     out.startVec(q);
-    auto take = [&](int p) {
+    for (int p : touched) {
       out.insertBack(p, q) = sum[static_cast<std::size_t>(p)];
       sum[static_cast<std::size_t>(p)] = 0.0;
       seen[static_cast<std::size_t>(p)] = 0;
-    };
-    // In row order: a band's rows are found by scanning their range, cheaper than sorting
-    // them; the rest (a ring's wrap) are sorted.
-    const auto [low, high] = std::minmax_element(touched.begin(), touched.end());
-    if (!touched.empty() && *high - *low < kScanPerRow * static_cast<int>(touched.size())) {
-      for (int p = *low; p <= *high; ++p) {
-        if (seen[static_cast<std::size_t>(p)]) take(p);
-      }
-    } else {
-      std::sort(touched.begin(), touched.end());
-      for (int p : touched) take(p);
     }
   }
   out.finalize();
