@@ -20,13 +20,13 @@ constexpr int kPeripheralSteps = 4;
 
 int degree(const Sparse& a, int k) { return a.outerIndexPtr()[k + 1] - a.outerIndexPtr()[k]; }
 
-// Breadth-first from `start` over the unvisited (`visited` 0) unknowns, neighbours by
-// increasing degree, appended to `order`.
 struct Levels {
   int count = 0;
   std::size_t last_begin = 0;  // where the last level starts in `order`
 };
 
+// Breadth-first from `start` over the unvisited (`visited` 0) unknowns, neighbours by
+// increasing degree, appended to `order`.
 Levels search(const Sparse& a, int start, std::vector<int>& order, std::vector<char>& visited) {
   order.push_back(start);
   visited[static_cast<std::size_t>(start)] = 1;

@@ -119,6 +119,13 @@ class SegmentToPieces {
   std::vector<double> weights_;  // per piece, column and row of it: the 16 weights of the patch's points
 };
 
+// outward_derivative at t = j / per_segment, j = 0 .. segments x per_segment.
+std::vector<Vec3> outward_derivatives(const NurbsSurface& s, const CurveOnBase& c, int segments, int per_segment) {
+  std::vector<Vec3> out(static_cast<std::size_t>(segments * per_segment) + 1);
+  for (std::size_t j = 0; j < out.size(); ++j) out[j] = outward_derivative(s, c, static_cast<double>(j) / per_segment);
+  return out;
+}
+
 }  // namespace
 
 Vec3 outward_derivative(const NurbsSurface& s, const CurveOnBase& c, double t) {
@@ -179,12 +186,6 @@ std::array<Vec3, 4> cubic_through_thirds(const std::array<Vec3, 4>& values) {
   return out;
 }
 
-std::vector<Vec3> outward_derivatives(const NurbsSurface& s, const CurveOnBase& c, int segments, int per_segment) {
-  std::vector<Vec3> out(static_cast<std::size_t>(segments * per_segment) + 1);
-  for (std::size_t j = 0; j < out.size(); ++j) out[j] = outward_derivative(s, c, static_cast<double>(j) / per_segment);
-  return out;
-}
-
 BlendThirds blend_thirds(const ConnectionCurves& curves, const std::array<NurbsSurface, 2>& bases) {
   BlendThirds out;
   tbb::parallel_for(0, 2, [&](int side) {
@@ -214,11 +215,6 @@ void set_boundary_tangents(BlendNet& net, const BlendThirds& thirds, const Tensi
       }
     }
   }
-}
-
-void set_boundary_tangents(BlendNet& net, const ConnectionCurves& curves, const std::array<NurbsSurface, 2>& bases,
-                           const Tension& tension) {
-  set_boundary_tangents(net, blend_thirds(curves, bases), tension);
 }
 
 BlendNet hermite_blends(const ConnectionCurves& curves, const std::array<NurbsSurface, 2>& bases,

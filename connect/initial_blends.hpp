@@ -35,9 +35,6 @@ BlendNet initial_blends(const ConnectionCurves& curves, const std::array<geom::N
 // The Bezier control points of the cubic through values[r] at r / 3, r = 0 .. 3.
 std::array<geom::Vec3, 4> cubic_through_thirds(const std::array<geom::Vec3, 4>& values);
 
-// outward_derivative at t = j / per_segment, j = 0 .. segments x per_segment.
-std::vector<geom::Vec3> outward_derivatives(const geom::NurbsSurface& s, const CurveOnBase& c, int segments, int per_segment);
-
 // Both faces' outward derivatives at the thirds of every blend, t = j / 9 (kBlendsPerSegment
 // blends a segment); every third of them is a G1 point (g1_constraint_parameters). Taken once
 // for the boundary tangents and the G1 conditions.
@@ -50,8 +47,6 @@ BlendThirds blend_thirds(const ConnectionCurves& curves, const std::array<geom::
 // 18-19), interpolated at the thirds of every blend: rows 1 and rows - 2 of `net` set so that
 // the cross derivative is that cubic. The optimisation starts from blends so corrected.
 void set_boundary_tangents(BlendNet& net, const BlendThirds& thirds, const Tension& tension);
-void set_boundary_tangents(BlendNet& net, const ConnectionCurves& curves, const std::array<geom::NurbsSurface, 2>& bases,
-                           const Tension& tension);
 
 // Eq. 8 with cubic tangent functions: D0_i(u), D1_i(u) the cubics through w1 V0 and -w2 V1 at
 // u = 0, 1/3, 2/3, 1 of each segment; each blend meets the base surfaces G1 at those four
