@@ -3,6 +3,7 @@
 // Built with BRep_Builder from the model's own geometry, no sewing: the topology is the model's.
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -14,6 +15,8 @@
 #include <BRepLib.hxx>
 #include <BRep_Builder.hxx>
 #include <BRep_Tool.hxx>
+#include <Precision.hxx>
+#include <TopExp.hxx>
 #include <Geom2d_Curve.hxx>
 #include <Geom_Curve.hxx>
 #include <Geom_Surface.hxx>
@@ -41,6 +44,7 @@
 #include "io_step/pinched_loops.hpp"
 #include "io_step/same_parameter_edges.hpp"
 #include "io_step/shell_nesting.hpp"
+#include "io_step/wire_starts.hpp"
 #include "io_step/occt_geometry.hpp"
 #include "io_step/occt_shape.hpp"
 
@@ -172,6 +176,23 @@ std::optional<geom::NurbsCurve3> oriented_curve(const Solid& solid, const Edge& 
 struct ShapeEdge {
   TopoDS_Edge edge;
   double first = 0.0, last = 1.0;  // the edge's parameter range
+  // The range of the curve it runs on: the edge's own, or the whole edge's for a piece of it.
+  double curve_first = 0.0, curve_last = 1.0;
+};
+
+// A segment of a trim loop as a wire runs it.
+struct WireUse {
+  int edge = -1;
+  bool forward = true;  // along the edge's direction
+  std::size_t loop = 0, segment = 0;  // its pcurve: FacePlan::pcurves[loop][segment]
+};
+
+// One face to be built: an island of a patch with its lakes, the pcurves it is written with
+// and its wires.
+struct FacePlan {
+  int patch = -1;
+  std::vector<std::vector<geom::NurbsCurve2>> pcurves;  // [loop][segment]
+  std::vector<std::vector<WireUse>> wires;
 };
 
 class SolidBuilder {
@@ -189,13 +210,21 @@ class SolidBuilder {
     vertices_ = make_vertices(solid_, index_, classes_, tol_, [&](const SegmentUse& u) -> const geom::NurbsCurve2& { return trim(u); });
     const auto vertex_at = [&](const SegmentUse& u, bool end) { return vertices_.at(vertex_class(u, end)); };
     for (std::size_t i = 0; i < curves.size(); ++i) edges_.push_back(make_edge(solid_.edges()[i], curves[i], vertex_at));
-    std::vector<TopoDS_Shell> shells;
+    std::vector<std::vector<FacePlan>> components;
     for (const std::vector<int>& component : shell_components(solid_)) {
+      auto& plans = components.emplace_back();
+      for (const int p : component) {
+        for (FacePlan& plan : plan_faces(p, vertex_at)) plans.push_back(std::move(plan));
+      }
+    }
+    for (auto& plans : components) {
+      for (FacePlan& plan : plans) start_wires(plan);
+    }
+    std::vector<TopoDS_Shell> shells;
+    for (const auto& plans : components) {
       TopoDS_Shell shell;
       builder_.MakeShell(shell);
-      for (const int p : component) {
-        for (const TopoDS_Face& f : make_faces(p, vertex_at)) builder_.Add(shell, f);
-      }
+      for (const FacePlan& plan : plans) builder_.Add(shell, make_face(plan));
       shells.push_back(shell);
     }
     return shells;
@@ -225,6 +254,7 @@ class SolidBuilder {
       const geom::NurbsCurve2& p = trim(first);
       out.first = p.first_param(), out.last = p.last_param();
     }
+    out.curve_first = out.first, out.curve_last = out.last;
     builder_.Add(out.edge, vertex_at(first, false).Oriented(TopAbs_FORWARD));
     builder_.Add(out.edge, vertex_at(first, true).Oriented(TopAbs_REVERSED));
     builder_.Range(out.edge, out.first, out.last);
@@ -232,10 +262,10 @@ class SolidBuilder {
     return out;
   }
 
-  // The pcurve of a use in the edge's own direction, on the edge's range.
+  // The pcurve of a use in the edge's own direction, on the range of the edge's curve.
   Handle(Geom2d_BSplineCurve) pcurve(const ShapeEdge& se, const geom::NurbsCurve2& c, bool forward) const {
     const geom::NurbsCurve2 oriented = forward ? c : geom::reversed(c);
-    return to_occt(geom::reparametrized(oriented, se.first, se.last));
+    return to_occt(geom::reparametrized(oriented, se.curve_first, se.curve_last));
   }
 
   // A segment not tied to an edge (an open boundary) gets an edge of its own.
@@ -255,17 +285,14 @@ class SolidBuilder {
   }
 
   template <class VertexAt>
-  std::vector<TopoDS_Face> make_faces(int p, const VertexAt& vertex_at) {
+  std::vector<FacePlan> plan_faces(int p, const VertexAt& vertex_at) {
     const TrimmedPatch& patch = solid_.patch(p);
-    std::vector<TopoDS_Face> faces;
+    std::vector<FacePlan> plans;
     for (int island = 0; island < patch.region.size(); ++island) {
       const CsgNode& node = patch.region.nodes()[static_cast<std::size_t>(island)];
       if (!node.island()) continue;
-      // One surface per face: OCCT keys an edge's pcurves by surface, and two islands of one
-      // patch can share an edge (a region cut by the seam) with a pcurve on each side.
-      const Handle(Geom_Surface) surface = to_occt(patch.surface);
-      TopoDS_Face face;
-      builder_.MakeFace(face, surface, tol_);
+      FacePlan& plan = plans.emplace_back();
+      plan.patch = p;
       std::vector<int> loops{island};
       loops.insert(loops.end(), node.children.begin(), node.children.end());
       std::vector<std::vector<const geom::NurbsCurve2*>> trims;
@@ -275,42 +302,133 @@ class SolidBuilder {
         for (int s = 0; s < n; ++s) loop.push_back(&trim({p, l, s}));
       }
       const double ptol = parametric_tolerance(patch.surface, tol_);
-      const std::vector<std::vector<geom::NurbsCurve2>> pcurves = separated_loops(trims, ptol);
-      // Pcurves first, per edge, so that a seam gets both of its pcurves in one call.
-      std::map<int, std::vector<std::pair<bool, const geom::NurbsCurve2*>>> uses;
-      std::vector<std::vector<std::pair<int, bool>>> wires;
+      plan.pcurves = separated_loops(trims, ptol);
       for (std::size_t i = 0; i < loops.size(); ++i) {
         const int l = loops[i];
         const auto& segments = patch.region.loop(l).segments();
-        std::vector<std::pair<int, bool>> loop_edges;
+        std::vector<WireUse> loop_uses;
         std::vector<SegmentStart> starts;
         for (int s = 0; s < static_cast<int>(segments.size()); ++s) {
           const SegmentUse u{p, l, s};
           const TrimSegment& seg = segments[static_cast<std::size_t>(s)];
           const int edge = edge_of(seg, u, vertex_at);
-          const bool forward = forward_in_edge(edge, u);
-          uses[edge].push_back({forward, &pcurves[i][static_cast<std::size_t>(s)]});
-          loop_edges.push_back({edge, forward});
+          loop_uses.push_back({edge, forward_in_edge(edge, u), i, static_cast<std::size_t>(s)});
           starts.push_back({vertex_class(u, false), seg.start()});
         }
         for (const std::vector<int>& simple : split_pinched_loop(starts, ptol)) {
-          auto& wire = wires.emplace_back();
-          for (const int s : simple) wire.push_back(loop_edges[static_cast<std::size_t>(s)]);
+          auto& wire = plan.wires.emplace_back();
+          for (const int s : simple) wire.push_back(loop_uses[static_cast<std::size_t>(s)]);
         }
       }
-      for (const auto& [edge, on_face] : uses) attach_pcurves(edge, on_face, face, p);
-      for (const auto& w : wires) {
-        TopoDS_Wire wire;
-        builder_.MakeWire(wire);
-        for (const auto& [edge, forward] : w) {
+    }
+    return plans;
+  }
+
+  // The fraction of a use's pcurve (in its own direction) at edge parameter t, and back.
+  double use_fraction(const WireUse& w, double t) const {
+    const ShapeEdge& se = edges_[static_cast<std::size_t>(w.edge)];
+    const double f = (t - se.first) / (se.last - se.first);
+    return w.forward ? f : 1.0 - f;
+  }
+  double edge_param(const WireUse& w, double fraction) const {
+    const ShapeEdge& se = edges_[static_cast<std::size_t>(w.edge)];
+    return se.first + (w.forward ? fraction : 1.0 - fraction) * (se.last - se.first);
+  }
+
+  // Each wire started where OCCT's nesting check probes a point clear of the other wires
+  // (wire_starts.hpp), cutting its first edge in two where that is the only way.
+  void start_wires(FacePlan& plan) {
+    if (plan.wires.size() < 2) return;
+    std::vector<WireTrims> trims;
+    for (const auto& wire : plan.wires) {
+      WireTrims& t = trims.emplace_back();
+      for (const WireUse& w : wire) {
+        t.trims.push_back(&plan.pcurves[w.loop][w.segment]);
+        auto& cuts = t.cuts.emplace_back();
+        if (const auto it = pieces_.find(w.edge); it != pieces_.end()) {
+          cuts.push_back(use_fraction(w, edges_[static_cast<std::size_t>(it->second[0])].last));
+        }
+      }
+    }
+    const std::vector<WireStart> starts = wire_starts(solid_.patch(plan.patch).surface, trims, Precision::Confusion());
+    for (std::size_t i = 0; i < plan.wires.size(); ++i) {
+      auto& wire = plan.wires[i];
+      const WireStart& start = starts[i];
+      if (start.cut) {
+        const WireUse& w = wire[start.first];
+        const geom::NurbsCurve2& c = plan.pcurves[w.loop][w.segment];
+        const Vec2 uv = c.evaluate(c.first_param() + *start.cut * (c.last_param() - c.first_param()));
+        cut_edge(w.edge, edge_param(w, *start.cut), solid_.patch(plan.patch).surface.evaluate(uv.x(), uv.y()));
+      }
+      std::rotate(wire.begin(), wire.begin() + static_cast<std::ptrdiff_t>(start.first), wire.end());
+    }
+  }
+
+  // The edge replaced in every wire by two pieces on its curve, split at parameter t, where
+  // its curve passes (or, without one, where its pcurve passes `on_pcurve`).
+  void cut_edge(int edge, double t, const Vec3& on_pcurve) {
+    const ShapeEdge whole = edges_[static_cast<std::size_t>(edge)];
+    Standard_Real f, l;
+    const Handle(Geom_Curve) curve = BRep_Tool::Curve(whole.edge, f, l);
+    const gp_Pnt at = curve.IsNull() ? gp_Pnt(on_pcurve.x(), on_pcurve.y(), on_pcurve.z()) : curve->Value(t);
+    TopoDS_Vertex middle;
+    builder_.MakeVertex(middle, at, tol_);
+    TopoDS_Vertex v0, v1;
+    TopExp::Vertices(whole.edge, v0, v1);
+    std::array<int, 2> pieces{};
+    for (int k = 0; k < 2; ++k) {
+      ShapeEdge piece = whole;
+      if (curve.IsNull()) {
+        builder_.MakeEdge(piece.edge);
+      } else {
+        builder_.MakeEdge(piece.edge, curve, tol_);
+      }
+      (k == 0 ? piece.last : piece.first) = t;
+      builder_.Add(piece.edge, (k == 0 ? v0 : middle).Oriented(TopAbs_FORWARD));
+      builder_.Add(piece.edge, (k == 0 ? middle : v1).Oriented(TopAbs_REVERSED));
+      builder_.Range(piece.edge, piece.first, piece.last);
+      pieces[static_cast<std::size_t>(k)] = static_cast<int>(edges_.size());
+      edges_.push_back(piece);
+    }
+    pieces_[edge] = pieces;
+  }
+
+  // The edges a use runs, in its direction: the edge, or its two pieces.
+  std::vector<std::pair<int, bool>> run_edges(const WireUse& w) const {
+    const auto it = pieces_.find(w.edge);
+    if (it == pieces_.end()) return {{w.edge, w.forward}};
+    const auto& [a, b] = it->second;
+    if (w.forward) return {{a, true}, {b, true}};
+    return {{b, false}, {a, false}};
+  }
+
+  TopoDS_Face make_face(const FacePlan& plan) {
+    const TrimmedPatch& patch = solid_.patch(plan.patch);
+    // One surface per face: OCCT keys an edge's pcurves by surface, and two islands of one
+    // patch can share an edge (a region cut by the seam) with a pcurve on each side.
+    const Handle(Geom_Surface) surface = to_occt(patch.surface);
+    TopoDS_Face face;
+    builder_.MakeFace(face, surface, tol_);
+    // Pcurves first, per edge, so that a seam gets both of its pcurves in one call.
+    std::map<int, std::vector<std::pair<bool, const geom::NurbsCurve2*>>> uses;
+    for (const auto& wire : plan.wires) {
+      for (const WireUse& w : wire) {
+        for (const auto& [edge, forward] : run_edges(w)) uses[edge].push_back({forward, &plan.pcurves[w.loop][w.segment]});
+      }
+    }
+    for (const auto& [edge, on_face] : uses) attach_pcurves(edge, on_face, face, plan.patch);
+    for (const auto& w : plan.wires) {
+      TopoDS_Wire wire;
+      builder_.MakeWire(wire);
+      for (const WireUse& use : w) {
+        for (const auto& [edge, forward] : run_edges(use)) {
           builder_.Add(wire, edges_[static_cast<std::size_t>(edge)].edge.Oriented(forward ? TopAbs_FORWARD : TopAbs_REVERSED));
         }
-        wire.Closed(true);
-        builder_.Add(face, wire);
       }
-      faces.push_back(TopoDS::Face(patch.reversed ? face.Reversed() : face));
+      wire.Closed(true);
+      builder_.Add(face, wire);
     }
-    return faces;
+    return TopoDS::Face(patch.reversed ? face.Reversed() : face);
   }
 
   void attach_pcurves(int edge, const std::vector<std::pair<bool, const geom::NurbsCurve2*>>& on_face,
@@ -318,18 +436,18 @@ class SolidBuilder {
     const ShapeEdge& se = edges_[static_cast<std::size_t>(edge)];
     if (on_face.size() == 1) {
       builder_.UpdateEdge(se.edge, pcurve(se, *on_face[0].second, on_face[0].first), face, tol_);
-      return;
-    }
-    if (on_face.size() == 2 && on_face[0].first != on_face[1].first) {
+    } else if (on_face.size() == 2 && on_face[0].first != on_face[1].first) {
       // A seam: OCCT takes the pcurve of the forward use first.
       const auto& f = on_face[0].first ? on_face[0] : on_face[1];
       const auto& r = on_face[0].first ? on_face[1] : on_face[0];
       builder_.UpdateEdge(se.edge, pcurve(se, *f.second, true), pcurve(se, *r.second, false), face, tol_);
-      return;
+    } else {
+      throw Error(ErrorCode::kUnsupported,
+                  fmt::format("solid {} patch {}: edge {} is used {} times by one face in the same direction", number_, p,
+                              edge, on_face.size()));
     }
-    throw Error(ErrorCode::kUnsupported,
-                fmt::format("solid {} patch {}: edge {} is used {} times by one face in the same direction", number_, p,
-                            edge, on_face.size()));
+    // A piece of an edge runs on part of the curves: its range again, now that it has them.
+    if (se.first != se.curve_first || se.last != se.curve_last) builder_.Range(se.edge, se.first, se.last);
   }
 
   int vertex_class(const SegmentUse& u, bool end) const {
@@ -345,6 +463,7 @@ class SolidBuilder {
   std::map<int, TopoDS_Vertex> vertices_;
   std::map<int, SameParameterEdge> exact_;  // by edge index
   std::vector<ShapeEdge> edges_;
+  std::map<int, std::array<int, 2>> pieces_;  // an edge cut in two: its pieces, in its direction
 };
 
 // The largest distance between the edge's 3D curve and its image through each of its pcurves

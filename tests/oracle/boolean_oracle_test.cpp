@@ -84,30 +84,41 @@ TEST(BooleanOracle, TouchingSolidsAndHollowResultsAreValidShellsForOcct) {
   EXPECT_NEAR(volume(hollow), 27.0 - 4.0 / 3.0 * std::acos(-1.0), 1e-9 * 27.0);
 }
 
-// Coaxial cylinders whose radii are ten tolerances apart (`brep stress` seed 2, case 104): the
-// union's and the difference's cap rings are 1e-6 wide between concentric B-spline circles,
-// which OCCT's wire classification (sampling each pcurve a few times per knot span) could not
-// tell apart: BRepCheck refused them (InvalidImbricationOfWires). The exported pcurves are
-// refined where loops run that close. Seams a radian apart: with both circles' vertices on one
-// ray from the centre OCCT still refuses the ring (and the same shape written to a .brep file
-// and read back passes), a defect of its classifier that no pcurve refinement reaches
-// (docs/ROBUSTNESS.md).
+// Coaxial cylinders whose radii are ten tolerances apart (`brep stress` seed 2, case 104, and
+// seed 37, case 27): the union's and the difference's cap rings are 1e-6 wide between
+// concentric B-spline circles, which OCCT's wire classification (sampling each pcurve a few
+// times per knot span) could not tell apart: BRepCheck refused them
+// (InvalidImbricationOfWires). The exported pcurves are refined where loops run that close.
+// With the seams on one ray (and half a turn apart), each circle's middle, the point OCCT's
+// nesting check classifies, lies next to the other circle's quarter knot (or its vertex), where
+// OCCT's classifier answers ON: such wires are started elsewhere, or their edge cut in two
+// (io_step/wire_starts). A radian apart, nothing needs to move.
 TEST(BooleanOracle, ARingTenTolerancesWideIsValidForOcct) {
   const double r = 0.5, R = 0.5 + 1e-6, pi = std::acos(-1.0);
   const Solid wide = make_cylinder(R, 1.0);
-  const Solid tall = make_cylinder(r, 2.0, Placement{Vec3(0, 0, -0.5), Vec3::UnitZ(), Vec3(std::cos(1.0), std::sin(1.0), 0)});
   const double ring = pi * (R * R - r * r);
   const double exact[3] = {2 * pi * r * r + ring, pi * r * r, ring};
-  for (int k = 0; k < 3; ++k) {
-    SCOPED_TRACE(boolean::to_string(static_cast<boolean::Operation>(k)));
-    const Model ours = boolean::combine(static_cast<boolean::Operation>(k), wide, tall);
-    const io::OracleCheck check = io::oracle_check(ours);
-    EXPECT_TRUE(check.valid);
-    for (const std::string& problem : check.problems) ADD_FAILURE() << problem;
-    EXPECT_EQ(check.free_edges, 0);
-    ASSERT_EQ(check.solids.size(), 1u);
-    EXPECT_NEAR(check.solids[0].volume, exact[k], 1e-6 * exact[0]);
-    EXPECT_NEAR(volume(ours), exact[k], 2 * pi * r * 3e-7);
+  for (const double seams : {0.0, 1.0, pi}) {
+    const Solid tall =
+        make_cylinder(r, 2.0, Placement{Vec3(0, 0, -0.5), Vec3::UnitZ(), Vec3(std::cos(seams), std::sin(seams), 0)});
+    for (int k = 0; k < 3; ++k) {
+      SCOPED_TRACE(fmt::format("{}, seams {} rad apart", boolean::to_string(static_cast<boolean::Operation>(k)), seams));
+      const Model ours = boolean::combine(static_cast<boolean::Operation>(k), wide, tall);
+      const io::OracleCheck check = io::oracle_check(ours);
+      EXPECT_TRUE(check.valid);
+      for (const std::string& problem : check.problems) ADD_FAILURE() << problem;
+      EXPECT_EQ(check.free_edges, 0);
+      ASSERT_EQ(check.solids.size(), 1u);
+      EXPECT_NEAR(check.solids[0].volume, exact[k], 1e-6 * exact[0]);
+      EXPECT_NEAR(volume(ours), exact[k], 2 * pi * r * 3e-7);
+      // OCCT's STEP reader, which reorients wires by the same classification, keeps them.
+      const std::string path = ::testing::TempDir() + "/ring.step";
+      io::export_model(path, ours);
+      const Model back = io::import_model(path);
+      ASSERT_EQ(back.solids.size(), 1u);
+      for (const Defect& d : brep::check(back.solids[0])) ADD_FAILURE() << d.message;
+      EXPECT_NEAR(volume(back), exact[k], 1e-6 * exact[0]);
+    }
   }
 }
 

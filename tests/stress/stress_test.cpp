@@ -534,6 +534,16 @@ TEST(StressRegressions, ACylinderAndAConeScaledToAPartAFewThousandTolerancesAcro
   expect_passes(26, 53, "cylinder and cone in general position, scaled by 0.00312");
 }
 
+// Coaxial cylinders whose radii are ten tolerances apart, seams on one ray: the union's cap
+// rings were valid and on the closed form, but OCCT's BRepCheck called a ring's wires
+// mis-nested (InvalidImbricationOfWires) and its STEP reader flipped one. Each circle's
+// middle, the point OCCT's nesting check classifies, lay 1e-6 from the other circle's quarter
+// knot, which OCCT's classifier calls ON; the export now starts such wires elsewhere or cuts
+// their edge (io_step/wire_starts, BooleanOracle.ARingTenTolerancesWideIsValidForOcct).
+TEST(StressRegressions, ARingWhoseCirclesMiddlesLieOnEachOthersKnots) {
+  expect_passes(37, 27, "coaxial cylinders, radii 10x the tolerance apart");
+}
+
 // The run CI makes: seed 1, three cases per family, against the verdicts recorded when the
 // suite was last brought up to date (tests/stress/data/seed1_verdicts.txt). The current
 // verdicts are written to the working directory as seed1_verdicts.txt for updating it.
