@@ -85,10 +85,12 @@ bool may_fold(const geom::NurbsSurface& s) {
 }
 
 // F(u, v) = int_{u0}^{u} f(s, v) ds, span by span; with `folds`, cut where the surface folds.
-void inner(const geom::NurbsSurface& s, const Integrand& f, int count, double u, double v, bool folds, double* out,
-           const geom::QuadratureOptions& options) {
+void inner(const geom::NurbsSurface& s, const Integrand& f, int count, double u0, double u, double v, bool folds,
+           double* out, const geom::QuadratureOptions& options) {
   std::fill(out, out + count, 0.0);
-  const std::vector<double> spans = cuts(s.knots_u(), s.degree_u(), s.first_u(), u);
+  if (u == u0) return;
+  const double sign = u < u0 ? -1.0 : 1.0;
+  const std::vector<double> spans = cuts(s.knots_u(), s.degree_u(), u0, u);
   std::vector<double> c = spans;
   if (folds) {
     c.resize(1);
@@ -103,7 +105,7 @@ void inner(const geom::NurbsSurface& s, const Integrand& f, int count, double u,
   double piece[16];
   for (std::size_t i = 0; i + 1 < c.size(); ++i) {
     geom::integrate([&](double x, double* y) { f(s.evaluate_d1(x, v), y); }, count, c[i], c[i + 1], piece, options);
-    for (int k = 0; k < count; ++k) out[k] += piece[k];
+    for (int k = 0; k < count; ++k) out[k] += sign * piece[k];
   }
 }
 
@@ -126,11 +128,11 @@ std::vector<double> outer_cuts(const geom::NurbsCurve2& c, const geom::NurbsSurf
   return out;
 }
 
-// A rough integral of the largest |f| component over the whole parameter rectangle (a 4 x 4
+// A rough integral of the largest |f| component over `box` of the parameter rectangle (a 4 x 4
 // Gauss rule per span pair): the scale for absolute error bounds.
-double domain_magnitude(const geom::NurbsSurface& s, const Integrand& f, int count) {
-  const std::vector<double> cu = cuts(s.knots_u(), s.degree_u(), s.first_u(), s.last_u());
-  const std::vector<double> cv = cuts(s.knots_v(), s.degree_v(), s.first_v(), s.last_v());
+double domain_magnitude(const geom::NurbsSurface& s, const Integrand& f, int count, const geom::Box2& box) {
+  const std::vector<double> cu = cuts(s.knots_u(), s.degree_u(), box.min.x(), box.max.x());
+  const std::vector<double> cv = cuts(s.knots_v(), s.degree_v(), box.min.y(), box.max.y());
   const geom::QuadratureRule rule = geom::gauss_legendre(4);
   double total = 0.0;
   double y[16];
@@ -178,11 +180,24 @@ void region_integral(const TrimmedPatch& patch, const Integrand& f, int count, d
                      const geom::QuadratureOptions& options) {
   std::fill(out, out + count, 0.0);
   const geom::NurbsSurface& s = patch.surface;
-  // Errors are judged against the size of the whole patch's integral: a segment whose own
-  // contribution is tiny (or rounding noise) must not ask for digits relative to itself.
+  // The region's box in the domain. The inner integrals start at its edge, not the domain's:
+  // F may start anywhere (the loops are closed), and from the domain's edge a small face of a
+  // large surface would be the difference of integrals across the whole surface, its digits
+  // lost to their cancellation (a shell 2e-4 across, four faces of spheres and boxes of radius
+  // 1, came out at -1.3e-11 against its +5.8e-13, the wrong way out).
+  geom::Box2 box;
+  for (const CsgNode& node : patch.region.nodes()) {
+    for (const TrimSegment& seg : node.loop.segments()) box.extend(geom::control_box(seg.curve));
+  }
+  if (box.is_empty()) return;
+  box.min = box.min.cwiseMax(Vec2(s.first_u(), s.first_v()));
+  box.max = box.max.cwiseMin(Vec2(s.last_u(), s.last_v()));
+  const double u0 = box.min.x();
+  // Errors are judged against the size of the patch's integral over that box: a segment whose
+  // own contribution is tiny (or rounding noise) must not ask for digits relative to itself.
   geom::QuadratureOptions local = options;
   local.absolute_tolerance = std::max(options.absolute_tolerance,
-                                      options.relative_tolerance * domain_magnitude(s, f, count));
+                                      options.relative_tolerance * domain_magnitude(s, f, count, box));
   // The inner integrals run once per outer node: their budget multiplies. Singular points of
   // the integrand (|Su x Sv| at an apex inside a face) may take one deep descent, not more.
   geom::QuadratureOptions inner_options = local;
@@ -210,7 +225,7 @@ void region_integral(const TrimmedPatch& patch, const Integrand& f, int count, d
               Vec2 d[2];
               near.derivatives(x, 1, d);
               d[0] += origin;
-              inner(s, f, count, d[0].x(), d[0].y(), folds, y, inner_options);
+              inner(s, f, count, u0, d[0].x(), d[0].y(), folds, y, inner_options);
               for (int k = 0; k < count; ++k) y[k] *= d[1].y();
             },
             count, t[i], t[i + 1], piece, local);
@@ -244,16 +259,20 @@ double patch_area(const TrimmedPatch& original, const geom::QuadratureOptions& o
 }
 
 MassProperties mass_properties(const Solid& solid, const geom::QuadratureOptions& options) {
+  return mass_properties(std::span<const TrimmedPatch>(solid.patches()), options);
+}
+
+MassProperties mass_properties(std::span<const TrimmedPatch> patches, const geom::QuadratureOptions& options) {
   // Per patch: volume (1/3) P.n, centroid numerator (1/2) (x^2 nx, y^2 ny, z^2 nz), area |n|,
   // with n = Su x Sv turned outward. P is taken from the centre of the solid's box: the
   // integrals are translation-invariant for a closed surface, and far from the origin the
   // terms would otherwise be large and cancel.
   geom::Box3 box;
-  for (const TrimmedPatch& patch : solid.patches()) box.extend(geom::control_box(patch.surface));
+  for (const TrimmedPatch& patch : patches) box.extend(geom::control_box(patch.surface));
   const Vec3 origin = box.is_empty() ? Vec3::Zero() : box.center();
   MassProperties m;
   Vec3 moment = Vec3::Zero();
-  for (const TrimmedPatch& original : solid.patches()) {
+  for (const TrimmedPatch& original : patches) {
     const TrimmedPatch patch = moved_to(original, origin);
     const double sign = patch.orientation_sign();
     double sums[5];

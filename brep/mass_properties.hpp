@@ -6,6 +6,8 @@
 // exactly; the inner integral runs span by span of the surface (Gauss-Legendre, exact for
 // polynomial surfaces, adaptive for rational ones).
 
+#include <span>
+
 #include "brep/solid.hpp"
 #include "geom/adaptive_quadrature.hpp"
 
@@ -18,6 +20,8 @@ struct MassProperties {
 };
 
 MassProperties mass_properties(const Solid& solid, const geom::QuadratureOptions& options = {});
+// The same over some of a solid's patches (a closed shell of it).
+MassProperties mass_properties(std::span<const TrimmedPatch> patches, const geom::QuadratureOptions& options = {});
 
 // Area of the trimmed patch in model space.
 double patch_area(const TrimmedPatch& patch, const geom::QuadratureOptions& options = {});

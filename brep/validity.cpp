@@ -5,6 +5,8 @@
 #include <fmt/format.h>
 
 #include "base/error.hpp"
+#include "brep/mass_properties.hpp"
+#include "brep/shell_components.hpp"
 #include "geom/bounds.hpp"
 #include "geom/closest_point.hpp"
 #include "geom/splitting.hpp"
@@ -25,6 +27,7 @@ std::string_view to_string(DefectKind kind) {
     case DefectKind::kTwinsApart: return "twins apart";
     case DefectKind::kInconsistentOrientation: return "inconsistent orientation";
     case DefectKind::kDegenerateNotPoint: return "degenerate edge is not a point";
+    case DefectKind::kMisnestedShells: return "misnested shells";
   }
   return "unknown";
 }
@@ -179,12 +182,43 @@ void check_edges(const Solid& solid, const Tolerance& tol, std::vector<Defect>& 
   }
 }
 
+// A solid of several closed shells is one outer shell (enclosing positive volume) with voids
+// (negative) inside it: two outer shells are two solids. A piece 2e-4 across that a Boolean left
+// touching the rest at points only was once taken for a void, its volume's sign lost to
+// rounding, and OCCT's check called the solid an EnclosedRegion.
+void check_shells(const Solid& solid, std::vector<Defect>& out) {
+  const std::vector<std::vector<int>> shells = shell_components(solid);
+  if (shells.size() < 2) return;
+  std::vector<int> outer;
+  for (std::size_t k = 0; k < shells.size(); ++k) {
+    std::vector<TrimmedPatch> patches;
+    for (const int p : shells[k]) patches.push_back(solid.patch(p));
+    if (mass_properties(patches).volume > 0.0) outer.push_back(static_cast<int>(k));
+  }
+  if (outer.size() == 1) return;
+  if (outer.empty()) {
+    out.push_back({DefectKind::kMisnestedShells, shells.front().front(), -1, -1,
+                   fmt::format("none of its {} shells encloses a positive volume: all are voids", shells.size())});
+    return;
+  }
+  std::string which;
+  for (const int k : outer) {
+    which += fmt::format("{}the shell of patch {}", which.empty() ? "" : ", ", shells[static_cast<std::size_t>(k)].front());
+  }
+  out.push_back({DefectKind::kMisnestedShells, shells[static_cast<std::size_t>(outer[1])].front(), -1, -1,
+                 fmt::format("{} of its {} shells enclose positive volumes ({}): a solid has one outer shell, the rest "
+                             "are voids",
+                             outer.size(), shells.size(), which)});
+}
+
 }  // namespace
 
 std::vector<Defect> check(const Solid& solid, const Tolerance& tol) {
   std::vector<Defect> out;
   check_loops(solid, tol, out);
   check_edges(solid, tol, out);
+  // Volumes mean something for closed, consistently oriented shells only.
+  if (out.empty()) check_shells(solid, out);
   return out;
 }
 

@@ -19,6 +19,7 @@ enum class DefectKind {
   kTwinsApart,            // the uses of an edge are farther apart than tolerance
   kInconsistentOrientation,  // the uses of an edge run the same way (a flipped face)
   kDegenerateNotPoint,    // an edge marked degenerate whose image is not a point
+  kMisnestedShells,       // a solid of several shells with more (or less) than one outer shell
 };
 
 struct Defect {

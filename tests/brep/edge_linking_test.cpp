@@ -28,7 +28,11 @@ TEST(EdgeLinking, FourFacesAlongAnEdgeAreTwinnedWithinEachSolid) {
     for (const int k : order) patches.push_back(all[static_cast<std::size_t>(k)]);
     const Solid linked = link_by_geometry(std::move(patches), 1e-7);
     SCOPED_TRACE(testing::Message() << "order " << orders);
-    EXPECT_TRUE(check(linked).empty());
+    // Linked right, and two outer shells in one Solid: the check's one complaint is that they
+    // are two solids.
+    const std::vector<Defect> defects = check(linked);
+    ASSERT_EQ(defects.size(), 1u);
+    EXPECT_EQ(defects[0].kind, DefectKind::kMisnestedShells) << defects[0].message;
     for (const Edge& e : linked.edges()) EXPECT_EQ(e.uses.size(), 2u);
     const auto shells = shell_components(linked);
     ASSERT_EQ(shells.size(), 2u);

@@ -68,5 +68,36 @@ TEST(Validity, PrimitivesAreValid) {
   EXPECT_TRUE(check(make_blob(1.0, 0.3, 11)).empty());
 }
 
+// A solid of several shells has one outer shell and voids: a box holding a ball-shaped void is
+// valid; the ball facing out is a second outer shell (a second solid), and so is a box beside it.
+TEST(Validity, ASolidHasOneOuterShellAndTheRestVoids) {
+  const Solid box = make_box(Vec3(2, 2, 2));
+  const Solid ball = make_sphere(0.5, Placement{Vec3(1, 1, 1)});
+  const Solid beside = make_box(Vec3(1, 1, 1), Placement{Vec3(3, 0, 0)});
+  const auto joined = [](const Solid& a, const Solid& b, bool b_inside_out) {
+    std::vector<TrimmedPatch> patches = a.patches();
+    for (TrimmedPatch p : b.patches()) {
+      if (b_inside_out) p.reversed = !p.reversed;
+      patches.push_back(std::move(p));
+    }
+    return link_by_geometry(std::move(patches), 1e-7);
+  };
+  EXPECT_TRUE(check(joined(box, ball, true)).empty());
+  for (const Solid& two : {joined(box, ball, false), joined(box, beside, false)}) {
+    const auto defects = check(two);
+    ASSERT_EQ(defects.size(), 1u);
+    EXPECT_EQ(defects[0].kind, DefectKind::kMisnestedShells);
+    EXPECT_NE(defects[0].message.find("2 of its 2 shells"), std::string::npos) << defects[0].message;
+  }
+  const auto voids = check(joined(joined(box, ball, true), beside, false));
+  EXPECT_EQ(count(voids, DefectKind::kMisnestedShells), 1);
+  // Both inside out: no outer shell at all.
+  std::vector<TrimmedPatch> inverted = box.patches();
+  for (TrimmedPatch& p : inverted) p.reversed = !p.reversed;
+  const auto none = check(joined(link_by_geometry(std::move(inverted), 1e-7), ball, true));
+  ASSERT_EQ(none.size(), 1u);
+  EXPECT_NE(none[0].message.find("all are voids"), std::string::npos) << none[0].message;
+}
+
 }  // namespace
 }  // namespace brep

@@ -201,6 +201,27 @@ TEST(Export, AVoidInsideItsSolidIsValidAndOneOutsideIsNot) {
   }
 }
 
+// Stress seed 38 case 98, step 7's difference left this piece (tests/oracle/data/tiny_shell.btx):
+// four faces of spheres and boxes of radius about 1, trimmed to a shell 2e-4 across. Its area
+// integrals once ran from the domain's edge and their cancellation lost the volume's digits
+// (-1.3e-11, the wrong sign: the piece was taken for a void). OCCT's integration on the same
+// faces is the reference.
+TEST(MassProperties, ATinyShellOfLargeSurfacesHasItsVolume) {
+  const std::string path = std::string(BREP_ORACLE_DATA) + "/tiny_shell.btx";
+  const Model m = load_text(path, 1e-7);
+  ASSERT_EQ(m.solids.size(), 1u);
+  const MassProperties ours = mass_properties(m.solids[0]);
+  const std::string step = ::testing::TempDir() + "/tiny_shell.step";
+  io::export_model(step, m);
+  const std::vector<io::OracleSolid> occt = io::oracle_solids(step);
+  ASSERT_EQ(occt.size(), 1u);
+  ASSERT_GT(occt[0].volume, 0.0);
+  EXPECT_NEAR(ours.volume / occt[0].volume, 1.0, 1e-2);
+  EXPECT_NEAR(ours.area / occt[0].area, 1.0, 1e-6);
+  // No solid of that area encloses more than a ball's volume.
+  EXPECT_LT(ours.volume, std::pow(ours.area, 1.5) / (6 * std::sqrt(std::acos(-1.0))));
+}
+
 // Stress seed 26 case 43, step 6's union (tests/oracle/data/void_occt_misjudges.btx): a part
 // with a void. BRepCheck_Solid classifies one point of the void (its first edge's) against the
 // outer shell, and OCCT's classifier takes it for outside at some of the void's faces though

@@ -544,6 +544,17 @@ TEST(StressRegressions, ARingWhoseCirclesMiddlesLieOnEachOthersKnots) {
   expect_passes(37, 27, "coaxial cylinders, radii 10x the tolerance apart");
 }
 
+// Ten Booleans of primitives of every kind; step 7's difference left a piece 2e-4 across that
+// touches the rest at three points. Its volume (5.8e-13) came out at -1.3e-11: the area
+// integrals ran from the domain's edge across its spheres and boxes of radius 1, and their
+// cancellation lost the sign. Taken for a void, it went into the big solid, whose OCCT check
+// said EnclosedRegion (two outer shells). The integrals now start at the trimmed region's edge
+// (MassProperties.ATinyShellOfLargeSurfacesHasItsVolume), the piece is a solid of its own, and
+// the engine's check counts outer shells (Validity.ASolidHasOneOuterShellAndTheRestVoids).
+TEST(StressRegressions, ATinyPieceTouchingTheRestAtPointsIsASolidOfItsOwn) {
+  expect_passes(38, 98, "ten Booleans of primitives of every kind");
+}
+
 // The run CI makes: seed 1, three cases per family, against the verdicts recorded when the
 // suite was last brought up to date (tests/stress/data/seed1_verdicts.txt). The current
 // verdicts are written to the working directory as seed1_verdicts.txt for updating it.
