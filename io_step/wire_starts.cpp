@@ -2,6 +2,7 @@
 
 #include <array>
 
+#include "geom/bounding_box.hpp"
 #include "geom/knot_vector.hpp"
 
 namespace brep::io {
@@ -79,14 +80,17 @@ std::vector<WireStart> wire_starts(const geom::NurbsSurface& surface, const std:
   if (n < 2) return out;
   const Prober prober(surface, linear);
   std::vector<std::vector<Vec2>> blind(n);
+  std::vector<geom::Box2> boxes(n);  // of each wire's breaks, grown by the clearance
   std::vector<std::optional<Vec2>> probes(n);
   for (std::size_t w = 0; w < n; ++w) {
     blind[w] = breaks(wires[w]);
+    for (const Vec2& b : blind[w]) boxes[w].extend(b);
+    boxes[w] = boxes[w].inflated(clearance);
     probes[w] = prober.probe(wires[w], 0, first_piece(wires[w], 0));
   }
   const auto clear = [&](std::size_t w, const Vec2& p) {
     for (std::size_t o = 0; o < n; ++o) {
-      if (o != w && !far_from_all(p, blind[o], clearance)) return false;
+      if (o != w && boxes[o].contains(p) && !far_from_all(p, blind[o], clearance)) return false;
     }
     return true;
   };
@@ -114,6 +118,7 @@ std::vector<WireStart> wire_starts(const geom::NurbsSurface& surface, const std:
         out[w] = {k, f};
         probes[w] = p;
         blind[w].push_back(cut);
+        boxes[w].extend(geom::Box2{cut, cut}.inflated(clearance));
         placed = true;
         break;
       }
