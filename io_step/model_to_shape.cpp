@@ -1,6 +1,7 @@
 // The engine's Model to OCCT shapes: patches to faces (one per island of the CSG tree, with its
 // lakes), trim loops to wires, shared EdgeIds to shared edges, segment ends to shared vertices.
-// Built with BRep_Builder from the model's own geometry, no sewing: the topology is the model's.
+// Built with BRep_Builder from the model's own geometry, no sewing: the topology is the model's,
+// but for an edge cut in two where OCCT's wire-nesting check needs it (wire_starts.hpp).
 
 #include <algorithm>
 #include <array>
