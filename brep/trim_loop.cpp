@@ -117,18 +117,29 @@ double rational_curve_area(const geom::NurbsCurve2& c) {
   return area;
 }
 
+// `c` moved by -origin, its homogeneous points moved before any subdivision rounds them.
+geom::NurbsCurve2 moved_back(const geom::NurbsCurve2& c, const Vec2& origin) {
+  std::vector<Vec3> points = c.homogeneous_points();
+  for (Vec3& h : points) h.head<2>() -= h.z() * origin;
+  return geom::NurbsCurve2::from_homogeneous(c.degree(), c.knots(), std::move(points));
+}
+
 }  // namespace
 
 double TrimLoop::signed_area() const {
-  // A = 1/2 (u dv - v du) along the loop (Green's theorem).
+  // A = 1/2 (u dv - v du) along the loop (Green's theorem), about a point of the loop: about
+  // the domain's origin, a small loop far from it would be the difference of large terms.
+  if (segments_.empty()) return 0.0;
+  const Vec2 origin = segments_.front().start();
   double area = 0.0;
   for (const TrimSegment& s : segments_) {
-    if (s.curve.is_rational() && s.curve.degree() != 2) {
-      area += rational_curve_area(s.curve);
+    const geom::NurbsCurve2 curve = moved_back(s.curve, origin);
+    if (curve.is_rational() && curve.degree() != 2) {
+      area += rational_curve_area(curve);
       continue;
     }
-    for (const geom::BezierPolygon2& piece : geom::bezier_polygons(s.curve)) {
-      area += s.curve.is_rational() ? conic_piece_area(piece) : polynomial_piece_area(piece);
+    for (const geom::BezierPolygon2& piece : geom::bezier_polygons(curve)) {
+      area += curve.is_rational() ? conic_piece_area(piece) : polynomial_piece_area(piece);
     }
   }
   return area;

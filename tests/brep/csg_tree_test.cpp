@@ -83,6 +83,30 @@ TEST(TrimLoop, AConicArcsAreaAgreesWithQuadrature) {
   EXPECT_NEAR(sector.signed_area(), a * r * r, 1e-15);
 }
 
+// A loop a millionth across, a thousand units from the domain's origin, against the same loop
+// moved to the origin (the offsets are powers of two: the moved copy is exact), and a rectangle. Taken about the
+// origin, its area would be the difference of terms a billion times larger than itself, and
+// would keep about seven digits.
+TEST(TrimLoop, ASmallLoopFarFromTheOriginKeepsItsAreasDigits) {
+  const Vec2 far(1024.0, -768.0);
+  const double h = std::ldexp(1.0, -20);
+  const auto blob = [&](const Vec2& at) {
+    // A polynomial cubic on a wobbly ring of control points (dyadic coordinates), closed where
+    // it starts.
+    std::vector<Vec2> points;
+    const int ring[8][2] = {{4, 0}, {3, 3}, {0, 5}, {-3, 2}, {-4, 0}, {-2, -3}, {0, -4}, {3, -2}};
+    for (int k = 0; k <= 8; ++k) points.push_back(at + h * Vec2(ring[k % 8][0], ring[k % 8][1]));
+    const std::vector<double> knots{0, 0, 0, 0, 1, 2, 3, 4, 5, 6, 6, 6, 6};
+    return TrimLoop({TrimSegment{geom::NurbsCurve2(3, knots, points), {}}});
+  };
+  const double at_origin = blob(Vec2(0, 0)).signed_area(), there = blob(far).signed_area();
+  ASSERT_GT(at_origin, 10 * h * h);
+  EXPECT_NEAR(there / at_origin, 1.0, 1e-13);
+  // A rectangle whose corners are not dyadic: its area from the corners' differences (exact).
+  const Vec2 lo(1000.1, -700.3), hi = lo + Vec2(3e-6, 2e-6);
+  EXPECT_NEAR(square_loop(lo, hi).signed_area() / ((hi.x() - lo.x()) * (hi.y() - lo.y())), 1.0, 1e-13);
+}
+
 TEST(CsgTree2D, NestedIslandsAndLakesAtAnyDepth) {
   // Island (square) > lake (circle) > island (small square) > lake (small circle), and a
   // second top island beside them.

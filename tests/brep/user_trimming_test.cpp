@@ -85,8 +85,11 @@ TEST(UserTrimming, BadDrawingsAreRefusedWithTheCurveNamed) {
   const UserTrimCurve frame{closed_polygon(rectangle(0.1, 0.1, 1.9, 0.9)), TrimRole::kIsland};
   const geom::NurbsCurve2 open = geom::NurbsCurve2(1, {0, 0, 1, 2, 2}, {Vec2(0.2, 0.2), Vec2(0.8, 0.2), Vec2(0.8, 0.8)});
   refused({frame, {open, TrimRole::kLake}}, "trim curve 1 is not closed");
-  const std::vector<Vec2> bowtie{{0.3, 0.3}, {0.7, 0.7}, {0.7, 0.3}, {0.3, 0.7}};
+  const std::vector<Vec2> bowtie{{0.3, 0.3}, {0.7, 0.7}, {0.7, 0.3}, {0.3, 0.8}};
   refused({frame, {closed_polygon(bowtie), TrimRole::kLake}}, "trim curve 1 crosses itself");
+  // A symmetric figure of eight: its lobes' areas cancel exactly, and that is said first.
+  const std::vector<Vec2> eight{{0.3, 0.3}, {0.7, 0.7}, {0.7, 0.3}, {0.3, 0.7}};
+  refused({frame, {closed_polygon(eight), TrimRole::kLake}}, "trim curve 1 encloses no area");
   refused({{circle_curve(Vec2(1.9, 0.5), 0.3), TrimRole::kIsland}}, "trim curve 0 leaves the surface's domain");
   refused({frame, {circle_curve(Vec2(0.5, 0.5), 0.2), TrimRole::kIsland}}, "island");  // island in an island
   refused({{circle_curve(Vec2(0.5, 0.5), 0.2), TrimRole::kLake}}, "lake");           // a lake with no island
