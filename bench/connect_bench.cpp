@@ -56,6 +56,41 @@ std::vector<geom::NurbsSurface> loft(const connect::ConnectionCurves& curves) {
   return out;
 }
 
+// The loft an OCCT user would make from the faces alone: each face's trim loop as edges on
+// the face, their 3D curves built by OCCT within `tolerance`, lofted.
+std::vector<geom::NurbsSurface> loft_of_trims(const std::array<const TrimmedPatch*, 2>& faces, int loop, double tolerance) {
+  BRepOffsetAPI_ThruSections ts(Standard_False, Standard_False, tolerance);
+  for (const TrimmedPatch* face : faces) {
+    const Handle(Geom_BSplineSurface) surface = io::to_occt(face->surface);
+    BRepBuilderAPI_MakeWire wire;
+    for (const TrimSegment& s : face->region.loop(loop).segments()) {
+      TopoDS_Edge e = BRepBuilderAPI_MakeEdge(io::to_occt(s.curve), surface).Edge();
+      BRepLib::BuildCurves3d(e, tolerance);
+      wire.Add(e);
+    }
+    ts.AddWire(wire.Wire());
+  }
+  ts.Build();
+  std::vector<geom::NurbsSurface> out;
+  for (TopExp_Explorer e(ts.Shape(), TopAbs_FACE); e.More(); e.Next()) out.push_back(as_nurbs(TopoDS::Face(e.Current())));
+  return out;
+}
+
+// `curves` with the faces' trim loops (one segment each) as their domain curves, over [0, N]
+// as measure_contact walks them: the loft of the trims measured against the trims.
+connect::ConnectionCurves along_trims(connect::ConnectionCurves curves, const std::array<const TrimmedPatch*, 2>& faces,
+                                      int loop) {
+  for (std::size_t k = 0; k < 2; ++k) {
+    const geom::NurbsCurve2& trim = faces[k]->region.loop(loop).segments().at(0).curve;
+    std::vector<double> knots = trim.knots();
+    const double first = trim.first_param(), length = trim.last_param() - first;
+    for (double& t : knots) t = (t - first) / length * curves.segments;
+    curves.base[k].domain_curve =
+        geom::NurbsCurve2(trim.degree(), knots, trim.control_points(), trim.is_rational() ? trim.weights() : std::vector<double>{});
+  }
+  return curves;
+}
+
 // One filling per aligned segment: the two curve segments G1 to their (deformed) base faces, the
 // two straight sides between their ends C0.
 std::vector<geom::NurbsSurface> fillings(const connect::Connection& c, int* failed) {
@@ -126,8 +161,9 @@ int main(int argc, char** argv) {
   const Model upper = load_text(data + "/connect_upper.btx", 1e-7);
   const TrimmedPatch& a = lower.open_shells.at(0).patches().at(0);
   const TrimmedPatch& b = upper.open_shells.at(0).patches().at(0);
-  const connect::BaseFace ba = connect::base_face(a, 1, 8, "lower");
-  const connect::BaseFace bb = connect::base_face(b, 1, 8, "upper");
+  constexpr int kConnectedLoop = 1;  // each face's hole
+  const connect::BaseFace ba = connect::base_face(a, kConnectedLoop, 8, "lower");
+  const connect::BaseFace bb = connect::base_face(b, kConnectedLoop, 8, "upper");
 
   connect::ConnectOptions hermite_options;
   hermite_options.method = connect::BlendMethod::kHermite;
@@ -160,6 +196,9 @@ int main(int argc, char** argv) {
   const double t_raw_curves = seconds_of([&] { (void)connect::connection_curves(ba, bb, curve_options); }, 5);
   std::vector<geom::NurbsSurface> lofted_raw;
   const double t_loft_raw = seconds_of([&] { lofted_raw = loft(raw); }, 5);
+  const std::array<const TrimmedPatch*, 2> faces{&a, &b};
+  std::vector<geom::NurbsSurface> lofted_trims;
+  const double t_loft_trims = seconds_of([&] { lofted_trims = loft_of_trims(faces, kConnectedLoop, 1e-7); }, 5);
   int failed = 0;
   std::vector<geom::NurbsSurface> filled;
   const double t_fill = seconds_of([&] { filled = fillings(method, &failed); }, 1);
@@ -188,6 +227,12 @@ int main(int argc, char** argv) {
       shape_energy_of(lofted));
   row("OCCT loft of the step-1 curves, faces as given", t_raw_curves + t_loft_raw,
       connect::measure_contact(lofted_raw, raw, {ba.surface, bb.surface}), shape_energy_of(lofted_raw));
+  const bool one_segment = a.region.loop(kConnectedLoop).segments().size() == 1 && b.region.loop(kConnectedLoop).segments().size() == 1;
+  if (one_segment) {
+    row("OCCT loft of the faces' own trims, as given", t_loft_trims,
+        connect::measure_contact(lofted_trims, along_trims(raw, faces, kConnectedLoop), {ba.surface, bb.surface}),
+        shape_energy_of(lofted_trims));
+  }
   const connect::Contact fill_contact = connect::measure_contact(filled, method.curves, bases);
   row(fmt::format("OCCT MakeFilling G1 ({} failed)", failed), t_fill, fill_contact, shape_energy_of(filled));
   // The target: better G1 than either OCCT construction, in less time (the method
