@@ -25,7 +25,9 @@ Prints the model's solids, patches, loops, edges, volume, area, bounding box and
 
 constexpr const char* kCheckHelp = R"(usage: brep check FILE [--json] [--tolerance T] [--skip-bad-faces]
 
-Checks the model's validity and lists every defect with its patch, loop and segment.
+Checks the model's validity and lists every defect with its patch, loop and segment: loops that
+do not close or leave their domain, edges without twins or with twins apart or running the same
+way, and a solid's shells (one outer shell; every void inside it and outside the other voids).
 Exit status: 0 valid, 1 invalid. Formats: {}
 )";
 

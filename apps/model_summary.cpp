@@ -7,6 +7,7 @@
 #include "apps/json_writer.hpp"
 #include "brep/mass_properties.hpp"
 #include "geom/bounds.hpp"
+#include "pmc/shell_placement.hpp"
 
 namespace brep::cli {
 
@@ -24,7 +25,10 @@ void add_solid(ModelSummary& s, const Solid& solid, const std::string& label, co
   } else {
     for (const TrimmedPatch& p : solid.patches()) s.area += patch_area(p);
   }
-  for (Defect d : check(solid, tol)) {
+  std::vector<Defect> defects = check(solid, tol);
+  // Where the voids lie, once the shells are sound (a classifier needs closed shells).
+  if (closed && defects.empty()) defects = pmc::void_placement_defects(solid, {.tolerance = tol});
+  for (Defect d : defects) {
     // An open shell is open by nature: only its other defects count.
     if (!closed && d.kind == DefectKind::kUnmatchedEdge) continue;
     d.message = label + ": " + d.message;

@@ -11,6 +11,7 @@
 #include "brep/mass_properties.hpp"
 #include "brep/text_format.hpp"
 #include "brep/validity.hpp"
+#include "pmc/shell_placement.hpp"
 #include "stress/step_judgement.hpp"
 #include "stress/isolated_run.hpp"
 #if BREP_WITH_OCCT
@@ -89,7 +90,8 @@ Engine run_engine(Operation op, const Solid& a, const Solid& b, double tol, cons
   e.report.volume = volume(e.result);
   e.report.solids = static_cast<int>(e.result.solids.size());
   for (const Solid& s : e.result.solids) {
-    const std::vector<Defect> defects = check(s, Tolerance{e.result.tolerance});
+    std::vector<Defect> defects = check(s, Tolerance{e.result.tolerance});
+    if (defects.empty()) defects = pmc::void_placement_defects(s, {.tolerance = Tolerance{e.result.tolerance}});
     e.report.defects += static_cast<int>(defects.size());
     if (!defects.empty() && e.report.error.empty()) e.report.error = defects.front().message;
   }

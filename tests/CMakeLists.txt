@@ -62,11 +62,13 @@ brep_add_test(pmc_test SOURCES
   pmc/ray_patch_test.cpp
   pmc/classify_test.cpp
   pmc/classify_2d_test.cpp
+  pmc/shell_placement_test.cpp
   DEPS brep::pmc fmt::fmt)
 
 brep_add_test(apps_test SOURCES apps/cli_test.cpp)
 target_compile_definitions(apps_test PRIVATE BREP_CLI_PATH="$<TARGET_FILE:brep>"
                            BREP_EXAMPLES_DATA="${PROJECT_SOURCE_DIR}/examples/data"
+                           BREP_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/apps/data"
                            BREP_WITH_OCCT=$<BOOL:${BREP_WITH_OCCT}>)
 add_dependencies(apps_test brep)
 

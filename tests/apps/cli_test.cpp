@@ -196,6 +196,25 @@ TEST(Cli, CheckFailsOnAnOpenShell) {
   EXPECT_NE(check.output.find("unmatched edge"), std::string::npos) << check.output;
 }
 
+// A box and, linked into the same solid, a ball turned inside out beside it: one outer shell
+// and one void, as brep::check counts them, but the void lies outside (tests/apps/data).
+TEST(Cli, CheckFailsOnAVoidOutsideItsSolid) {
+  const CliRun check = run_cli("check " + std::string(BREP_TEST_DATA) + "/void_outside.btx");
+  EXPECT_EQ(check.exit_code, 1) << check.output;
+  EXPECT_NE(check.output.find("misnested shells: solid 0: the void of patch 6 lies outside the outer shell"),
+            std::string::npos)
+      << check.output;
+  // The same box with the ball taken out inside it is valid.
+  ASSERT_EQ(run_cli("make box --size 2,2,2 -o " + temp("void_box.btx")).exit_code, 0);
+  ASSERT_EQ(run_cli("make sphere --radius 0.5 --center 1,1,1 -o " + temp("void_ball.btx")).exit_code, 0);
+  const CliRun cut = run_cli("boolean difference " + temp("void_box.btx") + " " + temp("void_ball.btx") + " -o " +
+                             temp("holed_box.btx"));
+  ASSERT_EQ(cut.exit_code, 0) << cut.output;
+  const CliRun holed = run_cli("check " + temp("holed_box.btx"));
+  EXPECT_EQ(holed.exit_code, 0) << holed.output;
+  EXPECT_NE(holed.output.find("patches: 7"), std::string::npos) << holed.output;
+}
+
 TEST(Cli, IntersectWritesTheCurvesOfEveryFacePair) {
   // A sphere of radius 1.2 about (0.3, 0.2, 0.1) against the box [-1, 1]^3: it crosses the
   // faces x = 1, z = 1 and z = -1, and touches y = -1 at one point.

@@ -1,0 +1,25 @@
+#pragma once
+// Where a solid's voids lie, which brep::check cannot judge (brep/ classifies no points): every
+// void (a shell enclosing negative volume) must lie inside the solid's outer shell and outside
+// every other void. A void outside the outer shell, one crossing it, or a void inside another
+// void are reported as misnested shells (DefectKind::kMisnestedShells), each naming the void
+// by its first patch and the point that shows it.
+
+#include <vector>
+
+#include "base/tolerance.hpp"
+#include "brep/solid.hpp"
+#include "brep/validity.hpp"
+
+namespace brep::pmc {
+
+struct ShellPlacementOptions {
+  Tolerance tolerance;
+  int probes_per_void = 9;  // points of a void classified, taken from its patches in turn
+};
+
+// Empty unless the solid has one outer shell and voids (brep::check reports the rest) placed
+// wrongly.
+std::vector<Defect> void_placement_defects(const Solid& solid, const ShellPlacementOptions& options = {});
+
+}  // namespace brep::pmc
