@@ -633,17 +633,31 @@ NurbsSurface presized(const NurbsSurface& s, const geom::NurbsCurve2& d, double 
   return out;
 }
 
+// Whether the surface holds every sample within the tolerance (false at the first that it does not).
+bool holds(const NurbsSurface& s, const std::vector<CurveSample>& samples, double tolerance) {
+  return std::all_of(samples.begin(), samples.end(), [&](const CurveSample& c) {
+    return (s.evaluate(c.uv.x(), c.uv.y()) - c.point).norm() <= tolerance;
+  });
+}
+
 }  // namespace
 
 DeformedBase deform_to_contain(const NurbsSurface& surface, const geom::NurbsCurve3& curve,
                                const geom::NurbsCurve2& domain_curve, const DeformationOptions& options) {
+  const std::vector<CurveSample> checks = gap_samples(surface, curve, domain_curve, options.samples_per_span);
+  // A curve already on the face (on a plane, the curve through points of it stays in it) leaves
+  // the face as it is.
+  if (holds(surface, checks, options.tolerance)) {
+    DeformedBase out{.surface = surface};
+    for (const CurveSample& c : checks) out.gap = std::max(out.gap, (surface.evaluate(c.uv.x(), c.uv.y()) - c.point).norm());
+    return out;
+  }
   NurbsSurface refined = presized(surface, domain_curve, options.period_u);
   // The band's spans are the presized net's: the curve's own scale, whatever the face's knots
   // (a face of one Bezier patch would otherwise move all over, one of many spans hardly at all).
   const NurbsSurface coarse = refined;
   DeformedBase out{.surface = surface};
   const CurveQuadrature integrals(surface, curve, domain_curve);
-  const std::vector<CurveSample> checks = gap_samples(surface, curve, domain_curve, options.samples_per_span);
   for (int round = 0;; ++round) {
     const std::vector<CurveSample> quadrature = integrals.samples(refined);
     const Gram g = gram_conditions(refined, quadrature);

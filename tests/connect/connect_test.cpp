@@ -104,6 +104,31 @@ TEST(BaseDeformation, TheDeformedSurfaceHoldsTheConnectionCurve) {
   }
 }
 
+// A plane parametrised by length (a planar face as STEP files have it: control points at the
+// knots' Greville abscissae, S(u, v) = (u, v, 0)) maps the domain curve to the connection curve
+// itself: both interpolate the same points on the same knots. The face is left as it is (not
+// refined, not solved for), whatever the other face needs.
+TEST(BaseDeformation, AFaceThatHoldsItsCurveIsLeftAsItIs) {
+  const std::vector<double> knots{-2, -2, -2, -2, -1, 0, 1, 2, 2, 2, 2};
+  std::vector<Vec3> points;
+  const double greville[7] = {-2, -5.0 / 3, -1, 0, 1, 5.0 / 3, 2};
+  for (double x : greville) {
+    for (double y : greville) points.emplace_back(x, y, 0.0);
+  }
+  BaseFace flat = lower();
+  flat.surface = NurbsSurface(3, 3, knots, knots, 7, 7, points);
+  const ConnectionCurves c = connection_curves(flat, upper(), {.eps = 0.2});
+  const DeformedBase d = deform_to_contain(flat.surface, c.base[0].curve, c.base[0].domain_curve, {});
+  EXPECT_LE(d.gap, 1e-12);
+  EXPECT_EQ(d.refinements, 0);
+  EXPECT_EQ(d.surface.count_u(), flat.surface.count_u());
+  EXPECT_EQ(d.surface.count_v(), flat.surface.count_v());
+  EXPECT_EQ(d.displacement, 0.0);
+  const DeformedBase bent = deform_to_contain(upper().surface, c.base[1].curve, c.base[1].domain_curve, {});
+  EXPECT_GT(bent.surface.count_u(), upper().surface.count_u());  // the other face is refined and moved
+  EXPECT_GT(bent.displacement, 0.0);
+}
+
 // The face's other trims (here a frame around the hole) stay exactly where they were, the
 // deformation confined to the rest; without them held the whole face moves.
 TEST(BaseDeformation, HeldTrimsStayWhereTheyWere) {
