@@ -8,7 +8,7 @@ function(brep_add_fuzzer name)
   target_link_options(${name} PRIVATE -fsanitize=fuzzer)
 endfunction()
 
-brep_add_fuzzer(btx_reader_fuzz SOURCES btx_reader_fuzz.cpp DEPS brep::core)
+brep_add_fuzzer(btx_reader_fuzz SOURCES btx_reader_fuzz.cpp DEPS brep::core brep::pmc)
 brep_add_fuzzer(nurbs_fuzz SOURCES nurbs_fuzz.cpp DEPS brep::geom)
 brep_add_fuzzer(trim_loops_fuzz SOURCES trim_loops_fuzz.cpp DEPS brep::core)
 brep_add_fuzzer(cli_readers_fuzz SOURCES cli_readers_fuzz.cpp DEPS brep_cli_readers)

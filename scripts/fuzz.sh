@@ -25,7 +25,7 @@ rm -rf "$seeds"
 mkdir -p "$build/findings"
 for t in "${targets[@]}"; do mkdir -p "$seeds/$t"; done
 mkdir -p "$seeds/btx_reader_fuzz" "$seeds/step_import_fuzz" "$seeds/cli_readers_fuzz"
-cp "$root"/examples/data/*.btx "$seeds/btx_reader_fuzz/"
+cp "$root"/examples/data/*.btx "$root"/tests/apps/data/*.btx "$seeds/btx_reader_fuzz/"
 # The CLI readers: a points file (first byte even) and a loops file (odd).
 printf '\000# points\n0 0 0\n1.5 -2 3e-3\n\n0.25 0.5 0.75\n' > "$seeds/cli_readers_fuzz/points"
 printf '\001island polygon 0.1 0.1 0.9 0.1 0.9 0.9 0.1 0.9\nlake circle 0.5 0.5 0.2\nisland spline 0.45 0.45 0.55 0.45 0.5 0.55\n' \
