@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <cstring>
 #include <functional>
+#include <limits>
 #include <map>
 #include <optional>
 
@@ -653,6 +654,33 @@ Model combine_at(Operation op, const Solid& first, const Solid& second, double t
 // Each retry doubles the tolerance.
 constexpr double kToleranceGrowth = 2.0;
 
+// Coordinates keep about 16 digits: a tolerance within a few hundred roundings of the largest
+// coordinate leaves the SSI's marching and Newton steps nothing to resolve (a box and a
+// cylinder 4e6 from the origin at 1e-7, 2.5e-14 of it, stalled; at 2e6, 5e-14, they passed).
+// Such input is refused, naming the least tolerance its coordinates leave room for, as
+// industrial kernels refuse models outside their size box.
+constexpr double kLeastRelativeTolerance = 128 * std::numeric_limits<double>::epsilon();
+
+void require_room_for(double tolerance, const Solid& first, const Solid& second) {
+  double reach = 0.0;  // the largest coordinate of either solid's control points
+  for (const Solid* s : {&first, &second}) {
+    for (const TrimmedPatch& p : s->patches()) {
+      const geom::Box3 box = geom::control_box(p.surface);
+      reach = std::max({reach, box.min.cwiseAbs().maxCoeff(), box.max.cwiseAbs().maxCoeff()});
+    }
+  }
+  const double least = kLeastRelativeTolerance * reach;
+  if (tolerance >= least) return;
+  // Two digits, rounded up: the tolerance named must pass.
+  const double unit = std::pow(10.0, std::floor(std::log10(least)) - 1.0);
+  const double named = std::ceil(least / unit) * unit;
+  throw Error(ErrorCode::kInvalidArgument,
+              fmt::format("boolean: the solids' coordinates reach {:.3g}, where the tolerance {:.3g} is finer than "
+                          "their digits allow; raise it to at least {:.2g} (brep boolean --fuzzy) or place the "
+                          "solids nearer the origin",
+                          reach, tolerance, named));
+}
+
 // One Boolean of two solids within the budget of the whole operation (a model's solids are
 // united first, all on one budget), at the given tolerance or, where its result is not valid,
 // at a grown one.
@@ -671,6 +699,7 @@ Model combine_within(Operation op, const Solid& first, const Solid& second, cons
     throw Error(ErrorCode::kInvalidArgument,
                 fmt::format("boolean: the fit tolerance ({}) must lie in (0, 1)", options.fit_tolerance));
   }
+  require_room_for(options.tolerance, first, second);
   // Growth by powers of two (exact): at most log2(max_tolerance_growth) retries.
   for (double growth = 1.0;; growth *= kToleranceGrowth) {
     const double tol = growth * options.tolerance;

@@ -223,7 +223,7 @@ void drop_repeated_points(const SurfacePair& s, std::vector<SsiPoint>& points, b
 }  // namespace
 
 void fit_branch(const SurfacePair& s, SsiBranch& branch, const BranchCorrector& correct) {
-  const double target = s.options().fit_tolerance * s.size();
+  const double target = s.fit_target();
   auto& points = branch.points;
   drop_repeated_points(s, points, branch.closed);
   for (int round = 0;; ++round) {

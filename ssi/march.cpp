@@ -296,7 +296,7 @@ class Marcher {
     if (kappa > 0.0) {
       const double rho = 1.0 / kappa, delta = o_.chord_tolerance * size_;
       const double chord = delta < rho ? 2.0 * std::sqrt(delta * (2.0 * rho - delta)) : 2.0 * rho;
-      const double fit = std::pow(76.8 * o_.fit_tolerance * size_ * rho * rho * rho, 0.25);
+      const double fit = std::pow(76.8 * s_.fit_target() * rho * rho * rho, 0.25);
       h = std::min({h, chord, o_.max_turn * rho, fit});
     }
     const double kmax = max_principal_curvature(f.a, f.na) + max_principal_curvature(f.b, f.nb);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
@@ -14,6 +15,11 @@ namespace {
 
 // Control points this close (x L) are one point: a seam's two rows, a pole's row.
 constexpr double kSameControlPoint = 1e-12;
+// What distances computed from coordinates of magnitude m can resolve, in roundings of m: a
+// point's gap is a difference of two evaluations, each a few roundings off, and Newton aims at
+// a tenth of the point tolerance; a fit's deviation is measured once per sample.
+constexpr double kPointRoundings = 64.0;
+constexpr double kFitRoundings = 8.0;
 
 }  // namespace
 
@@ -22,6 +28,10 @@ SurfacePair::SurfacePair(const geom::NurbsSurface& a, const geom::NurbsSurface& 
   geom::Box3 box = geom::tight_box(a);
   box.extend(geom::tight_box(b));
   size_ = std::max(box.diagonal(), 1e-300);
+  const double rounding = std::numeric_limits<double>::epsilon() *
+                          std::max(box.min.cwiseAbs().maxCoeff(), box.max.cwiseAbs().maxCoeff());
+  point_floor_ = kPointRoundings * rounding;
+  fit_floor_ = kFitRoundings * rounding;
   low_ << a.first_u(), a.first_v(), b.first_u(), b.first_v();
   high_ << a.last_u(), a.last_v(), b.last_u(), b.last_v();
   const double same = kSameControlPoint * size_;

@@ -40,7 +40,11 @@ class SurfacePair {
   const geom::NurbsSurface& b() const { return b_; }
   const SsiOptions& options() const { return options_; }
   double size() const { return size_; }
-  double point_tolerance() const { return options_.point_tolerance * size_; }
+  // The options' fractions of the size, but never finer than the rounding of coordinates as
+  // large as the surfaces' (a part a few units across two million units from the origin: its
+  // coordinates keep no more than about 5e-10, and Newton and the fit had chased 3e-10).
+  double point_tolerance() const { return std::max(options_.point_tolerance * size_, point_floor_); }
+  double fit_target() const { return std::max(options_.fit_tolerance * size_, fit_floor_); }
   // The domain box [first_u, last_u] x ... of both surfaces, as two corners of the state.
   const State& low() const { return low_; }
   const State& high() const { return high_; }
@@ -78,6 +82,7 @@ class SurfacePair {
   const geom::NurbsSurface& b_;
   SsiOptions options_;
   double size_ = 0.0;
+  double point_floor_ = 0.0, fit_floor_ = 0.0;  // roundings of the largest coordinate
   State low_, high_;
   double period_[4] = {0.0, 0.0, 0.0, 0.0};
   bool degenerate_[4][2] = {};

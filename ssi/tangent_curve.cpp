@@ -170,7 +170,7 @@ Half march(const SurfacePair& s, const State& start, double sign) {
       if (kappa > 0.0) {
         const double rho = 1.0 / kappa;
         next = std::min({next, kMaxTurn * rho,
-                         std::pow(76.8 * s.options().fit_tolerance * s.size() * rho * rho * rho, 0.25)});
+                         std::pow(76.8 * s.fit_target() * rho * rho * rho, 0.25)});
       }
       h = next;
       advanced = true;

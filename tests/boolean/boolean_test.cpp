@@ -1,6 +1,7 @@
 // Boolean operations against closed forms, with the result's validity.
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <sstream>
@@ -114,6 +115,47 @@ TEST(Boolean, CylinderDrilledThroughABox) {
   check_all(box, drill, {8.0 + cyl - hole, hole, 8.0 - hole});
 }
 
+
+// A drilled box two million units from the origin, where coordinates keep about 5e-10: the SSI
+// had chased fits and Newton steps to 3e-10 (4 s, and the result valid only at four times the
+// tolerance). Its tolerances now stop at what the coordinates resolve.
+TEST(Boolean, ADrilledBoxFarFromTheOriginKeepsItsTolerance) {
+  const Vec3 far(2e6, 0, 0);
+  const Solid box = make_box(Vec3(2, 2, 2), Placement{far});
+  const Solid drill = make_cylinder(0.5, 4.0, Placement{far + Vec3(1, 1, -1)});
+  const double hole = kPi * 0.25 * 2.0, cyl = kPi * 0.25 * 4.0;
+  const std::array<std::pair<Operation, double>, 3> want{
+      {{Operation::kUnion, 8.0 + cyl - hole}, {Operation::kIntersection, hole}, {Operation::kDifference, 8.0 - hole}}};
+  for (const auto& [op, volume_wanted] : want) {
+    BooleanStats stats;
+    const Model m = combine(op, box, drill, {}, &stats);
+    expect_valid(m);
+    EXPECT_EQ(stats.tolerance, BooleanOptions{}.tolerance) << to_string(op);
+    EXPECT_NEAR(volume(m), volume_wanted, 1e-9 * volume_wanted) << to_string(op);
+  }
+}
+
+// Twice as far, 1e-7 is within 128 roundings of the coordinates: refused, naming the least
+// tolerance that is not; at that tolerance the same Boolean is right.
+TEST(Boolean, ATooFineToleranceForTheCoordinatesIsRefused) {
+  const Vec3 far(4e6, 0, 0);
+  const Solid box = make_box(Vec3(2, 2, 2), Placement{far});
+  const Solid drill = make_cylinder(0.5, 4.0, Placement{far + Vec3(1, 1, -1)});
+  try {
+    combine(Operation::kDifference, box, drill);
+    ADD_FAILURE() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("coordinates reach 4e+06, where the tolerance 1e-07 is finer than their digits "
+                                         "allow; raise it to at least 1.2e-07"),
+              std::string::npos)
+        << e.what();
+  }
+  BooleanOptions options;
+  options.tolerance = 1.2e-7;
+  const Model m = combine(Operation::kDifference, box, drill, options);
+  expect_valid(m);
+  EXPECT_NEAR(volume(m), 8.0 - kPi * 0.5, 1e-9 * 8.0);
+}
 
 // The box holds the quarter x, y >= 0 of the torus: its faces x = 0 and y = 0 cut the torus
 // along meridians, one of them on the torus's seam.
