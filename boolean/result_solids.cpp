@@ -6,16 +6,23 @@
 #include "brep/mass_properties.hpp"
 #include "brep/shell_components.hpp"
 #include "pmc/classify.hpp"
+#include "pmc/shell_placement.hpp"
 
 namespace brep::boolean {
 
 namespace {
 
-// A point on the shell: the start of the first trim segment of its first patch.
-geom::Vec3 point_on(const Solid& shell) {
-  const TrimmedPatch& p = shell.patches().front();
-  const geom::Vec2 uv = p.region.nodes().front().loop.segments().front().start();
-  return p.surface.evaluate(uv.x(), uv.y());
+// Whether the outer shell holds the void: its probes, points inside its patches, are in, none
+// out (a void touching its outer shell at a vertex or along an edge has probes off them).
+constexpr int kVoidProbes = 3;
+bool holds(const pmc::SolidClassifier& outer, const std::vector<geom::Vec3>& probes) {
+  int in = 0;
+  for (const geom::Vec3& p : probes) {
+    const Containment c = outer.classify(p);
+    if (c == Containment::kOut) return false;
+    in += c == Containment::kIn;
+  }
+  return in > 0;
 }
 
 }  // namespace
@@ -47,11 +54,11 @@ std::vector<Solid> assemble_solids(std::vector<TrimmedPatch> patches, double lin
   // of a hollow ball is an outer shell of its own).
   std::vector<std::vector<int>> held(outers.size());
   for (std::size_t v = 0; v < voids.size(); ++v) {
-    const geom::Vec3 p = point_on(voids[v].solid);
+    const std::vector<geom::Vec3> probes = pmc::shell_probes(voids[v].solid, tol, kVoidProbes);
     int best = -1;
     for (std::size_t o = 0; o < outers.size(); ++o) {
       if (best >= 0 && outers[o].volume >= outers[static_cast<std::size_t>(best)].volume) continue;
-      if (pmc::SolidClassifier(outers[o].solid, {tol}).classify(p) == Containment::kIn) best = static_cast<int>(o);
+      if (holds(pmc::SolidClassifier(outers[o].solid, {tol}), probes)) best = static_cast<int>(o);
     }
     if (best < 0) {  // held by none (it cannot be): keep it with the largest
       best = static_cast<int>(std::max_element(outers.begin(), outers.end(), [](const Shell& a, const Shell& b) {

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <memory>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -34,22 +35,27 @@ std::vector<Vec3> points_inside(const TrimmedPatch& p, double linear) {
   return out;
 }
 
-// Up to `count` points of the shell, taken from its patches in turn.
-std::vector<Vec3> probes(const Solid& shell, double linear, int count) {
-  std::vector<std::vector<Vec3>> of_patch;
-  for (const TrimmedPatch& p : shell.patches()) of_patch.push_back(points_inside(p, linear));
+}  // namespace
+
+std::vector<Vec3> shell_probes(const Solid& shell, double linear, int count) {
+  // Each patch's points are found when first needed: a shell of many patches gives its count
+  // from the first few.
+  std::vector<std::optional<std::vector<Vec3>>> of_patch(shell.patches().size());
   std::vector<Vec3> out;
   for (std::size_t k = 0; static_cast<int>(out.size()) < count; ++k) {
     bool any = false;
-    for (const std::vector<Vec3>& points : of_patch) {
-      if (k >= points.size() || static_cast<int>(out.size()) >= count) continue;
-      out.push_back(points[k]);
+    for (std::size_t i = 0; i < of_patch.size() && static_cast<int>(out.size()) < count; ++i) {
+      if (!of_patch[i]) of_patch[i] = points_inside(shell.patches()[i], linear);
+      if (k >= of_patch[i]->size()) continue;
+      out.push_back((*of_patch[i])[k]);
       any = true;
     }
     if (!any) break;
   }
   return out;
 }
+
+namespace {
 
 struct Shell {
   std::vector<int> patches;
@@ -94,7 +100,7 @@ std::vector<Defect> void_placement_defects(const Solid& solid, const ShellPlacem
     }
   }
   if (outers != 1) return {};  // brep::check's to report
-  for (Shell& s : shells) s.probes = probes(s.solid, options.tolerance.linear, options.probes_per_void);
+  for (Shell& s : shells) s.probes = shell_probes(s.solid, options.tolerance.linear, options.probes_per_void);
   const ClassifyOptions classify_options{.tolerance = options.tolerance.linear};
   std::vector<std::unique_ptr<SolidClassifier>> classifiers;
   for (const Shell& s : shells) classifiers.push_back(std::make_unique<SolidClassifier>(s.solid, classify_options));

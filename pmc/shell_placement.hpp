@@ -18,6 +18,10 @@ struct ShellPlacementOptions {
   int probes_per_void = 9;  // points of a void classified, taken from its patches in turn
 };
 
+// Up to `count` points inside the trimmed patches of `shell`, off their trims (where shells
+// may touch), taken from its patches in turn: what to classify a shell by against others.
+std::vector<geom::Vec3> shell_probes(const Solid& shell, double linear, int count);
+
 // Empty unless the solid has one outer shell and voids (brep::check reports the rest) placed
 // wrongly.
 std::vector<Defect> void_placement_defects(const Solid& solid, const ShellPlacementOptions& options = {});

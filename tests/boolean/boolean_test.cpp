@@ -16,6 +16,7 @@
 #include "brep/text_format.hpp"
 #include "base/error.hpp"
 #include "brep/validity.hpp"
+#include "geom/bounds.hpp"
 #include "geom/line_segment.hpp"
 
 namespace brep::boolean {
@@ -176,6 +177,28 @@ TEST(Boolean, DisjointAndNestedSolids) {
   // An empty result is an empty model, not an error.
   EXPECT_TRUE(combine(Operation::kIntersection, a, make_box(Vec3(1, 1, 1), Placement{Vec3(3, 0, 0)})).solids.empty());
   EXPECT_TRUE(combine(Operation::kDifference, ball, big).solids.empty());
+}
+
+// A ball taken out of the smaller of two boxes, touching its floor at the ball's pole: the void
+// goes to the box that holds it, though the point it used to be placed by (its first trim's
+// start, the pole) lies on that box's floor, and the larger box is a solid of one shell.
+TEST(Boolean, AVoidTouchingItsBoxAtAPointStaysInThatBox) {
+  Model boxes;
+  boxes.solids = {make_box(Vec3(2, 2, 2)), make_box(Vec3(3, 3, 3), Placement{Vec3(5, 0, 0)})};
+  Model ball;
+  for (const Vec3& axis : {Vec3(0, 0, 1), Vec3(0, 0, -1)}) {  // either pole on the floor
+    ball.solids = {make_sphere(0.5, Placement{Vec3(1, 1, 0.5), axis, Vec3::UnitX()})};
+    const Model m = combine(Operation::kDifference, boxes, ball);
+    ASSERT_EQ(m.solids.size(), 2u);
+    for (const Solid& s : m.solids) {
+      geom::Box3 box;
+      for (const TrimmedPatch& p : s.patches()) box.extend(geom::tight_box(p.surface));
+      const bool small = box.max.x() < 3.0;
+      EXPECT_EQ(s.patches().size(), small ? 7u : 6u) << "the box " << (small ? "holding the ball" : "beside it");
+      EXPECT_NEAR(mass_properties(s).volume, small ? 8.0 - kPi / 6.0 : 27.0, 1e-9);
+      EXPECT_TRUE(check(s).empty());
+    }
+  }
 }
 
 // Inclusion-exclusion and A - B = A - (A n B) on pairs without a closed form.
