@@ -100,7 +100,10 @@ std::vector<Defect> void_placement_defects(const Solid& solid, const ShellPlacem
     }
   }
   if (outers != 1) return {};  // brep::check's to report
-  for (Shell& s : shells) s.probes = shell_probes(s.solid, options.tolerance.linear, options.probes_per_void);
+  for (std::size_t k = 0; k < shells.size(); ++k) {
+    if (static_cast<int>(k) == outer) continue;
+    shells[k].probes = shell_probes(shells[k].solid, options.tolerance.linear, options.probes_per_void);
+  }
   const ClassifyOptions classify_options{.tolerance = options.tolerance.linear};
   std::vector<std::unique_ptr<SolidClassifier>> classifiers;
   for (const Shell& s : shells) classifiers.push_back(std::make_unique<SolidClassifier>(s.solid, classify_options));
