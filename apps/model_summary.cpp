@@ -25,10 +25,7 @@ void add_solid(ModelSummary& s, const Solid& solid, const std::string& label, co
   } else {
     for (const TrimmedPatch& p : solid.patches()) s.area += patch_area(p);
   }
-  std::vector<Defect> defects = check(solid, tol);
-  // Where the voids lie, once the shells are sound (a classifier needs closed shells).
-  if (closed && defects.empty()) defects = pmc::void_placement_defects(solid, {.tolerance = tol});
-  for (Defect d : defects) {
+  for (Defect d : closed ? pmc::solid_defects(solid, tol) : check(solid, tol)) {
     // An open shell is open by nature: only its other defects count.
     if (!closed && d.kind == DefectKind::kUnmatchedEdge) continue;
     d.message = label + ": " + d.message;

@@ -633,11 +633,15 @@ NurbsSurface presized(const NurbsSurface& s, const geom::NurbsCurve2& d, double 
   return out;
 }
 
-// Whether the surface holds every sample within the tolerance (false at the first that it does not).
-bool holds(const NurbsSurface& s, const std::vector<CurveSample>& samples, double tolerance) {
-  return std::all_of(samples.begin(), samples.end(), [&](const CurveSample& c) {
-    return (s.evaluate(c.uv.x(), c.uv.y()) - c.point).norm() <= tolerance;
-  });
+// The largest gap at the samples when every one is within the tolerance; nothing at the first
+// that is not.
+std::optional<double> gap_within(const NurbsSurface& s, const std::vector<CurveSample>& samples, double tolerance) {
+  double largest = 0.0;
+  for (const CurveSample& c : samples) {
+    largest = std::max(largest, (s.evaluate(c.uv.x(), c.uv.y()) - c.point).norm());
+    if (largest > tolerance) return std::nullopt;
+  }
+  return largest;
 }
 
 }  // namespace
@@ -647,10 +651,8 @@ DeformedBase deform_to_contain(const NurbsSurface& surface, const geom::NurbsCur
   const std::vector<CurveSample> checks = gap_samples(surface, curve, domain_curve, options.samples_per_span);
   // A curve already on the face (on a plane, the curve through points of it stays in it) leaves
   // the face as it is.
-  if (holds(surface, checks, options.tolerance)) {
-    DeformedBase out{.surface = surface};
-    for (const CurveSample& c : checks) out.gap = std::max(out.gap, (surface.evaluate(c.uv.x(), c.uv.y()) - c.point).norm());
-    return out;
+  if (const std::optional<double> gap = gap_within(surface, checks, options.tolerance)) {
+    return {.surface = surface, .gap = *gap};
   }
   NurbsSurface refined = presized(surface, domain_curve, options.period_u);
   // The band's spans are the presized net's: the curve's own scale, whatever the face's knots

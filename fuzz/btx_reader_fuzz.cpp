@@ -16,9 +16,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::istringstream in(std::string(reinterpret_cast<const char*>(data), size));
   try {
     const brep::Model m = brep::read_text(in, "fuzz input", 1e-7);
-    for (const brep::Solid& s : m.solids) {
-      if (brep::check(s).empty()) (void)brep::pmc::void_placement_defects(s);
-    }
+    for (const brep::Solid& s : m.solids) (void)brep::pmc::solid_defects(s);
     for (const brep::Solid& s : m.open_shells) (void)brep::check(s);
   } catch (const brep::Error&) {
   }

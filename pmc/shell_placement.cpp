@@ -131,4 +131,10 @@ std::vector<Defect> void_placement_defects(const Solid& solid, const ShellPlacem
   return out;
 }
 
+std::vector<Defect> solid_defects(const Solid& solid, const Tolerance& tol) {
+  std::vector<Defect> defects = check(solid, tol);
+  if (defects.empty()) defects = void_placement_defects(solid, {.tolerance = tol});
+  return defects;
+}
+
 }  // namespace brep::pmc

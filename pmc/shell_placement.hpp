@@ -26,4 +26,8 @@ std::vector<geom::Vec3> shell_probes(const Solid& shell, double linear, int coun
 // wrongly.
 std::vector<Defect> void_placement_defects(const Solid& solid, const ShellPlacementOptions& options = {});
 
+// A closed solid's whole validity: brep::check's defects and, where it finds none (the
+// classifier needs sound shells), where its voids lie.
+std::vector<Defect> solid_defects(const Solid& solid, const Tolerance& tol = {});
+
 }  // namespace brep::pmc

@@ -90,8 +90,7 @@ Engine run_engine(Operation op, const Solid& a, const Solid& b, double tol, cons
   e.report.volume = volume(e.result);
   e.report.solids = static_cast<int>(e.result.solids.size());
   for (const Solid& s : e.result.solids) {
-    std::vector<Defect> defects = check(s, Tolerance{e.result.tolerance});
-    if (defects.empty()) defects = pmc::void_placement_defects(s, {.tolerance = Tolerance{e.result.tolerance}});
+    const std::vector<Defect> defects = pmc::solid_defects(s, Tolerance{e.result.tolerance});
     e.report.defects += static_cast<int>(defects.size());
     if (!defects.empty() && e.report.error.empty()) e.report.error = defects.front().message;
   }
