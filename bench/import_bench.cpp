@@ -36,10 +36,10 @@ int main(int argc, char** argv) {
     one.threads = 1;
     const io::ImportOptions all;
     const auto c1 = bench::compare(
-        f.substr(f.find_last_of('/') + 1), 1, [&] { io::shape_to_model(io::read_shape(f), f, one, nullptr); },
+        f.substr(f.find_last_of('/') + 1), 1, [&] { io::import_model(f, one); },
         [&] { io::read_shape(f); }, repeats);
     const auto c2 = bench::compare(
-        c1.name, 1, [&] { io::shape_to_model(io::read_shape(f), f, all, nullptr); }, [&] { io::read_shape(f); },
+        c1.name, 1, [&] { io::import_model(f, all); }, [&] { io::read_shape(f); },
         repeats);
     // Each overhead against the OCCT runs that alternated with it.
     fmt::print("{:<36} {:>9.1f} {:>16.1f} {:>8.0f}% {:>16.1f} {:>8.0f}%\n", c1.name, c1.occt_ns / 1e6,

@@ -19,6 +19,11 @@ void silence_occt();
 // length unit (its label in `length_unit`; BREP files: "mm"). Throws brep::Error.
 TopoDS_Shape read_shape(const std::string& path, std::string* length_unit = nullptr);
 
+// The same, read by a child process (io_step/isolated_read.cpp): a crash of OCCT's reader on a
+// malformed file is a brep::Error naming the file, not the caller's death. What import_model uses
+// for STEP and IGES files.
+TopoDS_Shape read_shape_isolated(const std::string& path, std::string* length_unit = nullptr);
+
 Model shape_to_model(const TopoDS_Shape& shape, const std::string& source, const ImportOptions& options,
                      ImportReport* report);
 

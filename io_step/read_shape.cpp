@@ -28,7 +28,9 @@
 
 #include "base/error.hpp"
 #include "base/file_extension.hpp"
+#include "io_step/iges_records.hpp"
 #include "io_step/length_unit.hpp"
+#include "io_step/step_syntax.hpp"
 #include "io_step/occt_shape.hpp"
 
 namespace brep::io {
@@ -137,12 +139,14 @@ TopoDS_Shape read_shape(const std::string& path, std::string* length_unit) {
   silence_occt();
   try {
     if (e == ".step" || e == ".stp") {
+      require_step_syntax(path);
       STEPControl_Controller::Init();
       prefer_pcurves();
       STEPControl_Reader reader;
       return read_with(reader, path, "STEP", length_unit);
     }
     if (e == ".iges" || e == ".igs") {
+      require_iges_records(path);
       IGESControl_Controller::Init();
       prefer_pcurves();
       IGESControl_Reader reader;
@@ -159,7 +163,11 @@ TopoDS_Shape read_shape(const std::string& path, std::string* length_unit) {
 
 Model import_model(const std::string& path, const ImportOptions& options, ImportReport* report) {
   std::string unit;
-  const TopoDS_Shape shape = read_shape(path, &unit);
+  // Files from other systems are read in a child process. OCCT's own BREP files, which its own
+  // tools write, in this one: passing a shape back costs about what reading it does (Top.brep:
+  // read 22 ms, written for the parent 8 to 15, read back 15 to 22).
+  const bool exchange = lowercase_extension(path) != ".brep";
+  const TopoDS_Shape shape = exchange ? read_shape_isolated(path, &unit) : read_shape(path, &unit);
   Model m = shape_to_model(shape, path, options, report);
   m.length_unit = unit;
   return m;

@@ -129,9 +129,48 @@ void expect_import_error(const std::string& path, const std::string& fragment) {
 }
 
 // Found by fuzz/step_import_fuzz: a STEP file with a syntax error in an edge loop reached OCCT's
-// translator as null edges, and it dereferenced them (a segfault). Refused at loading now.
+// translator as null edges, and it dereferenced them (a segfault). The syntax check refuses it
+// before OCCT parses it; with that line mended, the entities that do not load are refused before
+// translation.
 TEST(ImportErrors, AStepFileThatDoesNotParseIsRefusedBeforeTranslation) {
-  expect_import_error(std::string(BREP_ORACLE_DATA) + "/syntax_error.step", "cannot be read: Undefined Parsing");
+  const std::string path = std::string(BREP_ORACLE_DATA) + "/syntax_error.step";
+  expect_import_error(path, "not a readable STEP file: line 1454: expected '(' after an entity name");
+  std::string text;
+  {
+    std::ifstream in(path, std::ios::binary);
+    text.assign((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  }
+  const std::string bad = "#1036 = CAR72243,-33.64357));";
+  const std::size_t at = text.find(bad);
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, bad.size(), "#1036 = CARTESIAN_POINT('',(2.5,-17.0));");
+  const std::string mended = ::testing::TempDir() + "/syntax_mended.step";
+  std::ofstream(mended, std::ios::binary) << text;
+  expect_import_error(mended, "the STEP file cannot be read: Ident defined SEVERAL TIMES");
+}
+
+// Found by fuzz/step_import_fuzz: OCCT's parser took an empty element of a list nested three
+// deep for an entity and dereferenced it (a segfault). Each breach of the exchange structure is
+// refused before OCCT parses the file, naming the line.
+TEST(ImportErrors, StepSyntaxErrorsAreRefusedBeforeOcctParses) {
+  const std::string dir = ::testing::TempDir();
+  const auto refused = [&](const std::string& name, const std::string& data, const std::string& fragment) {
+    const std::string path = dir + "/syntax_" + name + ".step";
+    std::ofstream(path, std::ios::binary) << "ISO-10303-21;\nHEADER;\nENDSEC;\nDATA;\n" << data;
+    expect_import_error(path, "not a readable STEP file: " + fragment);
+  };
+  refused("empty_nested", "#1=N(((,())));\n", "line 5: expected a parameter");
+  refused("missing_parameter", "#1=CARTESIAN_POINT('',(1.,,3.));\n", "line 5: a missing parameter after ','");
+  refused("trailing", "#1=CARTESIAN_POINT('',(1.,2.,));\n", "line 5: a missing parameter after ','");
+  refused("no_comma", "#1=CARTESIAN_POINT('' (1.,2.,3.));\n", "line 5: expected ',' or ')'");
+  refused("string", "#1=CARTESIAN_POINT('open,(1.,2.,3.));\n", "line 5: a string that is never closed");
+  refused("comment", "/* about\n#1=CARTESIAN_POINT('',(1.,2.,3.));\n", "line 5: a comment that is never closed");
+  refused("nul", std::string("#1=CARTESIAN_POINT('',(1.,\0,3.));\n", 33), "line 5: unexpected byte 0x00");
+  refused("no_semicolon", "#1=CARTESIAN_POINT('',(1.,2.,3.))\n#2=DIRECTION('',(0.,0.,1.));\n",
+          "line 6: expected ';' after an instance");
+  refused("complex", "#1=();\n", "line 5: an empty complex instance");
+  refused("exponent", "#1=CARTESIAN_POINT('',(1.E,2.,3.));\n", "line 5: an exponent without digits");
+  refused("ends", "#1=CARTESIAN_POINT('',(1.,2.,", "line 5: the file ends inside a statement");
 }
 
 TEST(ImportErrors, MissingEmptyTruncatedAndGarbageFiles) {
@@ -152,6 +191,58 @@ TEST(ImportErrors, MissingEmptyTruncatedAndGarbageFiles) {
   }
   expect_import_error(dir + "/truncated.step", "STEP");
   expect_import_error(dir + "/model.obj", "not a STEP, IGES or BREP extension");
+}
+
+// Found by fuzz/step_import_fuzz: bytes that were not 80-column IGES records (NUL bytes, long
+// lines) crashed OCCT's IGES reader (a segfault in IGESFile_Read). The layout is checked first,
+// and the error names the line.
+TEST(ImportErrors, BytesThatAreNotIgesRecordsAreRefusedBeforeOcctReadsThem) {
+  const std::string dir = ::testing::TempDir();
+  std::string sample;
+  {
+    std::ifstream in(test::kSampleData + "iges/bearing.iges", std::ios::binary);
+    sample.assign((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  }
+  ASSERT_GT(sample.size(), 10000u);
+  const auto write = [&](const std::string& name, const std::string& bytes) {
+    std::ofstream(dir + "/" + name, std::ios::binary) << bytes;
+    return dir + "/" + name;
+  };
+  const std::string first_line = sample.substr(0, sample.find('\n') + 1);
+  const std::string rest = sample.substr(first_line.size());
+  expect_import_error(write("nul.igs", std::string("8InInterface_P\0\0\0Inter\0\0rotocol\n", 37)),
+                      "line 1 is not an IGES record: control byte 0x00 in column 15");
+  expect_import_error(write("long.igs", first_line.substr(0, 72) + std::string(20, 'S') + "\n" + rest),
+                      "line 1 is not an IGES record: 92 columns");
+  expect_import_error(write("letter.igs", first_line + rest.substr(0, 72) + "X" + rest.substr(73)),
+                      "line 2 is not an IGES record: no section letter");
+  expect_import_error(write("order.igs", rest), "line 1 is not an IGES record: the file does not start");
+  expect_import_error(write("truncated.igs", sample.substr(0, sample.find('\n', sample.size() / 2) + 1)),
+                      "ends without its Terminate record");
+  expect_import_error(write("after.igs", sample + first_line), "a record after the Terminate section");
+  // The sample itself, with blank lines after its end and CR LF line ends, reads.
+  std::string crlf;
+  for (const char c : sample) crlf += c == '\n' ? std::string("\r\n") : std::string(1, c);
+  const auto faces = [](const Model& m) {
+    std::size_t n = 0;
+    for (const Solid& s : m.solids) n += s.patches().size();
+    for (const Solid& s : m.open_shells) n += s.patches().size();
+    return n;
+  };
+  const std::size_t sample_faces = faces(io::import_model(test::kSampleData + "iges/bearing.iges"));
+  EXPECT_GT(sample_faces, 0u);
+  EXPECT_EQ(faces(io::import_model(write("crlf.igs", crlf + "\r\n\n"))), sample_faces);
+}
+
+// Found by fuzz/step_import_fuzz: a mangled STEP file whose syntax is sound (entities of unknown
+// types, parameters of the wrong kinds) sends OCCT's translator into unbounded recursion through
+// an oriented edge, a stack overflow. The reader runs in a child process: its death is an error
+// naming the file, and this process goes on.
+TEST(ImportErrors, AFileThatCrashesOcctsReaderIsAnErrorNotACrash) {
+  const std::string path = std::string(BREP_ORACLE_DATA) + "/oriented_edge_recursion.step";
+  expect_import_error(path, "OCCT's reader crashed on the file");
+  // And the process can still read a good file.
+  EXPECT_FALSE(io::import_model(test::kSampleData + "step/screw.step").solids.empty());
 }
 
 TEST(ImportErrors, AStepFileWithoutShapes) {

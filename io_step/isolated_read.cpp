@@ -1,0 +1,145 @@
+// OCCT's readers are trusted with nothing: on some malformed files they crash (a null entity
+// dereferenced, unbounded recursion through an oriented edge; found by fuzz/step_import_fuzz)
+// where no exception handler can catch it, and the syntax checks before them cannot foresee
+// every such file. So a child process reads the file and sends the shape back in OCCT's binary
+// BREP form, which keeps every representation, tolerance, location and shared sub-shape; a
+// child that dies is an error naming the file and the signal, and the caller lives on.
+#include <cerrno>
+#include <csignal>
+#include <cstring>
+#include <sstream>
+#include <string>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <BinTools.hxx>
+#include <Standard_Failure.hxx>
+#include <fmt/format.h>
+
+#include "base/error.hpp"
+#include "io_step/occt_shape.hpp"
+
+namespace brep::io {
+
+namespace {
+
+[[noreturn]] void fail(const std::string& path, const std::string& what) {
+  throw Error(ErrorCode::kIo, fmt::format("{}: {}", path, what));
+}
+
+// What the child sends: a status byte ('+' a shape, '-' an error), then a length-prefixed
+// text (the length unit, or the error's message), then the shape's binary BREP.
+void append_text(std::string& out, const std::string& text) {
+  out += fmt::format("{}\n", text.size());
+  out += text;
+}
+
+bool write_all(int fd, const std::string& bytes) {
+  for (std::size_t done = 0; done < bytes.size();) {
+    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return false;
+    done += static_cast<std::size_t>(n);
+  }
+  return true;
+}
+
+[[noreturn]] void run_child(int fd, const std::string& path) {
+  std::string out;
+  try {
+    std::string unit;
+    const TopoDS_Shape shape = read_shape(path, &unit);
+    std::ostringstream binary;
+    BinTools::Write(shape, binary);
+    out = "+";
+    append_text(out, unit);
+    out += binary.str();
+  } catch (const std::exception& e) {
+    out = "-";
+    append_text(out, e.what());
+  } catch (const Standard_Failure& f) {
+    out = "-";
+    append_text(out, fmt::format("{}: OCCT failed reading it: {}", path, f.GetMessageString()));
+  }
+  // _exit: the parent's atexit handlers, static destructors and stdio buffers are not the child's.
+  ::_exit(write_all(fd, out) ? 0 : 1);
+}
+
+std::string read_all(int fd) {
+  std::string bytes;
+  char buffer[1 << 16];
+  for (;;) {
+    const ssize_t n = ::read(fd, buffer, sizeof buffer);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return bytes;
+    bytes.append(buffer, static_cast<std::size_t>(n));
+  }
+}
+
+int wait_for(pid_t pid) {
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0) {
+    if (errno != EINTR) return -1;
+  }
+  return status;
+}
+
+// The length-prefixed text at `at`, moving `at` past it; false if the bytes end first.
+bool take_text(const std::string& bytes, std::size_t& at, std::string& text) {
+  const std::size_t line_end = bytes.find('\n', at);
+  if (line_end == std::string::npos) return false;
+  std::size_t length = 0;
+  for (std::size_t i = at; i < line_end; ++i) {
+    if (bytes[i] < '0' || bytes[i] > '9') return false;
+    length = length * 10 + static_cast<std::size_t>(bytes[i] - '0');
+  }
+  if (line_end + 1 + length > bytes.size()) return false;
+  text = bytes.substr(line_end + 1, length);
+  at = line_end + 1 + length;
+  return true;
+}
+
+}  // namespace
+
+TopoDS_Shape read_shape_isolated(const std::string& path, std::string* length_unit) {
+  int fds[2];
+  if (::pipe(fds) != 0) fail(path, fmt::format("cannot make a pipe for the reader: {}", std::strerror(errno)));
+  const pid_t pid = ::fork();
+  if (pid < 0) {
+    ::close(fds[0]);
+    ::close(fds[1]);
+    fail(path, fmt::format("cannot start the reader's process: {}", std::strerror(errno)));
+  }
+  if (pid == 0) {
+    ::close(fds[0]);
+    run_child(fds[1], path);
+  }
+  ::close(fds[1]);
+  const std::string bytes = read_all(fds[0]);
+  ::close(fds[0]);
+  const int status = wait_for(pid);
+  if (status >= 0 && WIFSIGNALED(status)) {
+    fail(path, fmt::format("OCCT's reader crashed on the file ({}): it is malformed in a way the checks before "
+                           "it do not catch",
+                           strsignal(WTERMSIG(status))));
+  }
+  std::size_t at = 1;
+  std::string text;
+  if (status < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0 || bytes.empty() || !take_text(bytes, at, text)) {
+    fail(path, "the reader's process ended without a result");
+  }
+  if (bytes[0] == '-') throw Error(ErrorCode::kIo, text);
+  if (length_unit) *length_unit = text;
+  TopoDS_Shape shape;
+  std::istringstream binary(bytes.substr(at));
+  try {
+    BinTools::Read(shape, binary);
+  } catch (const Standard_Failure& f) {
+    fail(path, fmt::format("the shape read could not be passed on: {}", f.GetMessageString()));
+  }
+  if (shape.IsNull()) fail(path, "the shape read could not be passed on");
+  return shape;
+}
+
+}  // namespace brep::io
