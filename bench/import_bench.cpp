@@ -1,7 +1,8 @@
 // Import time of OCCT's sample files: OCCT's own read + transfer against the engine's whole
-// import (the same read + transfer, then conversion to trimmed-NURBS patches with linked
-// edges), single-threaded and on all cores, median of several runs. The ratio is the
-// conversion's overhead.
+// import (the same read + transfer, for STEP and IGES in a child process that sends the shape
+// back, then conversion to trimmed-NURBS patches with linked edges), single-threaded and on all
+// cores, median of several runs; and, on all cores, the conversion alone after a read in this
+// process, whose ratio is the conversion's overhead without the isolation's.
 //   import_bench [--repeats R] FILE...
 
 #include <cstdlib>
@@ -29,8 +30,8 @@ int main(int argc, char** argv) {
     fmt::print(stderr, "usage: import_bench [--repeats R] FILE...\n");
     return 2;
   }
-  fmt::print("{:<36} {:>9} {:>16} {:>9} {:>16} {:>9}\n", "file", "OCCT ms", "engine 1 thread", "overhead",
-             "engine all cores", "overhead");
+  fmt::print("{:<36} {:>9} {:>16} {:>9} {:>16} {:>9} {:>16} {:>9}\n", "file", "OCCT ms", "engine 1 thread",
+             "overhead", "engine all cores", "overhead", "in-process read", "overhead");
   for (const std::string& f : files) {
     io::ImportOptions one;
     one.threads = 1;
@@ -41,10 +42,13 @@ int main(int argc, char** argv) {
     const auto c2 = bench::compare(
         c1.name, 1, [&] { io::import_model(f, all); }, [&] { io::read_shape(f); },
         repeats);
+    const auto c3 = bench::compare(
+        c1.name, 1, [&] { io::shape_to_model(io::read_shape(f), f, all, nullptr); }, [&] { io::read_shape(f); },
+        repeats);
     // Each overhead against the OCCT runs that alternated with it.
-    fmt::print("{:<36} {:>9.1f} {:>16.1f} {:>8.0f}% {:>16.1f} {:>8.0f}%\n", c1.name, c1.occt_ns / 1e6,
-               c1.engine_ns / 1e6, 100.0 * (c1.engine_ns / c1.occt_ns - 1.0), c2.engine_ns / 1e6,
-               100.0 * (c2.engine_ns / c2.occt_ns - 1.0));
+    fmt::print("{:<36} {:>9.1f} {:>16.1f} {:>8.0f}% {:>16.1f} {:>8.0f}% {:>16.1f} {:>8.0f}%\n", c1.name,
+               c1.occt_ns / 1e6, c1.engine_ns / 1e6, 100.0 * (c1.engine_ns / c1.occt_ns - 1.0), c2.engine_ns / 1e6,
+               100.0 * (c2.engine_ns / c2.occt_ns - 1.0), c3.engine_ns / 1e6, 100.0 * (c3.engine_ns / c3.occt_ns - 1.0));
   }
   return 0;
 }

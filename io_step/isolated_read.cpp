@@ -113,6 +113,9 @@ TopoDS_Shape read_shape_isolated(const std::string& path, std::string* length_un
   }
   if (pid == 0) {
     ::close(fds[0]);
+    // The host's crash handlers (a crash reporter, a sanitizer, a fuzzer) are not the child's:
+    // its crash is the parent's error to report.
+    for (const int signal : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT}) std::signal(signal, SIG_DFL);
     run_child(fds[1], path);
   }
   ::close(fds[1]);
