@@ -49,7 +49,7 @@ bool write_all(int fd, const std::string& bytes) {
   std::string out;
   try {
     std::string unit;
-    const TopoDS_Shape shape = read_shape(path, &unit);
+    const TopoDS_Shape shape = read_checked_shape(path, &unit);
     std::ostringstream binary;
     BinTools::Write(shape, binary);
     out = "+";
@@ -103,6 +103,9 @@ bool take_text(const std::string& bytes, std::size_t& at, std::string& text) {
 }  // namespace
 
 TopoDS_Shape read_shape_isolated(const std::string& path, std::string* length_unit) {
+  // The engine's own checks run here: their errors need no process, and a fault in them is the
+  // engine's, for its fuzzers to see.
+  check_exchange_file(path);
   int fds[2];
   if (::pipe(fds) != 0) fail(path, fmt::format("cannot make a pipe for the reader: {}", std::strerror(errno)));
   const pid_t pid = ::fork();

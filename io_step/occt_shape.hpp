@@ -19,9 +19,15 @@ void silence_occt();
 // length unit (its label in `length_unit`; BREP files: "mm"). Throws brep::Error.
 TopoDS_Shape read_shape(const std::string& path, std::string* length_unit = nullptr);
 
-// The same, read by a child process (io_step/isolated_read.cpp): a crash of OCCT's reader on a
-// malformed file is a brep::Error naming the file, not the caller's death. What import_model uses
-// for STEP and IGES files.
+// read_shape's two halves: the engine's own checks of the file (its extension, that it can be
+// read, and before OCCT parses it a STEP file's syntax, an IGES file's records), then OCCT's read
+// of a file that passed them.
+void check_exchange_file(const std::string& path);
+TopoDS_Shape read_checked_shape(const std::string& path, std::string* length_unit = nullptr);
+
+// read_shape with the checks in this process and OCCT's read in a child process
+// (io_step/isolated_read.cpp): a crash of OCCT's reader on a malformed file is a brep::Error
+// naming the file, not the caller's death. What import_model uses for STEP and IGES files.
 TopoDS_Shape read_shape_isolated(const std::string& path, std::string* length_unit = nullptr);
 
 Model shape_to_model(const TopoDS_Shape& shape, const std::string& source, const ImportOptions& options,

@@ -131,22 +131,26 @@ bool is_exchange_format(const std::string& path) {
   return e == ".step" || e == ".stp" || e == ".iges" || e == ".igs" || e == ".brep";
 }
 
-TopoDS_Shape read_shape(const std::string& path, std::string* length_unit) {
-  if (length_unit) *length_unit = "mm";
+void check_exchange_file(const std::string& path) {
   const std::string e = lowercase_extension(path);
   if (!is_exchange_format(path)) fail(path, fmt::format("'{}' is not a STEP, IGES or BREP extension", e));
   check_readable(path);
+  if (e == ".step" || e == ".stp") require_step_syntax(path);
+  if (e == ".iges" || e == ".igs") require_iges_records(path);
+}
+
+TopoDS_Shape read_checked_shape(const std::string& path, std::string* length_unit) {
+  if (length_unit) *length_unit = "mm";
+  const std::string e = lowercase_extension(path);
   silence_occt();
   try {
     if (e == ".step" || e == ".stp") {
-      require_step_syntax(path);
       STEPControl_Controller::Init();
       prefer_pcurves();
       STEPControl_Reader reader;
       return read_with(reader, path, "STEP", length_unit);
     }
     if (e == ".iges" || e == ".igs") {
-      require_iges_records(path);
       IGESControl_Controller::Init();
       prefer_pcurves();
       IGESControl_Reader reader;
@@ -159,6 +163,11 @@ TopoDS_Shape read_shape(const std::string& path, std::string* length_unit) {
   } catch (const Standard_Failure& f) {
     fail(path, fmt::format("OCCT failed reading it: {}", f.GetMessageString()));
   }
+}
+
+TopoDS_Shape read_shape(const std::string& path, std::string* length_unit) {
+  check_exchange_file(path);
+  return read_checked_shape(path, length_unit);
 }
 
 Model import_model(const std::string& path, const ImportOptions& options, ImportReport* report) {
