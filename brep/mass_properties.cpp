@@ -157,6 +157,11 @@ double domain_magnitude(const geom::NurbsSurface& s, const Integrand& f, int cou
 // bounded by the integral of |f| across the domain.
 constexpr double kFlatSegment = 1e-10;
 
+// Evaluations of the integrand one region integral may spend per span pair of its surface
+// before its inner integrals stop bisecting: twice the most any of OCCT's sample files needs
+// (Top.brep: 5e5; most need under 1.3e5).
+constexpr long kEvaluationsPerSpanPair = 1'000'000;
+
 // A bound on the total variation of v along the curve: its control polygon's (B-splines
 // diminish variation).
 double v_variation(const geom::NurbsCurve2& c) {
@@ -207,6 +212,20 @@ void region_integral(const TrimmedPatch& patch, const Integrand& f, int count, d
   inner_options.max_bisections = std::min(options.max_bisections, kInnerBisections);
   const double flat_v = kFlatSegment * (s.last_v() - s.first_v());
   const bool folds = may_fold(s);
+  // The whole integral's work, in evaluations of f, bounded by the patch's size: past it the
+  // inner integrals take one rule each, no bisection (nested budgets multiply, and a near-spike
+  // of a valid surface, a weight of 7e16 from fuzz/btx_reader_fuzz, took 3.6e6 evaluations per
+  // span pair and 1.7 s for one face's volume).
+  const auto span_pairs = static_cast<long>((geom::interior_breaks(s.knots_u(), s.degree_u()).size() + 1) *
+                                            (geom::interior_breaks(s.knots_v(), s.degree_v()).size() + 1));
+  const long evaluation_budget = kEvaluationsPerSpanPair * span_pairs;
+  long evaluations = 0;
+  const Integrand counted = [&](const geom::SurfaceD1& d, double* y) {
+    ++evaluations;
+    f(d, y);
+  };
+  geom::QuadratureOptions single_rule = inner_options;
+  single_rule.max_bisections = 0;
   double piece[16];
   for (const CsgNode& node : patch.region.nodes()) {
     for (const TrimSegment& seg : node.loop.segments()) {
@@ -225,7 +244,8 @@ void region_integral(const TrimmedPatch& patch, const Integrand& f, int count, d
               Vec2 d[2];
               near.derivatives(x, 1, d);
               d[0] += origin;
-              inner(s, f, count, u0, d[0].x(), d[0].y(), folds, y, inner_options);
+              inner(s, counted, count, u0, d[0].x(), d[0].y(), folds, y,
+                    evaluations < evaluation_budget ? inner_options : single_rule);
               for (int k = 0; k < count; ++k) y[k] *= d[1].y();
             },
             count, t[i], t[i + 1], piece, local);
