@@ -132,7 +132,10 @@ TopoDS_Shape read_shape_isolated(const std::string& path, std::string* length_un
   }
   std::size_t at = 1;
   std::string text;
-  if (status < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0 || bytes.empty() || !take_text(bytes, at, text)) {
+  // A status that cannot be had (a host that ignores SIGCHLD reaps its children itself) leaves
+  // the verdict to the bytes: a cut-off shape does not read back.
+  const bool failed = status >= 0 && (!WIFEXITED(status) || WEXITSTATUS(status) != 0);
+  if (failed || bytes.empty() || (bytes[0] != '+' && bytes[0] != '-') || !take_text(bytes, at, text)) {
     fail(path, "the reader's process ended without a result");
   }
   if (bytes[0] == '-') throw Error(ErrorCode::kIo, text);
