@@ -17,6 +17,10 @@ struct ImportOptions {
   double tolerance = Tolerance{}.linear;  // at least; the file's own edge tolerances may raise it
   bool skip_bad_faces = false;            // import the rest when a face cannot be converted
   int threads = 0;                        // faces converted in parallel; 0: all cores
+  // Seconds OCCT's reader may take on a STEP or IGES file before it is stopped with an error (a
+  // malformed file can send it into a loop); 0: 60 s plus 30 s per megabyte of the file, some
+  // hundred times what OCCT takes on well-formed files.
+  double time_limit = 0.0;
 };
 
 struct ImportReport {

@@ -4,12 +4,18 @@
 // every such file. So a child process reads the file and sends the shape back in OCCT's binary
 // BREP form, which keeps every representation, tolerance, location and shared sub-shape; a
 // child that dies is an error naming the file and the signal, and the caller lives on.
+#include <algorithm>
 #include <cerrno>
+#include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstring>
+#include <filesystem>
+#include <limits>
 #include <sstream>
 #include <string>
 
+#include <poll.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -66,15 +72,33 @@ bool write_all(int fd, const std::string& bytes) {
   ::_exit(write_all(fd, out) ? 0 : 1);
 }
 
-std::string read_all(int fd) {
-  std::string bytes;
+// The child's bytes until it closes its end of the pipe; false if the deadline comes first.
+bool read_all(int fd, std::chrono::steady_clock::time_point deadline, std::string& bytes) {
   char buffer[1 << 16];
   for (;;) {
-    const ssize_t n = ::read(fd, buffer, sizeof buffer);
+    const auto left = std::chrono::ceil<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now()).count();
+    if (left <= 0) return false;
+    pollfd ready{fd, POLLIN, 0};
+    const int polled = ::poll(&ready, 1, static_cast<int>(std::min<long long>(left, std::numeric_limits<int>::max())));
+    if (polled < 0 && errno == EINTR) continue;
+    if (polled == 0) return false;
+    const ssize_t n = polled < 0 ? 0 : ::read(fd, buffer, sizeof buffer);
     if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) return bytes;
+    if (n <= 0) return true;
     bytes.append(buffer, static_cast<std::size_t>(n));
   }
+}
+
+// ImportOptions::time_limit's default: generous for any well-formed file (OCCT reads about
+// 4 MB of STEP a second here), bounded for a reader sent into a loop.
+constexpr double kReadSeconds = 60.0;
+constexpr double kReadSecondsPerMegabyte = 30.0;
+
+double read_time_limit(const std::string& path, double time_limit) {
+  if (time_limit > 0.0) return time_limit;
+  std::error_code ec;
+  const auto size = std::filesystem::file_size(path, ec);
+  return kReadSeconds + kReadSecondsPerMegabyte * (ec ? 0.0 : static_cast<double>(size) / 1e6);
 }
 
 int wait_for(pid_t pid) {
@@ -102,10 +126,17 @@ bool take_text(const std::string& bytes, std::size_t& at, std::string& text) {
 
 }  // namespace
 
-TopoDS_Shape read_shape_isolated(const std::string& path, std::string* length_unit) {
+TopoDS_Shape read_shape_isolated(const std::string& path, std::string* length_unit, double time_limit) {
   // The engine's own checks run here: their errors need no process, and a fault in them is the
   // engine's, for its fuzzers to see.
   check_exchange_file(path);
+  if (!(time_limit >= 0.0) || !std::isfinite(time_limit)) {
+    throw Error(ErrorCode::kInvalidArgument,
+                fmt::format("{}: the reader's time limit ({}) must be finite and not negative", path, time_limit));
+  }
+  const double seconds = read_time_limit(path, time_limit);
+  const auto deadline = std::chrono::steady_clock::now() +
+                        std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(seconds));
   int fds[2];
   if (::pipe(fds) != 0) fail(path, fmt::format("cannot make a pipe for the reader: {}", std::strerror(errno)));
   const pid_t pid = ::fork();
@@ -122,8 +153,16 @@ TopoDS_Shape read_shape_isolated(const std::string& path, std::string* length_un
     run_child(fds[1], path);
   }
   ::close(fds[1]);
-  const std::string bytes = read_all(fds[0]);
+  std::string bytes;
+  const bool ended = read_all(fds[0], deadline, bytes);
   ::close(fds[0]);
+  if (!ended) {
+    ::kill(pid, SIGKILL);
+    wait_for(pid);
+    fail(path, fmt::format("OCCT's reader was stopped after {:.3g} s, its time limit (ImportOptions::time_limit): "
+                           "a malformed file can send it into a loop",
+                           seconds));
+  }
   const int status = wait_for(pid);
   if (status >= 0 && WIFSIGNALED(status)) {
     fail(path, fmt::format("OCCT's reader crashed on the file ({}): it is malformed in a way the checks before "

@@ -27,8 +27,9 @@ TopoDS_Shape read_checked_shape(const std::string& path, std::string* length_uni
 
 // read_shape with the checks in this process and OCCT's read in a child process
 // (io_step/isolated_read.cpp): a crash of OCCT's reader on a malformed file is a brep::Error
-// naming the file, not the caller's death. What import_model uses for STEP and IGES files.
-TopoDS_Shape read_shape_isolated(const std::string& path, std::string* length_unit = nullptr);
+// naming the file, not the caller's death, and so is a read that outlasts `time_limit` seconds
+// (0: ImportOptions' default). What import_model uses for STEP and IGES files.
+TopoDS_Shape read_shape_isolated(const std::string& path, std::string* length_unit = nullptr, double time_limit = 0.0);
 
 Model shape_to_model(const TopoDS_Shape& shape, const std::string& source, const ImportOptions& options,
                      ImportReport* report);

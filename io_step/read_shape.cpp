@@ -176,7 +176,7 @@ Model import_model(const std::string& path, const ImportOptions& options, Import
   // tools write, in this one: passing a shape back costs about what reading it does (Top.brep:
   // read 22 ms, written for the parent 8 to 15, read back 15 to 22).
   const bool exchange = lowercase_extension(path) != ".brep";
-  const TopoDS_Shape shape = exchange ? read_shape_isolated(path, &unit) : read_shape(path, &unit);
+  const TopoDS_Shape shape = exchange ? read_shape_isolated(path, &unit, options.time_limit) : read_shape(path, &unit);
   Model m = shape_to_model(shape, path, options, report);
   m.length_unit = unit;
   return m;

@@ -245,6 +245,26 @@ TEST(ImportErrors, AFileThatCrashesOcctsReaderIsAnErrorNotACrash) {
   EXPECT_FALSE(io::import_model(test::kSampleData + "step/screw.step").solids.empty());
 }
 
+// The reader's child is stopped at its time limit (a malformed file can send OCCT into a loop);
+// linkrods.step takes OCCT about 0.4 s, so 1 ms is not enough.
+TEST(ImportErrors, AReadThatOutlastsItsTimeLimitIsStopped) {
+  const std::string path = test::kSampleData + "step/linkrods.step";
+  const auto message = [&](double limit) -> std::string {
+    io::ImportOptions options;
+    options.time_limit = limit;
+    try {
+      io::import_model(path, options);
+    } catch (const Error& e) {
+      return e.what();
+    }
+    return "";
+  };
+  const std::string stopped = message(0.001);
+  EXPECT_NE(stopped.find(path + ": OCCT's reader was stopped after 0.001 s"), std::string::npos) << stopped;
+  EXPECT_NE(message(-1.0).find("time limit (-1) must be finite and not negative"), std::string::npos);
+  EXPECT_EQ(message(600.0), "");
+}
+
 TEST(ImportErrors, AStepFileWithoutShapes) {
   const std::string path = ::testing::TempDir() + "/noshape.step";
   std::ofstream(path) << "ISO-10303-21;\nHEADER;\nFILE_DESCRIPTION((''),'2;1');\nFILE_NAME('','',(''),(''),'','','');\n"
