@@ -1,8 +1,6 @@
 #include "io_step/iges_records.hpp"
 
 #include <algorithm>
-#include <fstream>
-#include <iterator>
 #include <string_view>
 
 #include <fmt/format.h>
@@ -37,16 +35,13 @@ std::size_t first_control_byte(std::string_view line) {
 
 }  // namespace
 
-void require_iges_records(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(ErrorCode::kIo, fmt::format("{}: cannot open the file", path));
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+void require_iges_records(const std::string& path, std::string_view text) {
   std::size_t section = 0;  // index into kSections of the last record's section
   std::size_t line_number = 0;
   bool terminated = false;
   for (std::size_t start = 0; start < text.size();) {
     const std::size_t end = std::min(text.find('\n', start), text.size());
-    const std::string_view line = without_line_end(std::string_view(text).substr(start, end - start));
+    const std::string_view line = without_line_end(text.substr(start, end - start));
     start = end + 1;
     ++line_number;
     if (const std::size_t at = first_control_byte(line); at != std::string_view::npos) {

@@ -1,6 +1,8 @@
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <system_error>
 #include <type_traits>
 
@@ -135,8 +137,13 @@ void check_exchange_file(const std::string& path) {
   const std::string e = lowercase_extension(path);
   if (!is_exchange_format(path)) fail(path, fmt::format("'{}' is not a STEP, IGES or BREP extension", e));
   check_readable(path);
-  if (e == ".step" || e == ".stp") require_step_syntax(path);
-  if (e == ".iges" || e == ".igs") require_iges_records(path);
+  const bool step = e == ".step" || e == ".stp", iges = e == ".iges" || e == ".igs";
+  if (!step && !iges) return;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) fail(path, "cannot open the file");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (step) require_step_syntax(path, text);
+  if (iges) require_iges_records(path, text);
 }
 
 TopoDS_Shape read_checked_shape(const std::string& path, std::string* length_unit) {
@@ -175,8 +182,8 @@ Model import_model(const std::string& path, const ImportOptions& options, Import
   // Files from other systems are read in a child process. OCCT's own BREP files, which its own
   // tools write, in this one: passing a shape back costs about what reading it does (Top.brep:
   // read 22 ms, written for the parent 8 to 15, read back 15 to 22).
-  const bool exchange = lowercase_extension(path) != ".brep";
-  const TopoDS_Shape shape = exchange ? read_shape_isolated(path, &unit, options.time_limit) : read_shape(path, &unit);
+  const bool isolated = lowercase_extension(path) != ".brep";
+  const TopoDS_Shape shape = isolated ? read_shape_isolated(path, &unit, options.time_limit) : read_shape(path, &unit);
   Model m = shape_to_model(shape, path, options, report);
   m.length_unit = unit;
   return m;

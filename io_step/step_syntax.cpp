@@ -1,8 +1,6 @@
 #include "io_step/step_syntax.hpp"
 
 #include <cctype>
-#include <fstream>
-#include <iterator>
 
 #include <fmt/format.h>
 
@@ -185,12 +183,12 @@ class StepLexer {
   std::size_t line_ = 1;
 };
 
-// Checks statements token by token. Returns false when the file holds a construct left to OCCT.
+// Checks statements token by token; throws Unchecked at a construct left to OCCT.
 class StepSyntaxChecker {
  public:
   explicit StepSyntaxChecker(std::string_view text) : lexer_(text) {}
 
-  bool check() {
+  void check() {
     for (Lexeme l = take(); l.kind != Token::kEnd; l = take()) {
       if (l.kind == Token::kKeyword) {
         const Lexeme after = take();
@@ -208,7 +206,6 @@ class StepSyntaxChecker {
         fail(l, "expected a keyword or an instance name (#N) to start a statement");
       }
     }
-    return true;
   }
 
   struct Unchecked {};
@@ -292,13 +289,6 @@ void require_step_syntax(const std::string& path, std::string_view text) {
   } catch (const SyntaxError& e) {
     throw Error(ErrorCode::kIo, fmt::format("{}: not a readable STEP file: line {}: {}", path, e.line, e.what));
   }
-}
-
-void require_step_syntax(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(ErrorCode::kIo, fmt::format("{}: cannot open the file", path));
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  require_step_syntax(path, text);
 }
 
 }  // namespace brep::io

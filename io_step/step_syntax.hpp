@@ -22,7 +22,4 @@ namespace brep::io {
 // breaks the syntax above.
 void require_step_syntax(const std::string& path, std::string_view text);
 
-// The same for the file at `path`.
-void require_step_syntax(const std::string& path);
-
 }  // namespace brep::io
