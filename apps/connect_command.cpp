@@ -19,14 +19,15 @@ namespace brep::cli {
 namespace {
 
 constexpr const char* kHelp = R"(usage: brep connect A B -o OUT [--w1 W] [--w2 W] [--eps E] [--weights a,b,c] [--loop-a K]
-                    [--loop-b K] [--spans N] [--method M] [--energy E] [--schema S] [--json]
+                    [--loop-b K] [--spans N] [--method M] [--energy E] [--deform D] [--schema S] [--json]
 
 Connects the first face of A to the first face of B (formats: {}) by a smooth surface along
-one trim loop of each: connection curves built on both faces and aligned, the faces deformed
-(minimally, their other trims kept exactly in place) to hold them, bicubic blends with tension
+one trim loop of each: connection curves built on both faces and aligned, fitted to the faces
+(a face the fit misses by more than 1e-7 of the model's size is first deformed, minimally and
+with its other trims kept exactly in place, to hold its curve), bicubic blends with tension
 control joined C1 to each other and G1 to both faces at points closer than eps, smoothed by
-thin-plate energy under those constraints. Writes the connection surface and the two deformed faces, trimmed at the curves,
-as one open shell to OUT (any model or mesh format by its extension). On a face closed on
+thin-plate energy under those constraints. Writes the connection surface and the two faces,
+trimmed at the curves, as one open shell to OUT (any model or mesh format by its extension). On a face closed on
 itself (a cylinder wall, whose loop runs along both ends and the seam) the connection runs once
 around it along the end that faces the other face, across the seam.
   --w1 W, --w2 W      tension at face A and at face B, in (0, 1] [0.5]
@@ -38,11 +39,13 @@ around it along the end that faces the other face, across the seam.
   --method M          optimized (the method) or hermite (Filip's blending, the baseline) [optimized]
   --energy E          shape (the surface's own bending and stretching) or displacement (the
                       change from the initial blends, as the paper states it) [shape]
+  --deform D          needed (only a face its fitted curve misses) or always (both faces, as the
+                      paper does) [needed]
   --schema S          STEP schema: ap214 or ap242 [ap214]
   --json              print the quality figures as JSON
 Prints the gap (G0) and the normals' angle (G1) across both curves, the continuity between
-blends, the thin-plate energy and how far each face and its other trims moved; warns when the
-tension breaks the shape guideline w1 D0 + w2 D1 <= 3 Hs.
+blends, the thin-plate energy, which faces were deformed and how far each face and its other
+trims moved; warns when the tension breaks the shape guideline w1 D0 + w2 D1 <= 3 Hs.
 )";
 
 const TrimmedPatch& first_face(const Model& m, const std::string& path) {
@@ -79,7 +82,7 @@ connect::EnergyWeights parse_weights(const std::optional<std::string>& text) {
 
 int connect_command(Args args, std::ostream& out, std::ostream& err) {
   const Arguments a(args, {"-o", "--w1", "--w2", "--eps", "--weights", "--loop-a", "--loop-b", "--spans", "--method", "--energy",
-                           "--schema"},
+                           "--deform", "--schema"},
                     {"--help", "--json"});
   if (a.flag("--help")) {
     out << fmt::format(kHelp, model_formats());
@@ -104,6 +107,9 @@ int connect_command(Args args, std::ostream& out, std::ostream& err) {
   const std::string energy = a.value("--energy").value_or("shape");
   if (energy != "shape" && energy != "displacement") throw UsageError("option '--energy' is shape or displacement");
   options.target = energy == "shape" ? connect::EnergyTarget::kShape : connect::EnergyTarget::kDisplacement;
+  const std::string deform = a.value("--deform").value_or("needed");
+  if (deform != "needed" && deform != "always") throw UsageError("option '--deform' is needed or always");
+  options.deformation = deform == "always" ? connect::FaceDeformation::kAlways : connect::FaceDeformation::kWhereNeeded;
   const SaveOptions save = save_options(a.value("--schema"));
 
   const std::string pa = a.positional()[0], pb = a.positional()[1];
@@ -151,6 +157,7 @@ int connect_command(Args args, std::ostream& out, std::ostream& err) {
     j.key("g1_constraint_degrees").value(q.g1_constraint_degrees).key("g1_max_degrees").value(q.g1_max_degrees);
     j.key("interior_c1").value(q.interior_c1).key("interior_g1_degrees").value(q.interior_g1_degrees);
     j.key("energy").value(q.energy);
+    j.key("deformed_a").value(c.bases[0].deformed).key("deformed_b").value(c.bases[1].deformed);
     j.key("displacement_a").value(c.bases[0].displacement).key("displacement_b").value(c.bases[1].displacement);
     j.key("trims_moved_a").value(c.bases[0].held_displacement).key("trims_moved_b").value(c.bases[1].held_displacement);
     j.key("unknowns").value(c.unknowns).key("constraints").value(c.constraints);
@@ -162,10 +169,12 @@ int connect_command(Args args, std::ostream& out, std::ostream& err) {
         "connection: {} aligned segments, {} blends ({} unknowns, {} constraints)\n"
         "G0: max {:.3g}, rms {:.3g}\nG1: {:.3g} degrees at the constraint points, {:.3g} degrees at most along the curves\n"
         "between blends: C1 jump {:.3g}, normals within {:.3g} degrees\nthin-plate energy {:.9g}\n"
-        "faces moved at most {:.3g} (A) and {:.3g} (B), their other trims {:.3g} and {:.3g}\nwrote {}\n",
+        "faces deformed: A {}, B {}; moved at most {:.3g} (A) and {:.3g} (B), their other trims {:.3g} and {:.3g}\n"
+        "wrote {}\n",
         c.curves.segments, c.net.pieces(), c.unknowns, c.constraints, q.g0_max, q.g0_rms, q.g1_constraint_degrees,
-        q.g1_max_degrees, q.interior_c1, q.interior_g1_degrees, q.energy, c.bases[0].displacement, c.bases[1].displacement,
-        c.bases[0].held_displacement, c.bases[1].held_displacement, *output);
+        q.g1_max_degrees, q.interior_c1, q.interior_g1_degrees, q.energy, c.bases[0].deformed ? "yes" : "no",
+        c.bases[1].deformed ? "yes" : "no", c.bases[0].displacement, c.bases[1].displacement, c.bases[0].held_displacement,
+        c.bases[1].held_displacement, *output);
   }
   return kExitOk;
 }

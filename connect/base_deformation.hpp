@@ -47,6 +47,7 @@ struct DeformedBase {
   double energy = 0.0;         // thin-plate energy of the displacement
   double held_displacement = 0.0;  // max distance the held curves moved (samples; 0 up to rounding)
   int refinements = 0;
+  bool deformed = true;        // false: the face as given (connect_faces found it held its curve)
 };
 
 // `curve` and `domain_curve` share their parameter. Throws brep::Error when the constraints

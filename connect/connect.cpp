@@ -183,27 +183,41 @@ Connection connect_faces(const BaseFace& a, const BaseFace& b, const ConnectOpti
   ConnectionCurves curves = connection_curves(ua, ub, {.eps = eps});
   lap(times.curves);
   const double size = connection_size(curves);
-  auto deformed = [&](const BaseFace& f, const CurveOnBase& c) {
-    const DeformationOptions o{
-        .weights = options.weights, .tolerance = options.gap_tolerance * size, .period_u = f.period_u, .held = f.held};
-    return deform_to_contain(f.surface, c.curve, c.domain_curve, o);
-  };
-  // The faces are deformed independently, a thread each, and each curve is trued up to its
-  // deformed face (curve_fit_to_face) as soon as that face is done; the optimisation's system,
-  // which does not depend on the geometry (BlendSystem), is set up beside them.
+  const double tolerance = options.gap_tolerance * size;
+  // Each face whose curve, fitted to it as given, misses it (or every face, as the seed has it) is
+  // deformed to hold its step-1 curve, and the curve fitted again to the deformed face; the face
+  // then holds the step-1 curve within the tolerance, but the fit can miss it by more (2.9e-7
+  // against 2.6e-7 on the example at eps 0.5), so the deformation is tightened until the fit
+  // holds too (kDeformationTightenings times at most; a gap left is reported by the quality).
+  constexpr int kDeformationTightenings = 3;
+  constexpr double kTightening = 0.25;
   std::optional<DeformedBase> da, db;
   std::array<std::optional<geom::NurbsCurve3>, 2> trued;
   std::optional<BlendSystem> system;
   auto deform_and_true_up = [&](std::size_t k, const BaseFace& f, std::optional<DeformedBase>& out) {
-    out = deformed(f, curves.base[k]);
-    trued[k] = curve_fit_to_face(curves.base[k], out->surface, curves.segments);
+    const CurveOnBase& c = curves.base[k];
+    if (options.deformation == FaceDeformation::kWhereNeeded) {
+      geom::NurbsCurve3 fit = curve_fit_to_face(c, f.surface, curves.segments);
+      const double gap = fit_gap(fit, c, f.surface, curves.segments, kSamplesPerBlend);
+      if (gap <= tolerance) {
+        out = DeformedBase{.surface = f.surface, .gap = gap, .deformed = false};
+        trued[k] = std::move(fit);
+        return;
+      }
+    }
+    DeformationOptions o{.weights = options.weights, .tolerance = tolerance, .period_u = f.period_u, .held = f.held};
+    for (int round = 0; round <= kDeformationTightenings; ++round, o.tolerance *= kTightening) {
+      out = deform_to_contain(f.surface, c.curve, c.domain_curve, o);
+      trued[k] = curve_fit_to_face(c, out->surface, curves.segments);
+      if (fit_gap(*trued[k], c, out->surface, curves.segments, kSamplesPerBlend) <= tolerance) return;
+    }
   };
-  tbb::parallel_invoke([&] { deform_and_true_up(0, ua, da); }, [&] { deform_and_true_up(1, ub, db); },
-                       [&] {
-                         if (options.method == BlendMethod::kOptimized) {
-                           system.emplace(curves.segments, options.spans_v, options.weights, options.target);
-                         }
-                       });
+  // The system first: it takes longest, and on two threads the faces take turns beside it.
+  tbb::parallel_invoke(
+      [&] {
+        if (options.method == BlendMethod::kOptimized) system.emplace(curves.segments, options.spans_v, options.weights, options.target);
+      },
+      [&] { deform_and_true_up(0, ua, da); }, [&] { deform_and_true_up(1, ub, db); });
   std::array<DeformedBase, 2> bases{std::move(*da), std::move(*db)};
   const std::array<geom::NurbsSurface, 2> surfaces{bases[0].surface, bases[1].surface};
   lap(times.deformation);

@@ -23,6 +23,16 @@ enum class BlendMethod {
   kHermite,    // Filip's Hermite blending (eq. 8), the baseline
 };
 
+// When the base faces are deformed (step 2). The seed deforms them always, because its
+// connection curves interpolate the trimming polygons' images and leave the faces between
+// them. Each curve is trued up to its face afterwards (curve_fit_to_face), and where that fit
+// already lies on the face as given within the gap tolerance, deforming it first only moves the
+// face (by 1e-5 on the example) for no better contact.
+enum class FaceDeformation {
+  kWhereNeeded,  // only a face whose curve, fitted to it as given, misses it by more than the tolerance
+  kAlways,       // the seed's
+};
+
 struct ConnectOptions {
   Tension tension;          // each in (0, 1]
   double eps = 0.0;         // the alignment distance; 0: 1/48 of the shorter connection curve
@@ -31,13 +41,14 @@ struct ConnectOptions {
   double gap_tolerance = 1e-7;  // relative to the model's size: how closely the bases hold the curves
   BlendMethod method = BlendMethod::kOptimized;
   EnergyTarget target = EnergyTarget::kShape;
+  FaceDeformation deformation = FaceDeformation::kWhereNeeded;
 };
 
 // Wall seconds of each step of connect_faces.
 struct StepTimes {
   double curves = 0.0;        // connection curves, aligned
-  double deformation = 0.0;   // both faces deformed to hold them, each curve trued up to its face, and the
-                              // optimisation's system set up (in parallel)
+  double deformation = 0.0;   // each curve trued up to its face, the faces that need it deformed first to
+                              // hold them, and the optimisation's system set up (in parallel)
   double blends = 0.0;        // initial blends, moved onto the trued curves
   double optimisation = 0.0;  // continuity constraints and thin-plate optimisation solved (0 for Hermite)
   double quality = 0.0;       // measure_connection

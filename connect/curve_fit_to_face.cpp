@@ -1,5 +1,6 @@
 #include "connect/curve_fit_to_face.hpp"
 
+#include <algorithm>
 #include <array>
 #include <vector>
 
@@ -95,6 +96,20 @@ geom::NurbsCurve3 curve_fit_to_face(const CurveOnBase& curve, const geom::NurbsS
   points.push_back(joint(0));
   knots.push_back(kPieceSpan * x.joints);
   return geom::NurbsCurve3(3, std::move(knots), std::move(points));
+}
+
+double fit_gap(const geom::NurbsCurve3& fitted, const CurveOnBase& curve, const geom::NurbsSurface& face, int segments,
+               int samples) {
+  double gap = 0.0;
+  const int pieces = kBlendsPerSegment * segments;
+  for (int piece = 0; piece < pieces; ++piece) {
+    for (int k = 0; k < samples; ++k) {
+      const double t = kPieceSpan * (piece + static_cast<double>(k) / samples);
+      const Vec2 uv = curve.domain_curve.evaluate(t);
+      gap = std::max(gap, (fitted.evaluate(t) - face.evaluate(uv.x(), uv.y())).norm());
+    }
+  }
+  return gap;
 }
 
 }  // namespace brep::connect

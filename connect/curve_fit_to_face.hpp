@@ -20,4 +20,9 @@ namespace brep::connect {
 // (kSingular) when the fit cannot be solved.
 geom::NurbsCurve3 curve_fit_to_face(const CurveOnBase& curve, const geom::NurbsSurface& face, int segments);
 
+// The largest distance between a curve fitted by curve_fit_to_face and the face's points
+// S(c(t)), at `samples` points of every piece (k / samples of it).
+double fit_gap(const geom::NurbsCurve3& fitted, const CurveOnBase& curve, const geom::NurbsSurface& face, int segments,
+               int samples);
+
 }  // namespace brep::connect

@@ -23,10 +23,15 @@ struct ConnectionQuality {
   double energy = 0.0;                  // shape_energy
 };
 
+// Points per blend at which measure_connection takes the gap and the normals' angle along the
+// curves (and connect_faces checks a fitted curve's gap, curve_fit_to_face.hpp, at the same
+// points).
+constexpr int kSamplesPerBlend = 16;
+
 // `bases`: the (deformed) base surfaces the curves lie on.
 ConnectionQuality measure_connection(const BlendNet& net, const ConnectionCurves& curves,
                                      const std::array<geom::NurbsSurface, 2>& bases, const EnergyWeights& weights,
-                                     int samples = 16);
+                                     int samples = kSamplesPerBlend);
 
 // The same contact figures for any connection surface, however it was made (OCCT's lofts and
 // fillings in bench/, the engine's for comparison): `samples` points of every segment of both

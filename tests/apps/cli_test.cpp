@@ -507,6 +507,15 @@ TEST(Cli, ConnectJoinsTwoFacesSmoothlyAndRefusesBadTension) {
   EXPECT_LE(number("g0_max"), 1e-6) << c.output;
   EXPECT_LE(number("g1_max_degrees"), 0.5) << c.output;
   EXPECT_LE(number("interior_c1"), 1e-9) << c.output;
+  // The curves fitted to the faces hold them: neither is deformed, unless asked.
+  EXPECT_NE(c.output.find("\"deformed_a\":false,\"deformed_b\":false"), std::string::npos) << c.output;
+  EXPECT_EQ(number("displacement_a"), 0.0) << c.output;
+  const CliRun deformed = run_cli("connect " + lower + " " + upper + " -o " + temp("deformed.btx") + " --deform always --json");
+  ASSERT_EQ(deformed.exit_code, 0) << deformed.output;
+  EXPECT_NE(deformed.output.find("\"deformed_a\":true,\"deformed_b\":true"), std::string::npos) << deformed.output;
+  EXPECT_GT(json_number(deformed.output, "displacement_a"), 0.0) << deformed.output;
+  EXPECT_LE(json_number(deformed.output, "g0_max"), 1e-6) << deformed.output;
+  EXPECT_EQ(run_cli("connect " + lower + " " + upper + " -o " + temp("x.btx") + " --deform sometimes").exit_code, 2);
   // The shell itself is checked by tests/connect and tests/oracle; here, that it was written.
   std::ifstream written(temp("connected.btx"));
   std::string first_line;

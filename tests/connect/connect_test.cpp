@@ -547,9 +547,13 @@ TEST(Connection, MeetsBothFacesG1AndIsC1Inside) {
   EXPECT_LE(q.g1_max_degrees, 0.5);
   EXPECT_LE(q.interior_c1, 1e-9);
   EXPECT_LE(q.interior_g1_degrees, 1e-4);
-  for (const DeformedBase& b : c.bases) {
-    EXPECT_GT(b.displacement, 0.0);
-    EXPECT_LE(b.displacement, 1e-3);  // the curves were near the faces: they hardly move
+  // Each curve fitted to its face as given lies on it within the tolerance: the faces are left
+  // as they were.
+  for (std::size_t k = 0; k < 2; ++k) {
+    const DeformedBase& b = c.bases[k];
+    EXPECT_FALSE(b.deformed) << "face " << k;
+    EXPECT_EQ(b.displacement, 0.0) << "face " << k;
+    EXPECT_EQ(b.surface.homogeneous_points(), (k == 0 ? lower() : upper()).surface.homogeneous_points()) << "face " << k;
   }
   EXPECT_GT(c.unknowns, c.constraints);
   EXPECT_TRUE(c.warning.empty()) << c.warning;
@@ -562,6 +566,48 @@ TEST(Connection, MeetsBothFacesG1AndIsC1Inside) {
   const Connection h = connect_faces(lower(), upper(), hermite);
   EXPECT_LT(q.energy, h.quality.energy);
   EXPECT_GT(h.quality.interior_c1, 1e-8);
+}
+
+// The seed deforms both faces whatever their curves need (FaceDeformation::kAlways): they then
+// move a little and connect as well. By default a face is deformed only where its curve, fitted
+// to it as given, misses it by more than the tolerance: at a coarse eps (16 segments), one cubic
+// piece per blend cannot follow the more curved lower face closely enough, and can the upper.
+TEST(Connection, AFaceIsDeformedOnlyWhereItsFittedCurveMissesIt) {
+  const double target = 1e-7 * model_size();
+  auto expect_connected = [&](const Connection& c, const std::string& what) {
+    EXPECT_LE(c.quality.g0_max, target) << what;
+    EXPECT_LE(c.quality.g1_constraint_degrees, 1e-6) << what;
+    EXPECT_LE(c.quality.g1_max_degrees, 0.5) << what;
+    EXPECT_LE(c.quality.interior_c1, 1e-9) << what;
+  };
+  ConnectOptions always;
+  always.deformation = FaceDeformation::kAlways;
+  const Connection both = connect_faces(lower(), upper(), always);
+  expect_connected(both, "always");
+  for (std::size_t k = 0; k < 2; ++k) {
+    EXPECT_TRUE(both.bases[k].deformed) << "face " << k;
+    EXPECT_GT(both.bases[k].displacement, 0.0) << "face " << k;
+    EXPECT_LE(both.bases[k].displacement, 1e-3) << "face " << k;  // the curves were near the faces
+  }
+  ConnectOptions coarse;
+  coarse.eps = 0.7;
+  const Connection one = connect_faces(lower(), upper(), coarse);
+  expect_connected(one, "at eps 0.7");
+  EXPECT_TRUE(one.bases[0].deformed);
+  EXPECT_GT(one.bases[0].displacement, 0.0);
+  EXPECT_LE(one.bases[0].gap, target);
+  EXPECT_FALSE(one.bases[1].deformed);
+  EXPECT_EQ(one.bases[1].surface.homogeneous_points(), upper().surface.homogeneous_points());
+  // What decided it: the fit on each face as given.
+  const ConnectionCurves curves = connection_curves(lower(), upper(), {.eps = 0.7});
+  std::array<double, 2> missed{};
+  for (std::size_t k = 0; k < 2; ++k) {
+    const NurbsSurface& face = (k == 0 ? lower() : upper()).surface;
+    missed[k] = fit_gap(curve_fit_to_face(curves.base[k], face, curves.segments), curves.base[k], face, curves.segments,
+                        kSamplesPerBlend);
+  }
+  EXPECT_GT(missed[0], target);
+  EXPECT_LE(missed[1], target);
 }
 
 TEST(Connection, G1BetweenConstraintPointsShrinksWithEps) {
@@ -648,19 +694,26 @@ TEST(Connection, TheShellIsLinkedAndOpenOnlyAtTheFacesOuterLoops) {
   };
   const TrimmedPatch a = face(sheet(0.0, 0.3, 0.0), Vec2(0.1, 0), 1.0, false);
   const TrimmedPatch b = face(sheet(3.0, -0.2, 0.2), Vec2(0, 0.2), 0.7, true);
-  const Connection c = connect_faces(base_face(a, 1, 8, "a"), base_face(b, 1, 8, "b"));
-  const Solid shell = connection_shell(c, a, 1, b, 1, 1e-6);
-  ASSERT_EQ(shell.patches().size(), 3u);
-  int open = 0;
-  for (const Defect& d : check(shell, Tolerance{1e-6})) {
-    EXPECT_EQ(d.kind, DefectKind::kUnmatchedEdge) << d.message;
-    ++open;
-  }
-  EXPECT_EQ(open, 2);
-  // The outer frames, where the faces would meet their neighbours, did not move.
-  for (int k = 0; k < 2; ++k) {
-    EXPECT_GT(c.bases[static_cast<std::size_t>(k)].displacement, 1e-6) << "face " << k;
-    EXPECT_LE(c.bases[static_cast<std::size_t>(k)].held_displacement, 1e-12) << "face " << k;
+  // The faces as given (their fitted curves hold them) and, as the seed has it, deformed.
+  for (const FaceDeformation mode : {FaceDeformation::kWhereNeeded, FaceDeformation::kAlways}) {
+    const std::string what = mode == FaceDeformation::kAlways ? "deformed" : "as given";
+    ConnectOptions o;
+    o.deformation = mode;
+    const Connection c = connect_faces(base_face(a, 1, 8, "a"), base_face(b, 1, 8, "b"), o);
+    const Solid shell = connection_shell(c, a, 1, b, 1, 1e-6);
+    ASSERT_EQ(shell.patches().size(), 3u) << what;
+    int open = 0;
+    for (const Defect& d : check(shell, Tolerance{1e-6})) {
+      EXPECT_EQ(d.kind, DefectKind::kUnmatchedEdge) << what << ": " << d.message;
+      ++open;
+    }
+    EXPECT_EQ(open, 2) << what;
+    // The outer frames, where the faces would meet their neighbours, did not move.
+    for (std::size_t k = 0; k < 2; ++k) {
+      EXPECT_EQ(c.bases[k].deformed, mode == FaceDeformation::kAlways) << what << ", face " << k;
+      if (mode == FaceDeformation::kAlways) EXPECT_GT(c.bases[k].displacement, 1e-6) << "face " << k;
+      EXPECT_LE(c.bases[k].held_displacement, 1e-12) << what << ", face " << k;
+    }
   }
 }
 
@@ -718,7 +771,15 @@ TEST(Connection, AnEllipticCylindersEndToABentFace) {
   const BaseFace cylinder = around(elliptic_cylinder(0.6, 0.4, 1.5, Vec3(0, 0.1, 0), Vec3::UnitZ()), 0.8, 0.03, true);
   ConnectOptions o;
   o.tension = {0.33, 0.33};
-  const Connection c = connect_faces(cylinder, upper(), o);
+  // The seed's deformation, to check what it keeps (left to itself the fit holds both faces).
+  ConnectOptions deforming = o;
+  deforming.deformation = FaceDeformation::kAlways;
+  const Connection as_given = connect_faces(cylinder, upper(), o);
+  EXPECT_FALSE(as_given.bases[0].deformed);
+  EXPECT_EQ(as_given.bases[0].surface.homogeneous_points(), cylinder.surface.homogeneous_points());
+  EXPECT_LE(as_given.quality.g0_max, 1e-7 * model_size());
+  EXPECT_LE(as_given.quality.g1_constraint_degrees, 1e-6);
+  const Connection c = connect_faces(cylinder, upper(), deforming);
   const ConnectionQuality& q = c.quality;
   EXPECT_EQ(c.curves.base[0].drift.x(), -cylinder.period_u);
   EXPECT_LE(q.g0_max, 1e-7 * model_size());
@@ -745,7 +806,7 @@ TEST(Connection, AnEllipticCylindersEndToABentFace) {
   TrimmedPatch sheet_face =
       trim_surface(upper().surface, {{closed_polygon(frame), TrimRole::kIsland}, {circle_curve(Vec2(0, 0.2), 0.7), TrimRole::kLake}}, 1e-9);
   sheet_face.reversed = true;
-  const Connection linked = connect_faces(cylinder, base_face(sheet_face, 1, 8, "sheet"), o);
+  const Connection linked = connect_faces(cylinder, base_face(sheet_face, 1, 8, "sheet"), deforming);
   const Solid shell = connection_shell(linked, wall, 0, sheet_face, 1, 1e-6);
   ASSERT_EQ(shell.patches().size(), 3u);
   std::vector<std::string> open;
@@ -789,6 +850,7 @@ TEST(Connection, AWallsFarEndIsKeptWhereItIsNotAnIsoLine) {
   EXPECT_NEAR(near.polygon.front().y(), top(near.polygon.front().x()), 1e-9);  // the upper end faces the sheet
   ConnectOptions o;
   o.tension = {0.33, 0.33};
+  o.deformation = FaceDeformation::kAlways;  // the oblique end held while the wall deforms
   const Connection c = connect_faces(near, sheet, o);
   EXPECT_LE(c.quality.g0_max, 1e-7 * model_size());
   EXPECT_LE(c.quality.g1_constraint_degrees, 1e-6);
@@ -841,6 +903,7 @@ TEST(Connection, ARationalCylindersQuarterKnotsStaySmooth) {
   const BaseFace cylinder = around(wall, 0.8, 0.03, true);
   ConnectOptions o;
   o.tension = {0.33, 0.33};
+  o.deformation = FaceDeformation::kAlways;
   const Connection c = connect_faces(cylinder, upper(), o);
   EXPECT_LE(c.quality.g0_max, 1e-7 * model_size());
   EXPECT_LE(c.quality.g1_constraint_degrees, 1e-6);
