@@ -5,40 +5,30 @@
 #include <numeric>
 #include <optional>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
+#include <Eigen/SparseCholesky>
 #include <fmt/format.h>
 #include <tbb/parallel_for.h>
 
 #include "base/error.hpp"
-#include "connect/constrained_minimum.hpp"
+#include "connect/block_band_cholesky.hpp"
+#include "connect/folded_ring.hpp"
 
 namespace brep::connect {
 
 namespace {
 
 using geom::Vec3;
+using Sparse = Eigen::SparseMatrix<double>;
 
-// The spring on the rows next to the curves, relative to the energy's mean diagonal: strong
-// enough to keep G1 between the corners near the interpolated tangents, weak enough that the
-// constraints stay well conditioned (1e3 costs a factor 10 in the G1 and C1 residuals).
-constexpr double kCrossTangentHold = 100.0;
-
-// Unknown k = column * inner + (row - 1), inner = rows - 2.
-struct Unknowns {
-  int columns = 0, rows = 0;
-  int inner() const { return rows - 2; }
-  int count() const { return columns * inner(); }
-  int of(int column, int row) const { return (((column % columns) + columns) % columns) * inner() + row - 1; }
-  bool free(int row) const { return row >= 1 && row <= rows - 2; }
-};
-
-// The energy to minimise over the unknowns, 1/2 x^T A x - f^T x. Every blend has the same basis
-// on [0, 1]^2: one local energy matrix (dense, 4 x rows square) added in blend by blend. A is
-// the whole energy's; f takes, for the shape energy, its entries between an unknown and a fixed
-// control point (the fixed rows do not move) and the spring's pull towards x0, and for the
-// displacement energy all of it towards x0. A depends on the layout only, f on the geometry.
+// The energies of one blend over its 4 x rows control points (column by column): every blend
+// has the same basis on [0, 1]^2. `full` is what is minimised; for the shape target the part
+// between an unknown and a curve's point pulls the unknowns (the curves do not move), and the
+// rest (`towards_x0`, the spring) pulls them towards the start; for the displacement target all
+// of it pulls towards the start.
 struct LocalEnergy {
   Eigen::MatrixXd full, shape, towards_x0;
   bool of_shape = false;
@@ -54,85 +44,52 @@ LocalEnergy local_energy(const BlendNet& layout, const EnergyWeights& weights, E
   return out;
 }
 
-Eigen::SparseMatrix<double> energy_matrix(const Unknowns& x, int pieces, const LocalEnergy& e) {
-  const int rows = x.rows, inner = x.inner(), n = x.count();
-  // Unknown (c, r) meets only (c + dc, r') for |dc| <= 3 (a blend spans four columns): its row
-  // of A is a band of 7 x inner slots.
-  const int local = 4 * rows, slots = 7 * inner;
-  std::vector<double> band(static_cast<std::size_t>(n) * static_cast<std::size_t>(slots), 0.0);
-  // The local matrix's entries between free rows, with the blend's column (0 to 3) and row of
-  // the unknown and the band slot each goes to: the same for every blend.
-  struct Entry {
-    int column, row, slot;
-    double value;
-  };
-  std::vector<Entry> entries_of_free;
-  for (int r = 0; r < local; ++r) {
-    if (!x.free(r % rows)) continue;
-    for (int c = 0; c < local; ++c) {
-      if (x.free(c % rows)) {
-        entries_of_free.push_back({r / rows, r % rows - 1, (c / rows - r / rows + 3) * inner + c % rows - 1, e.full(r, c)});
-      }
+// The constraints solved, blend by blend. Blend j spans columns 3j .. 3j + 3 of the ring (3j + 3
+// is blend j + 1's first). Its first column's rows 1 and inner are fixed by G1 (g_j, one per
+// side), its other inner rows follow from C1 (the mean of the columns either side); C1 at rows
+// 1 and inner then fixes column 3j + 1 there (2 g_j less column 3j - 1). What is left, blend j's
+// own unknowns y_j: column 3j + 1 at rows 2 .. inner - 1 and column 3j + 2 at every inner row,
+// 2 inner - 2 of them. Every blend's inner points are then the same linear map of y_j-1, y_j,
+// y_j+1 and of g_j, g_j+1, and the whole energy is one local matrix added around the ring.
+struct BlendLayout {
+  int rows = 0, inner = 0;
+  int own() const { return 2 * inner - 2; }
+  // Blend-local indices: inner point (column c of 4, row l in 1 .. inner); point of the full
+  // local matrix; a curve point (side 0 row 0, side 1 the last row).
+  int free_point(int c, int l) const { return c * inner + l - 1; }
+  int local_point(int c, int l) const { return c * rows + l; }
+  int curve_point(int c, int side) const { return 2 * c + side; }
+  // Owned unknown of column 1 (rows 2 .. inner - 1) or 2 (rows 1 .. inner), of neighbour a (0:
+  // j - 1, 1: j, 2: j + 1).
+  int owned(int a, int column, int l) const { return a * own() + (column == 1 ? l - 2 : inner - 2 + l - 1); }
+  int side_of(int l) const { return l == 1 ? 0 : (l == inner ? 1 : -1); }
+};
+
+// x_f = T y + G g over blend j's 4 x inner points: y the owned unknowns of blends j - 1, j, j + 1,
+// g = (g_j side 0, side 1, g_j+1 side 0, side 1).
+std::pair<Eigen::MatrixXd, Eigen::MatrixXd> blend_map(const BlendLayout& x) {
+  Eigen::MatrixXd t = Eigen::MatrixXd::Zero(4 * x.inner, 3 * x.own()), g = Eigen::MatrixXd::Zero(4 * x.inner, 4);
+  for (int l = 1; l <= x.inner; ++l) {
+    const int side = x.side_of(l);
+    // Column 0 (3j) and 3 (3j + 3): G1 at rows 1 and inner, else the mean either side (C1).
+    if (side >= 0) {
+      g(x.free_point(0, l), side) = 1.0;
+      g(x.free_point(3, l), 2 + side) = 1.0;
+      g(x.free_point(1, l), side) = 2.0;  // column 3j + 1 = 2 g_j - column 3j - 1 (C1)
+      t(x.free_point(1, l), x.owned(0, 2, l)) = -1.0;
+    } else {
+      t(x.free_point(0, l), x.owned(0, 2, l)) = 0.5;
+      t(x.free_point(0, l), x.owned(1, 1, l)) = 0.5;
+      t(x.free_point(3, l), x.owned(1, 2, l)) = 0.5;
+      t(x.free_point(3, l), x.owned(2, 1, l)) = 0.5;
+      t(x.free_point(1, l), x.owned(1, 1, l)) = 1.0;
     }
+    t(x.free_point(2, l), x.owned(1, 2, l)) = 1.0;
   }
-  for (int i = 0; i < pieces; ++i) {
-    std::array<std::size_t, 4> first{};  // each of the blend's columns' first slot
-    for (int c = 0; c < 4; ++c) first[static_cast<std::size_t>(c)] = static_cast<std::size_t>(x.of(3 * i + c, 1)) * slots;
-    for (const Entry& entry : entries_of_free) {
-      band[first[static_cast<std::size_t>(entry.column)] + static_cast<std::size_t>(entry.row * slots + entry.slot)] += entry.value;
-    }
-  }
-  // Column by column (A is symmetric: column k is row k), rows in order: the seven neighbouring
-  // columns sorted by index (they wrap where the ring closes). On a ring of fewer than 7 columns
-  // two of them can be one column: their slots are summed.
-  Eigen::SparseMatrix<double> out(n, n);
-  out.reserve(static_cast<Eigen::Index>(n) * slots);
-  std::array<std::pair<int, int>, 7> neighbours;  // (column, dc + 3)
-  for (int column = 0; column < x.columns; ++column) {
-    for (int dc = -3; dc <= 3; ++dc) neighbours[static_cast<std::size_t>(dc + 3)] = {((column + dc) % x.columns + x.columns) % x.columns, dc + 3};
-    std::sort(neighbours.begin(), neighbours.end());
-    for (int k = column * inner; k < (column + 1) * inner; ++k) {
-      const double* slot = &band[static_cast<std::size_t>(k) * static_cast<std::size_t>(slots)];
-      out.startVec(k);
-      for (std::size_t a = 0; a < neighbours.size(); ++a) {
-        if (a > 0 && neighbours[a].first == neighbours[a - 1].first) continue;
-        for (int row = 0; row < inner; ++row) {
-          double value = 0.0;
-          for (std::size_t b = a; b < neighbours.size() && neighbours[b].first == neighbours[a].first; ++b) {
-            value += slot[neighbours[b].second * inner + row];
-          }
-          if (value != 0.0) out.insertBack(neighbours[a].first * inner + row, k) = value;
-        }
-      }
-    }
-  }
-  out.finalize();
-  return out;
+  return {t, g};
 }
 
-Eigen::MatrixXd energy_linear(const Unknowns& x, const BlendNet& initial, const Eigen::MatrixXd& x0, const LocalEnergy& e) {
-  const int rows = x.rows, local = 4 * rows;
-  Eigen::MatrixXd out = Eigen::MatrixXd::Zero(x.count(), 3);
-  Eigen::MatrixXd moving(local, 3), fixed(local, 3), pull(local, 3);
-  for (int i = 0; i < initial.pieces(); ++i) {
-    for (int r = 0; r < local; ++r) {
-      const int row = r % rows, column = 3 * i + r / rows;
-      moving.row(r) = x.free(row) ? Eigen::RowVector3d(x0.row(x.of(column, row))) : Eigen::RowVector3d::Zero();
-      fixed.row(r) = x.free(row) ? Eigen::RowVector3d::Zero() : Eigen::RowVector3d(initial.at(column, row).transpose());
-    }
-    // Small products, summed coefficient by coefficient (a general product's blocking costs
-    // more than these sizes).
-    pull.noalias() = e.towards_x0.lazyProduct(moving);
-    if (e.of_shape) pull.noalias() -= e.shape.lazyProduct(fixed);
-    for (int r = 0; r < local; ++r) {
-      if (x.free(r % rows)) out.row(x.of(3 * i + r / rows, r % rows)) += pull.row(r);
-    }
-  }
-  return out;
-}
-
-// What a constraint is (named only when one fails: thousands of names formatted would cost
-// more than the solve's checks).
+// What a constraint is (named only when one fails).
 struct Condition {
   bool c1;
   int piece_or_side, row;  // C1: blend j and row l; G1: face side
@@ -166,69 +123,108 @@ double shape_energy(const BlendNet& net, const EnergyWeights& weights) {
 
 struct BlendSystem::Impl {
   int pieces = 0, spans_v = 0;
-  Unknowns x;
-  LocalEnergy local;
-  double hold = 0.0;
-  std::vector<int> held;
-  std::vector<double> g1_at;
-  std::vector<Condition> conditions;  // C1 rows, then G1 rows (g1_at by side)
-  std::optional<PreparedMinimum> prepared;  // over the energy, the hold included
+  BlendLayout x;
+  Eigen::MatrixXd t, g;   // blend_map
+  Eigen::MatrixXd a_ff;   // the energy over a blend's inner points (the displacement's energy)
+  // A blend's share of the right-hand side over y_j-1, y_j, y_j+1: from its inner points' start,
+  // its curve points, its G1 values.
+  Eigen::MatrixXd from_start, from_curves, from_g1;
+  std::optional<BlockBandCholesky> factor;  // over y in folded order (folded_ring.hpp), two blends a block
 
-  std::string name(int r) const {
-    const Condition& c = conditions[static_cast<std::size_t>(r)];
+  int unknown(int blend, int k) const { return folded_position(((blend % pieces) + pieces) % pieces, pieces) * x.own() + k; }
+  std::string name(const Condition& c) const {
     return c.c1 ? fmt::format("interior C1 between blends {} and {} at row {}", (c.piece_or_side + pieces - 1) % pieces,
                               c.piece_or_side, c.row)
                 : fmt::format("G1 to face {} at t = {:.4g}", c.piece_or_side, c.t);
   }
 };
 
-BlendSystem::BlendSystem(int segments, int spans_v, const EnergyWeights& weights, EnergyTarget target)
+BlendSystem::BlendSystem(int segments, int spans_v, const EnergyWeights& weights, EnergyTarget target, double hold_factor)
     : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
   const BlendNet layout(kBlendsPerSegment * segments, spans_v);
   m.pieces = layout.pieces();
   m.spans_v = spans_v;
-  m.x = Unknowns{layout.columns(), layout.rows()};
-  const Unknowns& x = m.x;
-  m.local = local_energy(layout, weights, target);
-  Eigen::SparseMatrix<double> a = energy_matrix(x, m.pieces, m.local);
-  // The rows next to the curves held to the start's (the faces' cross tangents, interpolated
-  // through four points per blend) by a spring kCrossTangentHold times the energy's mean
-  // diagonal: G1 is exact only at the blends' corners, and the energy alone bends the cross
-  // tangent away between them (0.08 degrees on the example, 0.0006 with the spring).
-  m.hold = kCrossTangentHold * a.diagonal().sum() / static_cast<double>(a.rows());
-  for (int c = 0; c < x.columns; ++c) {
-    for (int l : {1, x.inner()}) m.held.push_back(x.of(c, l));
-  }
-  for (int k : m.held) a.coeffRef(k, k) += m.hold;
-
-  std::vector<Eigen::Triplet<double>> t;
-  auto add = [&](std::initializer_list<std::pair<int, double>> terms, const Condition& condition) {
-    for (auto [k, coefficient] : terms) t.emplace_back(static_cast<int>(m.conditions.size()), k, coefficient);
-    m.conditions.push_back(condition);
-  };
-  for (int j = 0; j < m.pieces; ++j) {
-    const int c = 3 * j;
-    for (int l = 1; l <= x.inner(); ++l) {
-      add({{x.of(c - 1, l), 1.0}, {x.of(c + 1, l), 1.0}, {x.of(c, l), -2.0}}, {.c1 = true, .piece_or_side = j, .row = l, .t = 0.0});
+  m.x = BlendLayout{layout.rows(), layout.rows() - 2};
+  const BlendLayout& x = m.x;
+  const LocalEnergy e = local_energy(layout, weights, target);
+  const int n_free = 4 * x.inner;
+  Eigen::MatrixXd a_ff(n_free, n_free), w_ff(n_free, n_free), s_fc = Eigen::MatrixXd::Zero(n_free, 8);
+  for (int c = 0; c < 4; ++c) {
+    for (int l = 1; l <= x.inner; ++l) {
+      const int i = x.free_point(c, l), li = x.local_point(c, l);
+      for (int d = 0; d < 4; ++d) {
+        for (int k = 1; k <= x.inner; ++k) {
+          a_ff(i, x.free_point(d, k)) = e.full(li, x.local_point(d, k));
+          w_ff(i, x.free_point(d, k)) = e.towards_x0(li, x.local_point(d, k));
+        }
+        if (e.of_shape) {
+          for (int side = 0; side < 2; ++side) s_fc(i, x.curve_point(d, side)) = e.shape(li, x.local_point(d, side == 0 ? 0 : x.rows - 1));
+        }
+      }
     }
   }
-  // G1 where the seed puts it: at the images of the boundary control points of every segment's
-  // blend, u = 0, 1/3, 2/3 of segment i (its end is the next one's start): the first column of
-  // each of its three blends.
-  m.g1_at = g1_constraint_parameters(segments);
-  for (std::size_t k = 0; k < m.g1_at.size(); ++k) {
-    for (int side = 0; side < 2; ++side) {
-      const int row = side == 0 ? 1 : x.rows - 2;
-      add({{x.of(3 * static_cast<int>(k), row), 1.0}}, {.c1 = false, .piece_or_side = side, .row = row, .t = m.g1_at[k]});
+  m.a_ff = a_ff;
+  // The rows next to the curves held to the start's (kCrossTangentHold), by a spring relative to
+  // the energy's mean diagonal over every inner point of the ring. A blend holds its columns 1
+  // and 2 (column 0 is fixed there by G1).
+  const double hold = hold_factor * a_ff.diagonal().sum() / (3.0 * x.inner);
+  Eigen::MatrixXd held = Eigen::MatrixXd::Zero(n_free, n_free);
+  for (int c : {1, 2}) {
+    for (int l : {1, x.inner}) held(x.free_point(c, l), x.free_point(c, l)) = hold;
+  }
+  std::tie(m.t, m.g) = blend_map(x);
+  const Eigen::MatrixXd tt = m.t.transpose();
+  m.from_start = tt * (w_ff + held);
+  m.from_curves = tt * s_fc;
+  m.from_g1 = tt * (a_ff + held) * m.g;
+  const Eigen::MatrixXd k_local = tt * (a_ff + held) * m.t;
+  // The ring's matrix: blend j adds k_local's blocks (a, b) at blends (j - 1 + a, j - 1 + b), so
+  // the block between blends i and i + d is the sum of those with b - a = d, the same all round.
+  const int own = x.own();
+  std::array<Eigen::MatrixXd, 5> band;  // d = -2 .. 2
+  for (int d = -2; d <= 2; ++d) {
+    Eigen::MatrixXd& b = band[static_cast<std::size_t>(d + 2)];
+    b = Eigen::MatrixXd::Zero(own, own);
+    for (int a = 0; a < 3; ++a) {
+      if (a + d >= 0 && a + d < 3) b += k_local.block(a * own, (a + d) * own, own, own);
     }
   }
-  Eigen::SparseMatrix<double> b(static_cast<Eigen::Index>(m.conditions.size()), x.count());
-  b.setFromTriplets(t.begin(), t.end());
-  // Per segment and outer inner row: 9 unknowns against 3 G1 and 3 C1 rows (three blends per
-  // segment); independent for any curves, so the dense rank test is skipped and the residual
-  // check of every solve stands guard.
-  m.prepared.emplace(std::move(a), std::move(b), ConstraintTolerances{.dependence = 0.0, .residual = 1e-9});
+  // Column block by column block in folded order, the lower triangle; on a ring of fewer than
+  // five blends some of the five neighbours are one blend and their blocks are summed.
+  const int n = m.pieces * own;
+  Sparse k(n, n);
+  k.reserve(static_cast<Eigen::Index>(n) * 5 * own);
+  std::vector<int> blend_at(static_cast<std::size_t>(m.pieces));
+  for (int j = 0; j < m.pieces; ++j) blend_at[static_cast<std::size_t>(folded_position(j, m.pieces))] = j;
+  std::array<std::pair<int, int>, 5> rows_of;  // (folded position of the row block, d)
+  for (int p = 0; p < m.pieces; ++p) {
+    const int j = blend_at[static_cast<std::size_t>(p)];
+    // Row block i = j + e holds K(i, j), the block of d = j - i = -e.
+    for (int e2 = -2; e2 <= 2; ++e2) rows_of[static_cast<std::size_t>(e2 + 2)] = {m.unknown(j + e2, 0) / own, -e2};
+    std::sort(rows_of.begin(), rows_of.end());
+    for (int col = 0; col < own; ++col) {
+      k.startVec(p * own + col);
+      for (std::size_t r = 0; r < rows_of.size(); ++r) {
+        if (r > 0 && rows_of[r].first == rows_of[r - 1].first) continue;
+        if (rows_of[r].first < p) continue;  // the upper triangle
+        for (int row = 0; row < own; ++row) {
+          if (rows_of[r].first == p && row < col) continue;
+          double value = 0.0;
+          for (std::size_t q = r; q < rows_of.size() && rows_of[q].first == rows_of[r].first; ++q) {
+            value += band[static_cast<std::size_t>(rows_of[q].second + 2)](row, col);
+          }
+          if (value != 0.0) k.insertBack(rows_of[r].first * own + row, p * own + col) = value;
+        }
+      }
+    }
+  }
+  k.finalize();
+  m.factor.emplace(k, folded_pair_sizes(m.pieces, own));
+  if (!m.factor->ok()) {
+    throw Error(ErrorCode::kSingular,
+                fmt::format("blend optimisation: the energy is singular on the {} unknowns the constraints leave free", n));
+  }
 }
 
 BlendSystem::~BlendSystem() = default;
@@ -241,7 +237,7 @@ int BlendSystem::spans_v() const { return impl_->spans_v; }
 OptimizedBlends BlendSystem::optimize(const BlendNet& initial, const ConnectionCurves& curves,
                                       const std::array<geom::NurbsSurface, 2>& bases, const Tension& tension) const {
   const Impl& m = *impl_;
-  const Unknowns& x = m.x;
+  const BlendLayout& x = m.x;
   if (initial.pieces() != m.pieces || initial.spans_v() != m.spans_v || curves.segments * kBlendsPerSegment != m.pieces) {
     throw Error(ErrorCode::kInvalidArgument,
                 fmt::format("blend optimisation: a system for {} blends of {} spans given {} blends of {} spans on {} segments",
@@ -250,48 +246,80 @@ OptimizedBlends BlendSystem::optimize(const BlendNet& initial, const ConnectionC
   BlendNet start = initial;
   const BlendThirds thirds = blend_thirds(curves, bases);
   set_boundary_tangents(start, thirds, tension);
-  Eigen::MatrixXd x0(x.count(), 3);
-  for (int c = 0; c < x.columns; ++c) {
-    for (int l = 1; l <= x.inner(); ++l) x0.row(x.of(c, l)) = start.at(c, l).transpose();
-  }
-  Eigen::MatrixXd f = energy_linear(x, initial, x0, m.local);
-  for (int k : m.held) f.row(k) += m.hold * x0.row(k);
-  // The constraints' right-hand sides, in their rows' order: C1 rows zero, then G1.
-  Eigen::MatrixXd b = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(m.conditions.size()), 3);
-  const double across = 3.0 * initial.spans_v();  // d/dv at v = 0 is 3 spans_v (Q1 - Q0)
-  Eigen::Index r = static_cast<Eigen::Index>(m.pieces) * x.inner();
-  for (std::size_t k = 0; k < m.g1_at.size(); ++k) {
-    for (int side = 0; side < 2; ++side, ++r) {
-      const int edge = side == 0 ? 0 : x.rows - 1;
-      // g1_at[k] = k / 3: the thirds' 3k-th.
-      const Vec3& v = thirds.derivatives[static_cast<std::size_t>(side)][3 * k];
+  // G1 (eq. 18-19): blend j's first column next to each curve, the curve's point plus the
+  // tension's share of the face's outward derivative there (d/dv at v = 0 is 3 spans (Q1 - Q0)).
+  const double across = 3.0 * initial.spans_v();
+  std::array<Eigen::MatrixXd, 2> g1{Eigen::MatrixXd(m.pieces, 3), Eigen::MatrixXd(m.pieces, 3)};
+  for (int j = 0; j < m.pieces; ++j) {
+    for (int side = 0; side < 2; ++side) {
+      const Vec3& v = thirds.derivatives[static_cast<std::size_t>(side)][static_cast<std::size_t>(3 * j)];
       const double w = side == 0 ? tension.w1 : tension.w2;
-      b.row(r) = (initial.at(3 * static_cast<int>(k), edge) + w / across * v).transpose();
+      g1[static_cast<std::size_t>(side)].row(j) = (initial.at(3 * j, side == 0 ? 0 : x.rows - 1) + w / across * v).transpose();
     }
   }
-  // The coordinates are independent: each solved, and its displacement's energy taken, on its
-  // own thread (the prepared system is only read).
-  std::array<ConstrainedSolution, 3> solved;
-  std::array<double, 3> energy{};
-  tbb::parallel_for(0, 3, [&](int c) {
-    const std::size_t k = static_cast<std::size_t>(c);
-    solved[k] = m.prepared->solve(f.col(c), b.col(c), [&](int row) { return m.name(row); });
-    energy[k] = thin_plate_energy(m.prepared->energy(), solved[k].x - x0.col(c));
-  });
-  Eigen::MatrixXd optimal(x0.rows(), 3);
-  double residual = 0.0;
-  for (int c = 0; c < 3; ++c) {
-    optimal.col(c) = solved[static_cast<std::size_t>(c)].x.col(0);
-    residual = std::max(residual, solved[static_cast<std::size_t>(c)].residual);
+  auto inner_points = [&](const BlendNet& net, int j) {
+    Eigen::MatrixXd q(4 * x.inner, 3);
+    for (int c = 0; c < 4; ++c) {
+      for (int l = 1; l <= x.inner; ++l) q.row(x.free_point(c, l)) = net.at(3 * j + c, l).transpose();
+    }
+    return q;
+  };
+  auto g1_of = [&](int j) {
+    Eigen::MatrixXd g(4, 3);
+    for (int k = 0; k < 4; ++k) g.row(k) = g1[static_cast<std::size_t>(k % 2)].row((j + k / 2) % m.pieces);
+    return g;
+  };
+  // The right-hand side, blend by blend.
+  const int own = x.own();
+  Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(m.pieces) * own, 3);
+  Eigen::MatrixXd curve(8, 3);
+  for (int j = 0; j < m.pieces; ++j) {
+    for (int c = 0; c < 4; ++c) {
+      for (int side = 0; side < 2; ++side) curve.row(x.curve_point(c, side)) = initial.at(3 * j + c, side == 0 ? 0 : x.rows - 1).transpose();
+    }
+    const Eigen::MatrixXd share = m.from_start * inner_points(start, j) - m.from_curves * curve - m.from_g1 * g1_of(j);
+    for (int a = 0; a < 3; ++a) rhs.middleRows(m.unknown(j - 1 + a, 0), own) += share.middleRows(a * own, own);
   }
-  // The displacement's energy, the hold left out.
-  const Eigen::MatrixXd moved = optimal - x0;
-  double held_energy = 0.0;
-  for (int k : m.held) held_energy += 0.5 * m.hold * moved.row(k).squaredNorm();
-  OptimizedBlends out{.net = initial, .energy = energy[0] + energy[1] + energy[2] - held_energy,
-                      .unknowns = x.count(), .constraints = static_cast<int>(m.conditions.size()), .residual = residual};
-  for (int c = 0; c < x.columns; ++c) {
-    for (int l = 1; l <= x.inner(); ++l) out.net.at(c, l) = optimal.row(x.of(c, l)).transpose();
+  // The coordinates are independent: each solved on its own thread (the factor is only read).
+  const Eigen::MatrixXd y = m.factor->solve(rhs);
+  if (!y.allFinite()) throw Error(ErrorCode::kSingular, "blend optimisation: the solve on the free unknowns failed");
+  OptimizedBlends out{.net = initial, .energy = 0.0, .unknowns = 3 * m.pieces * x.inner,
+                      .constraints = m.pieces * (x.inner + 2), .residual = 0.0};
+  Eigen::MatrixXd around(3 * own, 3);
+  for (int j = 0; j < m.pieces; ++j) {
+    for (int a = 0; a < 3; ++a) around.middleRows(a * own, own) = y.middleRows(m.unknown(j - 1 + a, 0), own);
+    const Eigen::MatrixXd q = m.t * around + m.g * g1_of(j);
+    for (int c = 0; c < 3; ++c) {
+      for (int l = 1; l <= x.inner; ++l) out.net.at(3 * j + c, l) = q.row(x.free_point(c, l)).transpose();
+    }
+  }
+  // Every constraint checked on the net itself, and the displacement's energy, blend by blend.
+  double scale = 1.0;
+  for (const Eigen::MatrixXd& g : g1) scale = std::max(scale, g.cwiseAbs().maxCoeff());
+  std::optional<Condition> worst;
+  auto check = [&](double off, const Condition& c) {
+    if (off > out.residual) {
+      out.residual = off;
+      worst = c;
+    }
+  };
+  for (int j = 0; j < m.pieces; ++j) {
+    const int c = 3 * j;
+    for (int l = 1; l <= x.inner; ++l) {
+      const Vec3 jump = out.net.at((c + 3 * m.pieces - 1) % (3 * m.pieces), l) + out.net.at(c + 1, l) - 2.0 * out.net.at(c, l);
+      check(jump.cwiseAbs().maxCoeff(), {.c1 = true, .piece_or_side = j, .row = l, .t = 0.0});
+    }
+    for (int side = 0; side < 2; ++side) {
+      const Vec3 off = out.net.at(c, side == 0 ? 1 : x.inner) - g1[static_cast<std::size_t>(side)].row(j).transpose();
+      check(off.cwiseAbs().maxCoeff(), {.c1 = false, .piece_or_side = side, .row = 0, .t = j / 3.0});
+    }
+    const Eigen::MatrixXd d = inner_points(out.net, j) - inner_points(start, j);
+    out.energy += 0.5 * (d.transpose() * m.a_ff * d).trace();
+  }
+  constexpr double kResidual = 1e-9;  // relative to max(1, |b|)
+  if (worst && out.residual > kResidual * scale) {
+    throw Error(ErrorCode::kSingular, fmt::format("blend optimisation: constraints are inconsistent: {} is off by {:.3g}",
+                                                  m.name(*worst), out.residual));
   }
   return out;
 }

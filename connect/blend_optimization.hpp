@@ -41,15 +41,26 @@ struct OptimizedBlends {
 // tangents exactly there too, so that G1 is exact at them.
 std::vector<double> g1_constraint_parameters(int segments);
 
-// The optimisation's system before any geometry: the energy over the inner rows' control
-// points, the constraints' pattern, and (where they can be eliminated, as the connection's G1
-// and C1 rows can) the energy on what they leave free factored. It depends
-// only on the number of segments, the spans across, the weights and the target, so that
-// connect_faces sets it up while the faces deform. Throws brep::Error when the energy is singular
-// there.
+// The spring on the rows next to the curves, relative to the energy's mean diagonal: strong
+// enough to keep G1 between the corners near the interpolated tangents (the faces' cross
+// tangents through four points per blend; the energy alone bends them away between the G1
+// points, 0.08 degrees on the example against 0.0006 with it), weak enough that the constraints
+// stay well conditioned (1e3 costs a factor 10 in the G1 and C1 residuals).
+constexpr double kCrossTangentHold = 100.0;
+
+// The optimisation's system before any geometry. The constraints are solved by construction
+// (the null-space method): blend j's first column is fixed by G1 next to the curves and follows
+// its neighbours (C1) between, C1 then fixes its second column next to the curves, and the rest
+// of its second and third columns are free. Every blend's points are then the same linear map
+// of its own free unknowns and its neighbours', the energy one local matrix added around the
+// ring, and its factor a band (the ring folded, folded_ring.hpp). It depends only on the number
+// of segments, the spans across, the weights and the target, so that connect_faces sets it up
+// while the curves are fitted to the faces. Throws brep::Error when the energy is singular there.
 class BlendSystem {
  public:
-  BlendSystem(int segments, int spans_v, const EnergyWeights& weights, EnergyTarget target);
+  // `hold_factor`: the spring on the rows next to the curves, times the energy's mean diagonal.
+  BlendSystem(int segments, int spans_v, const EnergyWeights& weights, EnergyTarget target,
+              double hold_factor = kCrossTangentHold);
   ~BlendSystem();
   BlendSystem(BlendSystem&&) noexcept;
   BlendSystem& operator=(BlendSystem&&) noexcept;  // a moved-from one is not to be used
@@ -58,7 +69,8 @@ class BlendSystem {
   int spans_v() const;
 
   // `initial` from initial_blends on the curves and bases, with as many segments and spans as
-  // the system. Throws brep::Error when the constraints cannot be met or the sizes differ.
+  // the system. Every constraint is checked on the result. Throws brep::Error when one is not met
+  // (naming it) or the sizes differ.
   OptimizedBlends optimize(const BlendNet& initial, const ConnectionCurves& curves,
                            const std::array<geom::NurbsSurface, 2>& bases, const Tension& tension) const;
 

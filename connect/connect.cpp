@@ -197,19 +197,19 @@ Connection connect_faces(const BaseFace& a, const BaseFace& b, const ConnectOpti
   auto deform_and_true_up = [&](std::size_t k, const BaseFace& f, std::optional<DeformedBase>& out) {
     const CurveOnBase& c = curves.base[k];
     if (options.deformation == FaceDeformation::kWhereNeeded) {
-      geom::NurbsCurve3 fit = curve_fit_to_face(c, f.surface, curves.segments);
-      const double gap = fit_gap(fit, c, f.surface, curves.segments, kSamplesPerBlend);
-      if (gap <= tolerance) {
-        out = DeformedBase{.surface = f.surface, .gap = gap, .deformed = false};
-        trued[k] = std::move(fit);
+      FittedCurve fit = curve_fit_to_face(c, f.surface, curves.segments);
+      if (fit.gap <= tolerance) {
+        out = DeformedBase{.surface = f.surface, .gap = fit.gap, .deformed = false};
+        trued[k] = std::move(fit.curve);
         return;
       }
     }
     DeformationOptions o{.weights = options.weights, .tolerance = tolerance, .period_u = f.period_u, .held = f.held};
     for (int round = 0; round <= kDeformationTightenings; ++round, o.tolerance *= kTightening) {
       out = deform_to_contain(f.surface, c.curve, c.domain_curve, o);
-      trued[k] = curve_fit_to_face(c, out->surface, curves.segments);
-      if (fit_gap(*trued[k], c, out->surface, curves.segments, kSamplesPerBlend) <= tolerance) return;
+      FittedCurve fit = curve_fit_to_face(c, out->surface, curves.segments);
+      trued[k] = std::move(fit.curve);
+      if (fit.gap <= tolerance) return;
     }
   };
   // The system first: it takes longest, and on two threads the faces take turns beside it.

@@ -24,8 +24,7 @@ struct ConnectionQuality {
 };
 
 // Points per blend at which measure_connection takes the gap and the normals' angle along the
-// curves (and connect_faces checks a fitted curve's gap, curve_fit_to_face.hpp, at the same
-// points).
+// curves (curve_fit_to_face fits the curves to the faces at the same points).
 constexpr int kSamplesPerBlend = 16;
 
 // `bases`: the (deformed) base surfaces the curves lie on.

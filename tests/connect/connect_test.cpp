@@ -352,7 +352,8 @@ TEST(CurveFitToFace, TheTruedCurveHoldsItsFaceAndLiesInItsTangentPlaneAtTheG1Poi
   for (int k = 0; k < 2; ++k) {
     const CurveOnBase& b = c.base[static_cast<std::size_t>(k)];
     const NurbsSurface s = deform_to_contain(k == 0 ? lower().surface : upper().surface, b.curve, b.domain_curve, {}).surface;
-    const geom::NurbsCurve3 fitted = curve_fit_to_face(b, s, c.segments);
+    const FittedCurve fit = curve_fit_to_face(b, s, c.segments);
+    const geom::NurbsCurve3& fitted = fit.curve;
     ASSERT_EQ(fitted.size(), 3 * kBlendsPerSegment * c.segments + 1);
     // Off the tangent plane: the deformed curve by about 1e-5 rad, the trued one by rounding.
     auto off_plane = [&](const geom::NurbsCurve3& curve, double t) {
@@ -365,14 +366,20 @@ TEST(CurveFitToFace, TheTruedCurveHoldsItsFaceAndLiesInItsTangentPlaneAtTheG1Poi
       deformed = std::max(deformed, off_plane(b.curve, t));
       trued = std::max(trued, off_plane(fitted, t));
     }
-    for (int j = 0; j <= 50 * c.segments; ++j) {
-      const double t = j / 50.0;
+    // At the fitted points (where the connection's G0 is measured) and at as many between them.
+    double between = 0.0;
+    const int per_segment = 2 * kSamplesPerBlend * kBlendsPerSegment;
+    for (int j = 0; j <= per_segment * c.segments; ++j) {
+      const double t = static_cast<double>(j) / per_segment;
       const Vec2 uv = b.domain_curve.evaluate(t);
-      gap = std::max(gap, (fitted.evaluate(t) - s.evaluate(uv.x(), uv.y())).norm());
+      double& g = j % 2 == 0 ? gap : between;
+      g = std::max(g, (fitted.evaluate(t) - s.evaluate(uv.x(), uv.y())).norm());
     }
+    EXPECT_LE(between, 1e-7) << "face " << k;
     EXPECT_GT(deformed, 1e-7) << "face " << k;
     EXPECT_LE(trued, 1e-12) << "face " << k;
     EXPECT_LE(gap, 1e-7) << "face " << k;
+    EXPECT_NEAR(fit.gap, gap, 1e-12) << "face " << k;  // its own figure
     // C1 with equal spans at every joint: the blends built on it can meet C1 along it.
     for (int j = 1; j < kBlendsPerSegment * c.segments; ++j) {
       const Vec3 in = fitted.control_point(3 * j) - fitted.control_point(3 * j - 1);
@@ -603,8 +610,7 @@ TEST(Connection, AFaceIsDeformedOnlyWhereItsFittedCurveMissesIt) {
   std::array<double, 2> missed{};
   for (std::size_t k = 0; k < 2; ++k) {
     const NurbsSurface& face = (k == 0 ? lower() : upper()).surface;
-    missed[k] = fit_gap(curve_fit_to_face(curves.base[k], face, curves.segments), curves.base[k], face, curves.segments,
-                        kSamplesPerBlend);
+    missed[k] = curve_fit_to_face(curves.base[k], face, curves.segments).gap;
   }
   EXPECT_GT(missed[0], target);
   EXPECT_LE(missed[1], target);
@@ -664,6 +670,73 @@ TEST(BlendSystem, SetUpOnceItServesEveryTensionOnTheSameSegments) {
   EXPECT_THROW(system.optimize(initial_blends(c, bases, {}, 3), c, bases, {}), Error);
 }
 
+// The system solves its constraints by construction; the general constrained solver
+// (constrained_minimum) given the seed's problem as it states it (the net's thin-plate energy of
+// the displacement from the start, the G1 and C1 rows) finds the same net. Without the hold on
+// the rows next to the curves, which the seed does not have.
+TEST(BlendSystem, FindsTheGeneralSolversConstrainedMinimum) {
+  const ConnectionCurves c = connection_curves(lower(), upper(), {.eps = 0.5});
+  const std::array<NurbsSurface, 2> bases{lower().surface, upper().surface};
+  const EnergyWeights w;
+  const Tension t{0.4, 0.7};
+  const int spans = 2;
+  const BlendNet initial = initial_blends(c, bases, t, spans);
+  const OptimizedBlends found = BlendSystem(c.segments, spans, w, EnergyTarget::kDisplacement, 0.0).optimize(initial, c, bases, t);
+  BlendNet start = initial;
+  set_boundary_tangents(start, blend_thirds(c, bases), t);
+  const int rows = initial.rows(), inner = rows - 2, columns = initial.columns();
+  auto unknown = [&](int col, int l) { return ((col % columns + columns) % columns) * inner + l - 1; };
+  const int n = columns * inner;
+  // The energy: every blend's own (the same basis), over the inner rows.
+  const Eigen::MatrixXd local = Eigen::MatrixXd(thin_plate_matrix(initial.piece(0), w));
+  std::vector<Eigen::Triplet<double>> energy;
+  for (int j = 0; j < initial.pieces(); ++j) {
+    for (int r = 0; r < 4 * rows; ++r) {
+      for (int q = 0; q < 4 * rows; ++q) {
+        if (r % rows == 0 || r % rows == rows - 1 || q % rows == 0 || q % rows == rows - 1) continue;
+        energy.emplace_back(unknown(3 * j + r / rows, r % rows), unknown(3 * j + q / rows, q % rows), local(r, q));
+      }
+    }
+  }
+  Eigen::SparseMatrix<double> a(n, n);
+  a.setFromTriplets(energy.begin(), energy.end());
+  Eigen::MatrixXd x0(n, 3);
+  for (int col = 0; col < columns; ++col) {
+    for (int l = 1; l <= inner; ++l) x0.row(unknown(col, l)) = start.at(col, l).transpose();
+  }
+  // C1 across every blend boundary, row by row (eq. 13); G1 at every blend's first column (eq. 18-19).
+  std::vector<Eigen::Triplet<double>> rows_of_b;
+  std::vector<Eigen::RowVector3d> rhs;
+  for (int j = 0; j < initial.pieces(); ++j) {
+    for (int l = 1; l <= inner; ++l) {
+      const int r = static_cast<int>(rhs.size());
+      rows_of_b.emplace_back(r, unknown(3 * j - 1, l), 1.0);
+      rows_of_b.emplace_back(r, unknown(3 * j + 1, l), 1.0);
+      rows_of_b.emplace_back(r, unknown(3 * j, l), -2.0);
+      rhs.push_back(Eigen::RowVector3d::Zero());
+    }
+    for (int side = 0; side < 2; ++side) {
+      const Vec3 v = outward_derivative(bases[static_cast<std::size_t>(side)], c.base[static_cast<std::size_t>(side)], j / 3.0);
+      const Vec3 g = initial.at(3 * j, side == 0 ? 0 : rows - 1) + (side == 0 ? t.w1 : t.w2) / (3.0 * spans) * v;
+      rows_of_b.emplace_back(static_cast<int>(rhs.size()), unknown(3 * j, side == 0 ? 1 : inner), 1.0);
+      rhs.push_back(g.transpose());
+    }
+  }
+  Eigen::SparseMatrix<double> b(static_cast<int>(rhs.size()), n);
+  b.setFromTriplets(rows_of_b.begin(), rows_of_b.end());
+  Eigen::MatrixXd b_values(static_cast<int>(rhs.size()), 3);
+  for (std::size_t r = 0; r < rhs.size(); ++r) b_values.row(static_cast<Eigen::Index>(r)) = rhs[r];
+  const ConstrainedSolution general =
+      constrained_minimum(a, x0, b, b_values, {}, [](int r) { return "constraint " + std::to_string(r); });
+  double off = 0.0;
+  for (int col = 0; col < columns; ++col) {
+    for (int l = 1; l <= inner; ++l) off = std::max(off, (found.net.at(col, l) - general.x.row(unknown(col, l)).transpose()).norm());
+  }
+  EXPECT_LE(off, 1e-9) << "of " << n << " unknowns";
+  EXPECT_EQ(general.dropped, 0);
+  EXPECT_NEAR(found.energy, thin_plate_energy(a, general.x - x0), 1e-9 * found.energy);
+}
+
 TEST(Connection, TensionScalesTheCrossTangentsAndTheGuidelineWarns) {
   ConnectOptions o;
   o.tension = {0.1, 0.1};
@@ -711,7 +784,9 @@ TEST(Connection, TheShellIsLinkedAndOpenOnlyAtTheFacesOuterLoops) {
     // The outer frames, where the faces would meet their neighbours, did not move.
     for (std::size_t k = 0; k < 2; ++k) {
       EXPECT_EQ(c.bases[k].deformed, mode == FaceDeformation::kAlways) << what << ", face " << k;
-      if (mode == FaceDeformation::kAlways) EXPECT_GT(c.bases[k].displacement, 1e-6) << "face " << k;
+      if (mode == FaceDeformation::kAlways) {
+        EXPECT_GT(c.bases[k].displacement, 1e-6) << "face " << k;
+      }
       EXPECT_LE(c.bases[k].held_displacement, 1e-12) << what << ", face " << k;
     }
   }
