@@ -2,9 +2,9 @@
 // same two connection curves (BRepOffsetAPI_ThruSections) and OCCT's filling of every four-sided
 // patch between them with G1 constraints to the base faces (BRepOffsetAPI_MakeFilling), on the
 // example faces (examples/data/connect_*.btx). G0 and G1 by the engine's measure (measure_contact)
-// on every result. Engine times on one thread and on all cores (the two faces are deformed in
+// on every result. Engine times on one thread and on all cores (the two faces are fitted in
 // parallel), OCCT's single-threaded; medians. The loft is also given the time the engine took to
-// make what it lofts (the curves on the deformed faces). Run: connect_bench [DATA_DIR]
+// make what it lofts (the curves fitted to the faces). Run: connect_bench [DATA_DIR]
 
 #include <chrono>
 #include <string>
@@ -171,7 +171,7 @@ int main(int argc, char** argv) {
   const connect::Connection hermite = connect::connect_faces(ba, bb, hermite_options);
   // A run's construction time: its steps without the quality measure (OCCT's constructions are
   // timed without measuring themselves).
-  auto construction = [](const connect::StepTimes& t) { return t.curves + t.deformation + t.blends + t.optimisation; };
+  auto construction = [](const connect::StepTimes& t) { return t.curves + t.fitting + t.blends + t.optimisation; };
   // Medians of the whole construction and of its steps, on `threads` threads.
   auto timed = [&](const connect::ConnectOptions& options, int threads) {
     const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
@@ -185,6 +185,11 @@ int main(int argc, char** argv) {
   const auto [t_method_1, steps_1] = timed({}, 1);
   const auto [t_hermite_1, hermite_steps_1] = timed(hermite_options, 1);
   const auto [t_hermite, hermite_steps] = timed(hermite_options, 2);
+  // As the seed has it: both faces deformed to hold the curves of step 1 first.
+  connect::ConnectOptions deforming;
+  deforming.deformation = connect::FaceDeformation::kAlways;
+  const connect::Connection deformed = connect::connect_faces(ba, bb, deforming);
+  const connect::StepTimes deformed_steps = timed(deforming, 2).second;
   const std::array<geom::NurbsSurface, 2> bases{method.bases[0].surface, method.bases[1].surface};
 
   std::vector<geom::NurbsSurface> lofted;
@@ -204,7 +209,7 @@ int main(int argc, char** argv) {
   const double t_fill = seconds_of([&] { filled = fillings(method, &failed); }, 1);
 
   const double size = connect::connection_size(raw);  // the G0 target is 1e-7 of it
-  fmt::print("{} aligned segments; engine times include building and aligning the curves and deforming the faces; "
+  fmt::print("{} aligned segments; engine times include building, aligning and fitting the curves to the faces; "
              "model size {:.3g}, G0 target {:.2g}\n",
              method.curves.segments, size, 1e-7 * size);
   fmt::print("{:<44} {:>10} {:>12} {:>12} {:>12} {:>12} {:>14}\n", "construction", "seconds", "G0 max", "G0 rms",
@@ -216,14 +221,16 @@ int main(int argc, char** argv) {
   row("engine: the method (w = 0.5), 2 threads", t_method, method_contact, method.quality.energy);
   row("engine: the method, unmeasured, 1 thread", construction(steps_1), method_contact, method.quality.energy);
   row("engine: the method, unmeasured, 2 threads", construction(steps), method_contact, method.quality.energy);
+  row("engine: the method, faces deformed, unmeasured, 2 t.", construction(deformed_steps),
+      connect::measure_contact({deformed.surface}, deformed.curves, {deformed.bases[0].surface, deformed.bases[1].surface}),
+      deformed.quality.energy);
   row("engine: Hermite blending, 1 thread", t_hermite_1, hermite_contact, hermite.quality.energy);
   row("engine: Hermite blending, 2 threads", t_hermite, hermite_contact, hermite.quality.energy);
   row("OCCT ThruSections (loft)", t_loft, loft_contact, shape_energy_of(lofted));
-  // The method's deformation step also sets up its optimisation: the Hermite run's is the
-  // deformation alone.
-  row("OCCT loft + the engine's curves it lofts, 1 t.", t_loft + hermite_steps_1.curves + hermite_steps_1.deformation, loft_contact,
+  // The method's fitting step also sets up its optimisation: the Hermite run's is the fit alone.
+  row("OCCT loft + the engine's curves it lofts, 1 t.", t_loft + hermite_steps_1.curves + hermite_steps_1.fitting, loft_contact,
       shape_energy_of(lofted));
-  row("OCCT loft + the engine's curves it lofts, 2 t.", t_loft + hermite_steps.curves + hermite_steps.deformation, loft_contact,
+  row("OCCT loft + the engine's curves it lofts, 2 t.", t_loft + hermite_steps.curves + hermite_steps.fitting, loft_contact,
       shape_energy_of(lofted));
   row("OCCT loft of the step-1 curves, faces as given", t_raw_curves + t_loft_raw,
       connect::measure_contact(lofted_raw, raw, {ba.surface, bb.surface}), shape_energy_of(lofted_raw));
@@ -238,17 +245,17 @@ int main(int argc, char** argv) {
   // The target: better G1 than either OCCT construction, in less time (the method
   // unmeasured on two threads, as OCCT's rows are timed).
   const double t = construction(steps);
-  fmt::print("\ntarget: G1 better than the loft's and the filling's: {}; time against the loft {:.1f}x, against the "
-             "filling {:.2f}x (below 1 is faster)\n",
+  fmt::print("\ntarget: G1 better than the loft's and the filling's: {}; time against the loft {:.1f}x (the loft of the "
+             "faces' own trims {:.1f}x), against the filling {:.3f}x (below 1 is faster)\n",
              method_contact.g1_max_degrees < std::min(loft_contact.g1_max_degrees, fill_contact.g1_max_degrees) ? "yes" : "no",
-             t / t_loft, t / t_fill);
-  fmt::print("\nthe method's steps (ms), median run:  curves  deformation  blends  optimisation  quality\n");
+             t / t_loft, t / t_loft_trims, t / t_fill);
+  fmt::print("\nthe method's steps (ms), median run:  curves      fitting  blends  optimisation  quality\n");
   for (const auto& [name, s] : {std::pair{"1 thread", steps_1}, std::pair{"2 threads", steps}}) {
-    fmt::print("{:<36} {:>7.1f} {:>12.1f} {:>7.1f} {:>13.1f} {:>8.1f}\n", name, 1e3 * s.curves, 1e3 * s.deformation,
+    fmt::print("{:<36} {:>7.1f} {:>12.1f} {:>7.1f} {:>13.1f} {:>8.1f}\n", name, 1e3 * s.curves, 1e3 * s.fitting,
                1e3 * s.blends, 1e3 * s.optimisation, 1e3 * s.quality);
   }
   fmt::print("{:<36} {:>7.1f} {:>12.1f} {:>7.1f} {:>13.1f} {:>8.1f}\n", "Hermite, 1 thread", 1e3 * hermite_steps_1.curves,
-             1e3 * hermite_steps_1.deformation, 1e3 * hermite_steps_1.blends, 1e3 * hermite_steps_1.optimisation,
+             1e3 * hermite_steps_1.fitting, 1e3 * hermite_steps_1.blends, 1e3 * hermite_steps_1.optimisation,
              1e3 * hermite_steps_1.quality);
   return 0;
 }

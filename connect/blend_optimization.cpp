@@ -236,15 +236,26 @@ int BlendSystem::spans_v() const { return impl_->spans_v; }
 
 OptimizedBlends BlendSystem::optimize(const BlendNet& initial, const ConnectionCurves& curves,
                                       const std::array<geom::NurbsSurface, 2>& bases, const Tension& tension) const {
+  if (curves.segments * kBlendsPerSegment != impl_->pieces) {
+    throw Error(ErrorCode::kInvalidArgument, fmt::format("blend optimisation: a system for {} blends given curves of {} segments",
+                                                         impl_->pieces, curves.segments));
+  }
+  return optimize(initial, blend_thirds(curves, bases), tension);
+}
+
+OptimizedBlends BlendSystem::optimize(const BlendNet& initial, const BlendThirds& thirds, const Tension& tension) const {
   const Impl& m = *impl_;
   const BlendLayout& x = m.x;
-  if (initial.pieces() != m.pieces || initial.spans_v() != m.spans_v || curves.segments * kBlendsPerSegment != m.pieces) {
+  const std::size_t thirds_needed = static_cast<std::size_t>(3 * m.pieces) + 1;
+  if (initial.pieces() != m.pieces || initial.spans_v() != m.spans_v || thirds.derivatives[0].size() != thirds_needed ||
+      thirds.derivatives[1].size() != thirds_needed) {
     throw Error(ErrorCode::kInvalidArgument,
-                fmt::format("blend optimisation: a system for {} blends of {} spans given {} blends of {} spans on {} segments",
-                            m.pieces, m.spans_v, initial.pieces(), initial.spans_v(), curves.segments));
+                fmt::format("blend optimisation: a system for {} blends of {} spans given {} blends of {} spans and {} and {} "
+                            "derivatives ({} needed)",
+                            m.pieces, m.spans_v, initial.pieces(), initial.spans_v(), thirds.derivatives[0].size(),
+                            thirds.derivatives[1].size(), thirds_needed));
   }
   BlendNet start = initial;
-  const BlendThirds thirds = blend_thirds(curves, bases);
   set_boundary_tangents(start, thirds, tension);
   // G1 (eq. 18-19): blend j's first column next to each curve, the curve's point plus the
   // tension's share of the face's outward derivative there (d/dv at v = 0 is 3 spans (Q1 - Q0)).
@@ -269,31 +280,35 @@ OptimizedBlends BlendSystem::optimize(const BlendNet& initial, const ConnectionC
     for (int k = 0; k < 4; ++k) g.row(k) = g1[static_cast<std::size_t>(k % 2)].row((j + k / 2) % m.pieces);
     return g;
   };
-  // The right-hand side, blend by blend.
+  // The right-hand side: every blend's share in parallel, summed in order.
   const int own = x.own();
-  Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(m.pieces) * own, 3);
-  Eigen::MatrixXd curve(8, 3);
-  for (int j = 0; j < m.pieces; ++j) {
+  std::vector<Eigen::MatrixXd> shares(static_cast<std::size_t>(m.pieces));
+  tbb::parallel_for(0, m.pieces, [&](int j) {
+    Eigen::MatrixXd curve(8, 3);
     for (int c = 0; c < 4; ++c) {
       for (int side = 0; side < 2; ++side) curve.row(x.curve_point(c, side)) = initial.at(3 * j + c, side == 0 ? 0 : x.rows - 1).transpose();
     }
-    const Eigen::MatrixXd share = m.from_start * inner_points(start, j) - m.from_curves * curve - m.from_g1 * g1_of(j);
-    for (int a = 0; a < 3; ++a) rhs.middleRows(m.unknown(j - 1 + a, 0), own) += share.middleRows(a * own, own);
+    shares[static_cast<std::size_t>(j)] = m.from_start * inner_points(start, j) - m.from_curves * curve - m.from_g1 * g1_of(j);
+  });
+  Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(m.pieces) * own, 3);
+  for (int j = 0; j < m.pieces; ++j) {
+    for (int a = 0; a < 3; ++a) rhs.middleRows(m.unknown(j - 1 + a, 0), own) += shares[static_cast<std::size_t>(j)].middleRows(a * own, own);
   }
   // The coordinates are independent: each solved on its own thread (the factor is only read).
   const Eigen::MatrixXd y = m.factor->solve(rhs);
   if (!y.allFinite()) throw Error(ErrorCode::kSingular, "blend optimisation: the solve on the free unknowns failed");
   OptimizedBlends out{.net = initial, .energy = 0.0, .unknowns = 3 * m.pieces * x.inner,
                       .constraints = m.pieces * (x.inner + 2), .residual = 0.0};
-  Eigen::MatrixXd around(3 * own, 3);
-  for (int j = 0; j < m.pieces; ++j) {
+  // Each blend writes its first three columns.
+  tbb::parallel_for(0, m.pieces, [&](int j) {
+    Eigen::MatrixXd around(3 * own, 3);
     for (int a = 0; a < 3; ++a) around.middleRows(a * own, own) = y.middleRows(m.unknown(j - 1 + a, 0), own);
     const Eigen::MatrixXd q = m.t * around + m.g * g1_of(j);
     for (int c = 0; c < 3; ++c) {
       for (int l = 1; l <= x.inner; ++l) out.net.at(3 * j + c, l) = q.row(x.free_point(c, l)).transpose();
     }
-  }
-  // Every constraint checked on the net itself, and the displacement's energy, blend by blend.
+  });
+  // Every constraint checked on the net itself.
   double scale = 1.0;
   for (const Eigen::MatrixXd& g : g1) scale = std::max(scale, g.cwiseAbs().maxCoeff());
   std::optional<Condition> worst;
@@ -313,9 +328,14 @@ OptimizedBlends BlendSystem::optimize(const BlendNet& initial, const ConnectionC
       const Vec3 off = out.net.at(c, side == 0 ? 1 : x.inner) - g1[static_cast<std::size_t>(side)].row(j).transpose();
       check(off.cwiseAbs().maxCoeff(), {.c1 = false, .piece_or_side = side, .row = 0, .t = j / 3.0});
     }
-    const Eigen::MatrixXd d = inner_points(out.net, j) - inner_points(start, j);
-    out.energy += 0.5 * (d.transpose() * m.a_ff * d).trace();
   }
+  // The displacement's energy, each blend's in parallel, summed in order.
+  std::vector<double> energy(static_cast<std::size_t>(m.pieces));
+  tbb::parallel_for(0, m.pieces, [&](int j) {
+    const Eigen::MatrixXd d = inner_points(out.net, j) - inner_points(start, j);
+    energy[static_cast<std::size_t>(j)] = 0.5 * (d.transpose() * m.a_ff * d).trace();
+  });
+  out.energy = std::accumulate(energy.begin(), energy.end(), 0.0);
   constexpr double kResidual = 1e-9;  // relative to max(1, |b|)
   if (worst && out.residual > kResidual * scale) {
     throw Error(ErrorCode::kSingular, fmt::format("blend optimisation: constraints are inconsistent: {} is off by {:.3g}",

@@ -73,6 +73,8 @@ class BlendSystem {
   // (naming it) or the sizes differ.
   OptimizedBlends optimize(const BlendNet& initial, const ConnectionCurves& curves,
                            const std::array<geom::NurbsSurface, 2>& bases, const Tension& tension) const;
+  // The same given the faces' derivatives at the blends' thirds (blend_thirds).
+  OptimizedBlends optimize(const BlendNet& initial, const BlendThirds& thirds, const Tension& tension) const;
 
  private:
   struct Impl;

@@ -193,6 +193,7 @@ Connection connect_faces(const BaseFace& a, const BaseFace& b, const ConnectOpti
   constexpr double kTightening = 0.25;
   std::optional<DeformedBase> da, db;
   std::array<std::optional<geom::NurbsCurve3>, 2> trued;
+  BlendThirds thirds;  // each face's derivatives, taken in its task
   std::optional<BlendSystem> system;
   auto deform_and_true_up = [&](std::size_t k, const BaseFace& f, std::optional<DeformedBase>& out) {
     const CurveOnBase& c = curves.base[k];
@@ -212,15 +213,21 @@ Connection connect_faces(const BaseFace& a, const BaseFace& b, const ConnectOpti
       if (fit.gap <= tolerance) return;
     }
   };
+  // A face's task: its curve fitted (the face deformed first where needed), then the face's
+  // derivatives at the blends' thirds, which the optimisation's G1 conditions need.
+  auto face_task = [&](std::size_t k, const BaseFace& f, std::optional<DeformedBase>& out) {
+    deform_and_true_up(k, f, out);
+    if (options.method == BlendMethod::kOptimized) thirds.derivatives[k] = derivatives_at_thirds(out->surface, curves.base[k], curves.segments);
+  };
   // The system first: it takes longest, and on two threads the faces take turns beside it.
   tbb::parallel_invoke(
       [&] {
         if (options.method == BlendMethod::kOptimized) system.emplace(curves.segments, options.spans_v, options.weights, options.target);
       },
-      [&] { deform_and_true_up(0, ua, da); }, [&] { deform_and_true_up(1, ub, db); });
+      [&] { face_task(0, ua, da); }, [&] { face_task(1, ub, db); });
   std::array<DeformedBase, 2> bases{std::move(*da), std::move(*db)};
   const std::array<geom::NurbsSurface, 2> surfaces{bases[0].surface, bases[1].surface};
-  lap(times.deformation);
+  lap(times.fitting);
   // The blends start from the curves as aligned, then move onto the trued ones.
   BlendNet net = options.method == BlendMethod::kHermite
                      ? hermite_blends(curves, surfaces, options.tension, options.spans_v)
@@ -231,7 +238,7 @@ Connection connect_faces(const BaseFace& a, const BaseFace& b, const ConnectOpti
   double displacement = 0.0;
   int unknowns = 0, constraints = 0;
   if (options.method == BlendMethod::kOptimized) {
-    OptimizedBlends o = system->optimize(net, curves, surfaces, options.tension);
+    OptimizedBlends o = system->optimize(net, thirds, options.tension);
     net = std::move(o.net);
     displacement = o.energy;
     unknowns = o.unknowns;

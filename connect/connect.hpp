@@ -47,8 +47,8 @@ struct ConnectOptions {
 // Wall seconds of each step of connect_faces.
 struct StepTimes {
   double curves = 0.0;        // connection curves, aligned
-  double deformation = 0.0;   // each curve trued up to its face, the faces that need it deformed first to
-                              // hold them, and the optimisation's system set up (in parallel)
+  double fitting = 0.0;  // each curve fitted to its face (the face deformed first where needed) and the face's
+                         // derivatives taken, and the optimisation's system set up (in parallel)
   double blends = 0.0;        // initial blends, moved onto the trued curves
   double optimisation = 0.0;  // continuity constraints and thin-plate optimisation solved (0 for Hermite)
   double quality = 0.0;       // measure_connection

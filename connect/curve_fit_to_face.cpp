@@ -6,6 +6,7 @@
 
 #include <Eigen/SparseCore>
 #include <fmt/format.h>
+#include <tbb/parallel_for.h>
 
 #include "base/error.hpp"
 #include "connect/blend_net.hpp"
@@ -52,62 +53,96 @@ Eigen::Matrix<double, 3, 2> tangent_plane(const geom::NurbsSurface& face, const 
   return e;
 }
 
+// The Hermite coefficients at every piece's samples (the same for every piece: equal spans),
+// and their Gram matrix, each piece's share of the normal equations per coordinate over
+// (J_m, T_m, J_m+1, T_m+1).
+struct Samples {
+  std::array<Eigen::Vector4d, kSamples> h;
+  Eigen::Matrix4d gram = Eigen::Matrix4d::Zero();
+};
+
+Samples hermite_samples() {
+  Samples out;
+  for (int k = 0; k < kSamples; ++k) {
+    const std::array<double, 4> b = hermite(static_cast<double>(k) / kSamples);
+    out.h[static_cast<std::size_t>(k)] = Eigen::Vector4d(b[0], b[1] * kPieceSpan, b[2], b[3] * kPieceSpan);
+    out.gram += out.h[static_cast<std::size_t>(k)] * out.h[static_cast<std::size_t>(k)].transpose();
+  }
+  return out;
+}
+
+// One piece's share of the normal equations over its 10 unknowns (J_m, t_m, J_m+1, t_m+1), and
+// the face's points it fits.
+struct PieceShare {
+  Eigen::Matrix<double, 10, 10> matrix;
+  Eigen::Matrix<double, 10, 1> pull;
+  std::array<Vec3, kSamples> points;
+};
+
+PieceShare piece_share(const Samples& s, const CurveOnBase& curve, const geom::NurbsSurface& face, int piece,
+                       const Eigen::Matrix<double, 3, 2>& plane_a, const Eigen::Matrix<double, 3, 2>& plane_b) {
+  PieceShare out;
+  std::array<Vec3, 4> pulled{Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};  // sum_k h_k[i] p_k
+  for (int k = 0; k < kSamples; ++k) {
+    const Vec2 uv = curve.domain_curve.evaluate(kPieceSpan * (piece + static_cast<double>(k) / kSamples));
+    const Vec3& p = out.points[static_cast<std::size_t>(k)] = face.evaluate(uv.x(), uv.y());
+    for (int i = 0; i < 4; ++i) pulled[static_cast<std::size_t>(i)] += s.h[static_cast<std::size_t>(k)][i] * p;
+  }
+  // Hermite term i maps its unknowns: J as they are (3), T = E t from the plane's (2).
+  const std::array<const Eigen::Matrix<double, 3, 2>*, 4> plane{nullptr, &plane_a, nullptr, &plane_b};
+  constexpr std::array<int, 4> kFirst{0, 3, 5, 8};
+  for (std::size_t i = 0; i < 4; ++i) {
+    if (i % 2 == 0) {
+      out.pull.segment<3>(kFirst[i]) = pulled[i];
+    } else {
+      out.pull.segment<2>(kFirst[i]) = plane[i]->transpose() * pulled[i];
+    }
+    for (std::size_t j = 0; j < 4; ++j) {
+      const double g = s.gram(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j));
+      if (i % 2 == 0 && j % 2 == 0) {
+        out.matrix.block<3, 3>(kFirst[i], kFirst[j]) = g * Eigen::Matrix3d::Identity();
+      } else if (i % 2 == 0) {
+        out.matrix.block<3, 2>(kFirst[i], kFirst[j]) = g * *plane[j];
+      } else if (j % 2 == 0) {
+        out.matrix.block<2, 3>(kFirst[i], kFirst[j]) = g * plane[i]->transpose();
+      } else {
+        out.matrix.block<2, 2>(kFirst[i], kFirst[j]) = g * plane[i]->transpose() * *plane[j];
+      }
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 FittedCurve curve_fit_to_face(const CurveOnBase& curve, const geom::NurbsSurface& face, int segments) {
   const Layout x{kBlendsPerSegment * segments};
   const int n = Layout::kPerJoint * x.joints;
-  // The fit: the face's points at kSamples parameters of every piece, least squares. Every
-  // piece has the same Hermite coefficients at its samples, so its share of the normal
-  // equations over (J_m, T_m, J_m+1, T_m+1) is one 4 x 4 matrix, per coordinate, mapped onto
-  // each tangent's plane.
-  Eigen::Matrix4d local = Eigen::Matrix4d::Zero();
-  std::array<Eigen::Vector4d, kSamples> h;
-  for (int k = 0; k < kSamples; ++k) {
-    const std::array<double, 4> b = hermite(static_cast<double>(k) / kSamples);
-    h[static_cast<std::size_t>(k)] = Eigen::Vector4d(b[0], b[1] * kPieceSpan, b[2], b[3] * kPieceSpan);
-    local += h[static_cast<std::size_t>(k)] * h[static_cast<std::size_t>(k)].transpose();
-  }
+  const Samples s = hermite_samples();
+  // The face's tangent planes and the pieces' shares, in parallel; then the shares summed in
+  // order (the same sums whatever the threads).
   std::vector<Eigen::Matrix<double, 3, 2>> plane(static_cast<std::size_t>(x.joints));
-  for (int m = 0; m < x.joints; ++m) plane[static_cast<std::size_t>(m)] = tangent_plane(face, curve.domain_curve.evaluate(kPieceSpan * m), m);
+  tbb::parallel_for(0, x.joints, [&](int m) {
+    plane[static_cast<std::size_t>(m)] = tangent_plane(face, curve.domain_curve.evaluate(kPieceSpan * m), m);
+  });
+  std::vector<PieceShare> shares(static_cast<std::size_t>(x.joints));
+  tbb::parallel_for(0, x.joints, [&](int piece) {
+    shares[static_cast<std::size_t>(piece)] = piece_share(s, curve, face, piece, plane[static_cast<std::size_t>(piece)],
+                                                          plane[static_cast<std::size_t>((piece + 1) % x.joints)]);
+  });
   std::vector<Eigen::Triplet<double>> equations;
   equations.reserve(static_cast<std::size_t>(x.joints) * 55);
   Eigen::VectorXd f = Eigen::VectorXd::Zero(n);
-  std::vector<std::array<Vec3, kSamples>> points(static_cast<std::size_t>(x.joints));
   for (int piece = 0; piece < x.joints; ++piece) {
-    std::array<Vec3, kSamples>& p = points[static_cast<std::size_t>(piece)];
-    std::array<Vec3, 4> pulled{Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};  // sum_k h_k[i] p_k
-    for (int k = 0; k < kSamples; ++k) {
-      const Vec2 uv = curve.domain_curve.evaluate(kPieceSpan * (piece + static_cast<double>(k) / kSamples));
-      p[static_cast<std::size_t>(k)] = face.evaluate(uv.x(), uv.y());
-      for (int i = 0; i < 4; ++i) pulled[static_cast<std::size_t>(i)] += h[static_cast<std::size_t>(k)][i] * p[static_cast<std::size_t>(k)];
-    }
-    // Hermite term i as a map from its unknowns: J (the identity on 3) or T (the plane, on 2).
-    // The piece's share over (J_m, t_m, J_m+1, t_m+1), 10 unknowns, its lower triangle scattered.
-    Eigen::Matrix<double, 3, 10> maps = Eigen::Matrix<double, 3, 10>::Zero();
-    maps.block<3, 3>(0, 0).setIdentity();
-    maps.block<3, 2>(0, 3) = plane[static_cast<std::size_t>(piece)];
-    maps.block<3, 3>(0, 5).setIdentity();
-    maps.block<3, 2>(0, 8) = plane[static_cast<std::size_t>((piece + 1) % x.joints)];
-    constexpr std::array<int, 4> kFirst{0, 3, 5, 8}, kSize{3, 2, 3, 2};
-    Eigen::Matrix<double, 10, 10> share;
-    Eigen::Matrix<double, 10, 1> pull;
-    for (int i = 0; i < 4; ++i) {
-      const auto pi = maps.middleCols(kFirst[static_cast<std::size_t>(i)], kSize[static_cast<std::size_t>(i)]);
-      pull.segment(kFirst[static_cast<std::size_t>(i)], kSize[static_cast<std::size_t>(i)]) = pi.transpose() * pulled[static_cast<std::size_t>(i)];
-      for (int j = 0; j < 4; ++j) {
-        const auto pj = maps.middleCols(kFirst[static_cast<std::size_t>(j)], kSize[static_cast<std::size_t>(j)]);
-        share.block(kFirst[static_cast<std::size_t>(i)], kFirst[static_cast<std::size_t>(j)], kSize[static_cast<std::size_t>(i)],
-                    kSize[static_cast<std::size_t>(j)]) = local(i, j) * pi.transpose() * pj;
-      }
-    }
+    const PieceShare& share = shares[static_cast<std::size_t>(piece)];
     std::array<int, 10> unknown{};
     for (int r = 0; r < 10; ++r) unknown[static_cast<std::size_t>(r)] = x.first(piece + r / 5) + r % 5;
+    // The lower triangle (BlockBandCholesky reads no more).
     for (int r = 0; r < 10; ++r) {
-      f[unknown[static_cast<std::size_t>(r)]] += pull[r];
+      f[unknown[static_cast<std::size_t>(r)]] += share.pull[r];
       for (int c = 0; c < 10; ++c) {
         if (unknown[static_cast<std::size_t>(r)] >= unknown[static_cast<std::size_t>(c)]) {
-          equations.emplace_back(unknown[static_cast<std::size_t>(r)], unknown[static_cast<std::size_t>(c)], share(r, c));
+          equations.emplace_back(unknown[static_cast<std::size_t>(r)], unknown[static_cast<std::size_t>(c)], share.matrix(r, c));
         }
       }
     }
@@ -118,17 +153,17 @@ FittedCurve curve_fit_to_face(const CurveOnBase& curve, const geom::NurbsSurface
   if (!factor.ok()) throw Error(ErrorCode::kSingular, "curve fit: the least-squares system is singular");
   const Eigen::VectorXd q = factor.solve(f);
   if (!q.allFinite()) throw Error(ErrorCode::kSingular, "curve fit: the least-squares solve failed");
-  // Bezier pieces with triple knots: J_m, J_m + span T_m / 3, J_m+1 - span T_m+1 / 3, J_m+1.
   auto joint = [&](int j) { return Vec3(q.segment<3>(x.first(j))); };
   auto tangent = [&](int j) { return Vec3(plane[static_cast<std::size_t>(j % x.joints)] * q.segment<2>(x.first(j) + 3)); };
   double gap = 0.0;
   for (int j = 0; j < x.joints; ++j) {
     for (int k = 0; k < kSamples; ++k) {
-      const Eigen::Vector4d& w = h[static_cast<std::size_t>(k)];
+      const Eigen::Vector4d& w = s.h[static_cast<std::size_t>(k)];
       const Vec3 c = w[0] * joint(j) + w[1] * tangent(j) + w[2] * joint(j + 1) + w[3] * tangent(j + 1);
-      gap = std::max(gap, (c - points[static_cast<std::size_t>(j)][static_cast<std::size_t>(k)]).norm());
+      gap = std::max(gap, (c - shares[static_cast<std::size_t>(j)].points[static_cast<std::size_t>(k)]).norm());
     }
   }
+  // Bezier pieces with triple knots: J_m, J_m + span T_m / 3, J_m+1 - span T_m+1 / 3, J_m+1.
   std::vector<double> knots{0, 0, 0, 0};
   std::vector<Vec3> control;
   for (int j = 0; j < x.joints; ++j) {

@@ -186,11 +186,15 @@ std::array<Vec3, 4> cubic_through_thirds(const std::array<Vec3, 4>& values) {
   return out;
 }
 
+std::vector<Vec3> derivatives_at_thirds(const NurbsSurface& face, const CurveOnBase& curve, int segments) {
+  return outward_derivatives(face, curve, segments, 3 * kBlendsPerSegment);
+}
+
 BlendThirds blend_thirds(const ConnectionCurves& curves, const std::array<NurbsSurface, 2>& bases) {
   BlendThirds out;
   tbb::parallel_for(0, 2, [&](int side) {
     const std::size_t k = static_cast<std::size_t>(side);
-    out.derivatives[k] = outward_derivatives(bases[k], curves.base[k], curves.segments, 3 * kBlendsPerSegment);
+    out.derivatives[k] = derivatives_at_thirds(bases[k], curves.base[k], curves.segments);
   });
   return out;
 }

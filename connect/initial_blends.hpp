@@ -42,6 +42,8 @@ struct BlendThirds {
   std::array<std::vector<geom::Vec3>, 2> derivatives;
 };
 BlendThirds blend_thirds(const ConnectionCurves& curves, const std::array<geom::NurbsSurface, 2>& bases);
+// One face's: outward_derivative at t = j / 9, j = 0 .. 9 segments.
+std::vector<geom::Vec3> derivatives_at_thirds(const geom::NurbsSurface& face, const CurveOnBase& curve, int segments);
 
 // The cross-boundary tangent of the blends at each curve as it should be (w1 V0, -w2 V1, eq.
 // 18-19), interpolated at the thirds of every blend: rows 1 and rows - 2 of `net` set so that
