@@ -221,7 +221,7 @@ int main(int argc, char** argv) {
   row("engine: the method (w = 0.5), 2 threads", t_method, method_contact, method.quality.energy);
   row("engine: the method, unmeasured, 1 thread", construction(steps_1), method_contact, method.quality.energy);
   row("engine: the method, unmeasured, 2 threads", construction(steps), method_contact, method.quality.energy);
-  row("engine: the method, faces deformed, unmeasured, 2 t.", construction(deformed_steps),
+  row("engine: method, faces deformed, unmeasured, 2 t.", construction(deformed_steps),
       connect::measure_contact({deformed.surface}, deformed.curves, {deformed.bases[0].surface, deformed.bases[1].surface}),
       deformed.quality.energy);
   row("engine: Hermite blending, 1 thread", t_hermite_1, hermite_contact, hermite.quality.energy);

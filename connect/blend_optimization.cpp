@@ -44,13 +44,14 @@ LocalEnergy local_energy(const BlendNet& layout, const EnergyWeights& weights, E
   return out;
 }
 
-// The constraints solved, blend by blend. Blend j spans columns 3j .. 3j + 3 of the ring (3j + 3
-// is blend j + 1's first). Its first column's rows 1 and inner are fixed by G1 (g_j, one per
-// side), its other inner rows follow from C1 (the mean of the columns either side); C1 at rows
-// 1 and inner then fixes column 3j + 1 there (2 g_j less column 3j - 1). What is left, blend j's
-// own unknowns y_j: column 3j + 1 at rows 2 .. inner - 1 and column 3j + 2 at every inner row,
-// 2 inner - 2 of them. Every blend's inner points are then the same linear map of y_j-1, y_j,
-// y_j+1 and of g_j, g_j+1, and the whole energy is one local matrix added around the ring.
+// The constraints solved, boundary by boundary. Blend j spans columns 3j .. 3j + 3 of the ring
+// (3j + 3 is blend j + 1's first). Its first column's rows 1 and inner are fixed by G1 (g_j, one
+// per side), its other inner rows follow from C1 (the mean of the columns either side); C1 at
+// rows 1 and inner then fixes column 3j + 1 there (2 g_j less column 3j - 1). What is left, the
+// unknowns y_j of boundary j: column 3j - 1 at every inner row and column 3j + 1 at rows 2 ..
+// inner - 1, 2 inner - 2 of them. Blend j's inner points are then the same linear map of y_j,
+// y_j+1 and g_j, g_j+1 for every j: the energy is one local matrix added around the ring, and
+// the ring's matrix couples neighbouring boundaries only.
 struct BlendLayout {
   int rows = 0, inner = 0;
   int own() const { return 2 * inner - 2; }
@@ -59,32 +60,33 @@ struct BlendLayout {
   int free_point(int c, int l) const { return c * inner + l - 1; }
   int local_point(int c, int l) const { return c * rows + l; }
   int curve_point(int c, int side) const { return 2 * c + side; }
-  // Owned unknown of column 1 (rows 2 .. inner - 1) or 2 (rows 1 .. inner), of neighbour a (0:
-  // j - 1, 1: j, 2: j + 1).
-  int owned(int a, int column, int l) const { return a * own() + (column == 1 ? l - 2 : inner - 2 + l - 1); }
+  // Boundary a's (0: j, 1: j + 1) unknown on the column before it (rows 1 .. inner) or after it
+  // (rows 2 .. inner - 1).
+  int before(int a, int l) const { return a * own() + l - 1; }
+  int after(int a, int l) const { return a * own() + inner + l - 2; }
   int side_of(int l) const { return l == 1 ? 0 : (l == inner ? 1 : -1); }
 };
 
-// x_f = T y + G g over blend j's 4 x inner points: y the owned unknowns of blends j - 1, j, j + 1,
+// x_f = T y + G g over blend j's 4 x inner points: y the unknowns of boundaries j and j + 1,
 // g = (g_j side 0, side 1, g_j+1 side 0, side 1).
 std::pair<Eigen::MatrixXd, Eigen::MatrixXd> blend_map(const BlendLayout& x) {
-  Eigen::MatrixXd t = Eigen::MatrixXd::Zero(4 * x.inner, 3 * x.own()), g = Eigen::MatrixXd::Zero(4 * x.inner, 4);
+  Eigen::MatrixXd t = Eigen::MatrixXd::Zero(4 * x.inner, 2 * x.own()), g = Eigen::MatrixXd::Zero(4 * x.inner, 4);
   for (int l = 1; l <= x.inner; ++l) {
     const int side = x.side_of(l);
-    // Column 0 (3j) and 3 (3j + 3): G1 at rows 1 and inner, else the mean either side (C1).
+    // Columns 0 (3j) and 3 (3j + 3): G1 at rows 1 and inner, else the mean either side (C1).
     if (side >= 0) {
       g(x.free_point(0, l), side) = 1.0;
       g(x.free_point(3, l), 2 + side) = 1.0;
       g(x.free_point(1, l), side) = 2.0;  // column 3j + 1 = 2 g_j - column 3j - 1 (C1)
-      t(x.free_point(1, l), x.owned(0, 2, l)) = -1.0;
+      t(x.free_point(1, l), x.before(0, l)) = -1.0;
     } else {
-      t(x.free_point(0, l), x.owned(0, 2, l)) = 0.5;
-      t(x.free_point(0, l), x.owned(1, 1, l)) = 0.5;
-      t(x.free_point(3, l), x.owned(1, 2, l)) = 0.5;
-      t(x.free_point(3, l), x.owned(2, 1, l)) = 0.5;
-      t(x.free_point(1, l), x.owned(1, 1, l)) = 1.0;
+      t(x.free_point(0, l), x.before(0, l)) = 0.5;
+      t(x.free_point(0, l), x.after(0, l)) = 0.5;
+      t(x.free_point(1, l), x.after(0, l)) = 1.0;
+      t(x.free_point(3, l), x.before(1, l)) = 0.5;
+      t(x.free_point(3, l), x.after(1, l)) = 0.5;
     }
-    t(x.free_point(2, l), x.owned(1, 2, l)) = 1.0;
+    t(x.free_point(2, l), x.before(1, l)) = 1.0;  // column 3j + 2 is the one before boundary j + 1
   }
   return {t, g};
 }
@@ -126,12 +128,12 @@ struct BlendSystem::Impl {
   BlendLayout x;
   Eigen::MatrixXd t, g;   // blend_map
   Eigen::MatrixXd a_ff;   // the energy over a blend's inner points (the displacement's energy)
-  // A blend's share of the right-hand side over y_j-1, y_j, y_j+1: from its inner points' start,
+  // A blend's share of the right-hand side over y_j, y_j+1: from its inner points' start,
   // its curve points, its G1 values.
   Eigen::MatrixXd from_start, from_curves, from_g1;
-  std::optional<BlockBandCholesky> factor;  // over y in folded order (folded_ring.hpp), two blends a block
+  std::optional<BlockBandCholesky> factor;  // over y in folded order (folded_ring.hpp), two boundaries a block
 
-  int unknown(int blend, int k) const { return folded_position(((blend % pieces) + pieces) % pieces, pieces) * x.own() + k; }
+  int unknown(int boundary, int k) const { return folded_position(((boundary % pieces) + pieces) % pieces, pieces) * x.own() + k; }
   std::string name(const Condition& c) const {
     return c.c1 ? fmt::format("interior C1 between blends {} and {} at row {}", (c.piece_or_side + pieces - 1) % pieces,
                               c.piece_or_side, c.row)
@@ -179,29 +181,29 @@ BlendSystem::BlendSystem(int segments, int spans_v, const EnergyWeights& weights
   m.from_curves = tt * s_fc;
   m.from_g1 = tt * (a_ff + held) * m.g;
   const Eigen::MatrixXd k_local = tt * (a_ff + held) * m.t;
-  // The ring's matrix: blend j adds k_local's blocks (a, b) at blends (j - 1 + a, j - 1 + b), so
-  // the block between blends i and i + d is the sum of those with b - a = d, the same all round.
+  // The ring's matrix: blend j adds k_local's blocks (a, b) at boundaries (j + a, j + b), so the
+  // block between boundaries i and i + d is the sum of those with b - a = d, the same all round.
   const int own = x.own();
-  std::array<Eigen::MatrixXd, 5> band;  // d = -2 .. 2
-  for (int d = -2; d <= 2; ++d) {
-    Eigen::MatrixXd& b = band[static_cast<std::size_t>(d + 2)];
+  std::array<Eigen::MatrixXd, 3> band;  // d = -1 .. 1
+  for (int d = -1; d <= 1; ++d) {
+    Eigen::MatrixXd& b = band[static_cast<std::size_t>(d + 1)];
     b = Eigen::MatrixXd::Zero(own, own);
-    for (int a = 0; a < 3; ++a) {
-      if (a + d >= 0 && a + d < 3) b += k_local.block(a * own, (a + d) * own, own, own);
+    for (int a = 0; a < 2; ++a) {
+      if (a + d >= 0 && a + d < 2) b += k_local.block(a * own, (a + d) * own, own, own);
     }
   }
   // Column block by column block in folded order, the lower triangle; on a ring of fewer than
-  // five blends some of the five neighbours are one blend and their blocks are summed.
+  // three boundaries some of the three neighbours are one and their blocks are summed.
   const int n = m.pieces * own;
   Sparse k(n, n);
-  k.reserve(static_cast<Eigen::Index>(n) * 5 * own);
-  std::vector<int> blend_at(static_cast<std::size_t>(m.pieces));
-  for (int j = 0; j < m.pieces; ++j) blend_at[static_cast<std::size_t>(folded_position(j, m.pieces))] = j;
-  std::array<std::pair<int, int>, 5> rows_of;  // (folded position of the row block, d)
+  k.reserve(static_cast<Eigen::Index>(n) * 3 * own);
+  std::vector<int> boundary_at(static_cast<std::size_t>(m.pieces));
+  for (int j = 0; j < m.pieces; ++j) boundary_at[static_cast<std::size_t>(folded_position(j, m.pieces))] = j;
+  std::array<std::pair<int, int>, 3> rows_of;  // (folded position of the row block, d)
   for (int p = 0; p < m.pieces; ++p) {
-    const int j = blend_at[static_cast<std::size_t>(p)];
-    // Row block i = j + e holds K(i, j), the block of d = j - i = -e.
-    for (int e2 = -2; e2 <= 2; ++e2) rows_of[static_cast<std::size_t>(e2 + 2)] = {m.unknown(j + e2, 0) / own, -e2};
+    const int j = boundary_at[static_cast<std::size_t>(p)];
+    // Row block i = j + step holds K(i, j), the block of d = j - i = -step.
+    for (int step = -1; step <= 1; ++step) rows_of[static_cast<std::size_t>(step + 1)] = {m.unknown(j + step, 0) / own, -step};
     std::sort(rows_of.begin(), rows_of.end());
     for (int col = 0; col < own; ++col) {
       k.startVec(p * own + col);
@@ -212,7 +214,7 @@ BlendSystem::BlendSystem(int segments, int spans_v, const EnergyWeights& weights
           if (rows_of[r].first == p && row < col) continue;
           double value = 0.0;
           for (std::size_t q = r; q < rows_of.size() && rows_of[q].first == rows_of[r].first; ++q) {
-            value += band[static_cast<std::size_t>(rows_of[q].second + 2)](row, col);
+            value += band[static_cast<std::size_t>(rows_of[q].second + 1)](row, col);
           }
           if (value != 0.0) k.insertBack(rows_of[r].first * own + row, p * own + col) = value;
         }
@@ -292,17 +294,18 @@ OptimizedBlends BlendSystem::optimize(const BlendNet& initial, const BlendThirds
   });
   Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(m.pieces) * own, 3);
   for (int j = 0; j < m.pieces; ++j) {
-    for (int a = 0; a < 3; ++a) rhs.middleRows(m.unknown(j - 1 + a, 0), own) += shares[static_cast<std::size_t>(j)].middleRows(a * own, own);
+    for (int a = 0; a < 2; ++a) rhs.middleRows(m.unknown(j + a, 0), own) += shares[static_cast<std::size_t>(j)].middleRows(a * own, own);
   }
   // The coordinates are independent: each solved on its own thread (the factor is only read).
-  const Eigen::MatrixXd y = m.factor->solve(rhs);
+  Eigen::MatrixXd y(rhs.rows(), 3);
+  tbb::parallel_for(0, 3, [&](int c) { y.col(c) = m.factor->solve(rhs.col(c)); });
   if (!y.allFinite()) throw Error(ErrorCode::kSingular, "blend optimisation: the solve on the free unknowns failed");
   OptimizedBlends out{.net = initial, .energy = 0.0, .unknowns = 3 * m.pieces * x.inner,
                       .constraints = m.pieces * (x.inner + 2), .residual = 0.0};
   // Each blend writes its first three columns.
   tbb::parallel_for(0, m.pieces, [&](int j) {
-    Eigen::MatrixXd around(3 * own, 3);
-    for (int a = 0; a < 3; ++a) around.middleRows(a * own, own) = y.middleRows(m.unknown(j - 1 + a, 0), own);
+    Eigen::MatrixXd around(2 * own, 3);
+    for (int a = 0; a < 2; ++a) around.middleRows(a * own, own) = y.middleRows(m.unknown(j + a, 0), own);
     const Eigen::MatrixXd q = m.t * around + m.g * g1_of(j);
     for (int c = 0; c < 3; ++c) {
       for (int l = 1; l <= x.inner; ++l) out.net.at(3 * j + c, l) = q.row(x.free_point(c, l)).transpose();

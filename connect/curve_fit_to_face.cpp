@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <iterator>
 #include <vector>
 
 #include <Eigen/SparseCore>
@@ -12,6 +13,8 @@
 #include "connect/blend_net.hpp"
 #include "connect/block_band_cholesky.hpp"
 #include "connect/folded_ring.hpp"
+#include "geom/bezier_polygon.hpp"
+#include "geom/splitting.hpp"
 
 namespace brep::connect {
 
@@ -71,6 +74,22 @@ Samples hermite_samples() {
   return out;
 }
 
+// The domain curve taken apart into its Bezier pieces once: the fit samples it 16 times per
+// blend, and a piece's polygon evaluates without the knot search and basis functions a NURBS
+// evaluation repeats each time.
+class DomainPieces {
+ public:
+  explicit DomainPieces(const geom::NurbsCurve2& c) : pieces_(geom::bezier_polygons(c)) {}
+  Vec2 at(double t) const {
+    const auto after = std::upper_bound(pieces_.begin(), pieces_.end(), t,
+                                        [](double value, const geom::BezierPolygon2& p) { return value < p.first; });
+    return (after == pieces_.begin() ? pieces_.front() : *std::prev(after)).evaluate(t);
+  }
+
+ private:
+  std::vector<geom::BezierPolygon2> pieces_;
+};
+
 // One piece's share of the normal equations over its 10 unknowns (J_m, t_m, J_m+1, t_m+1), and
 // the face's points it fits.
 struct PieceShare {
@@ -79,12 +98,12 @@ struct PieceShare {
   std::array<Vec3, kSamples> points;
 };
 
-PieceShare piece_share(const Samples& s, const CurveOnBase& curve, const geom::NurbsSurface& face, int piece,
+PieceShare piece_share(const Samples& s, const DomainPieces& domain, const geom::NurbsSurface& face, int piece,
                        const Eigen::Matrix<double, 3, 2>& plane_a, const Eigen::Matrix<double, 3, 2>& plane_b) {
   PieceShare out;
   std::array<Vec3, 4> pulled{Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};  // sum_k h_k[i] p_k
   for (int k = 0; k < kSamples; ++k) {
-    const Vec2 uv = curve.domain_curve.evaluate(kPieceSpan * (piece + static_cast<double>(k) / kSamples));
+    const Vec2 uv = domain.at(kPieceSpan * (piece + static_cast<double>(k) / kSamples));
     const Vec3& p = out.points[static_cast<std::size_t>(k)] = face.evaluate(uv.x(), uv.y());
     for (int i = 0; i < 4; ++i) pulled[static_cast<std::size_t>(i)] += s.h[static_cast<std::size_t>(k)][i] * p;
   }
@@ -119,6 +138,7 @@ FittedCurve curve_fit_to_face(const CurveOnBase& curve, const geom::NurbsSurface
   const Layout x{kBlendsPerSegment * segments};
   const int n = Layout::kPerJoint * x.joints;
   const Samples s = hermite_samples();
+  const DomainPieces domain(curve.domain_curve);
   // The face's tangent planes and the pieces' shares, in parallel; then the shares summed in
   // order (the same sums whatever the threads).
   std::vector<Eigen::Matrix<double, 3, 2>> plane(static_cast<std::size_t>(x.joints));
@@ -127,7 +147,7 @@ FittedCurve curve_fit_to_face(const CurveOnBase& curve, const geom::NurbsSurface
   });
   std::vector<PieceShare> shares(static_cast<std::size_t>(x.joints));
   tbb::parallel_for(0, x.joints, [&](int piece) {
-    shares[static_cast<std::size_t>(piece)] = piece_share(s, curve, face, piece, plane[static_cast<std::size_t>(piece)],
+    shares[static_cast<std::size_t>(piece)] = piece_share(s, domain, face, piece, plane[static_cast<std::size_t>(piece)],
                                                           plane[static_cast<std::size_t>((piece + 1) % x.joints)]);
   });
   std::vector<Eigen::Triplet<double>> equations;

@@ -97,9 +97,15 @@ class SegmentToPieces {
     }
   }
 
+  // Segment i's pieces into the net. Its first column is its predecessor's last: segment i
+  // writes it for i > 0, the last segment (around the ring) for i = 0, so that every column has
+  // one writer and segments can be stored in parallel.
   void store(BlendNet& net, int i, const Patch& q) const {
+    const int segments = net.pieces() / kBlendsPerSegment;
     for (int h = 0; h < kBlendsPerSegment; ++h) {
       for (int c = 0; c < 4; ++c) {
+        if (h == 0 && c == 0 && i == 0 && segments > 1) continue;
+        if (h == kBlendsPerSegment - 1 && c == 3 && i + 1 < segments) continue;
         for (int l = 0; l < rows_; ++l) {
           const double* w = &weights_[index(h, c, l)];
           Vec3 p = Vec3::Zero();
@@ -148,7 +154,7 @@ BlendNet initial_blends(const ConnectionCurves& curves, const std::array<NurbsSu
   const CurveOnBase& c0 = curves.base[0];
   const CurveOnBase& c1 = curves.base[1];
   const std::vector<Bezier> b0 = unit_beziers(c0.curve, curves.segments), b1 = unit_beziers(c1.curve, curves.segments);
-  for (int i = 0; i < curves.segments; ++i) {
+  tbb::parallel_for(0, curves.segments, [&](int i) {
     const double mid = i + 0.5;
     const Vec3 v0 = outward_derivative(bases[0], c0, mid);
     const Vec3 v1 = outward_derivative(bases[1], c1, mid);
@@ -165,7 +171,7 @@ BlendNet initial_blends(const ConnectionCurves& curves, const std::array<NurbsSu
       for (std::size_t l = 0; l < 4; ++l) q[j][l] = (1 - alpha[l]) * p0[j] + alpha[l] * p1[j] + offset[l];
     }
     into_net.store(net, i, q);
-  }
+  });
   return net;
 }
 
@@ -230,7 +236,7 @@ BlendNet hermite_blends(const ConnectionCurves& curves, const std::array<NurbsSu
   const std::vector<Bezier> bz0 = unit_beziers(c0.curve, curves.segments), bz1 = unit_beziers(c1.curve, curves.segments);
   const std::vector<Vec3> v0 = outward_derivatives(bases[0], c0, curves.segments, 3);
   const std::vector<Vec3> v1 = outward_derivatives(bases[1], c1, curves.segments, 3);
-  for (int i = 0; i < curves.segments; ++i) {
+  tbb::parallel_for(0, curves.segments, [&](int i) {
     std::array<Vec3, 4> t0, t1;
     for (int r = 0; r < 4; ++r) {
       t0[static_cast<std::size_t>(r)] = tension.w1 * v0[static_cast<std::size_t>(3 * i + r)];
@@ -245,7 +251,7 @@ BlendNet hermite_blends(const ConnectionCurves& curves, const std::array<NurbsSu
       q[j] = {p0[j], p0[j] + b0[j] / 3, p1[j] - b1[j] / 3, p1[j]};
     }
     into_net.store(net, i, q);
-  }
+  });
   return net;
 }
 
