@@ -1,15 +1,15 @@
 #pragma once
-// The connection curve trued up to its deformed face. The deformation leaves the curve within
-// the gap tolerance of the face, but its tangent then leaves the face's tangent plane by about
+// The connection curve trued up to its face. The curve of step 1 interpolates the trimming
+// polygon's images in 3D and leaves the face between them; a face deformed to hold it holds it
+// within the gap tolerance, but the curve's tangent then leaves the face's tangent plane by about
 // the gap over the net's wavelength (1e-5 rad), and no connection surface through the curve can
-// be G1 to the face better than that. So, once the face is deformed, the curve is replaced by
-// the C1 piecewise cubic with one piece per blend, joined at the G1 points, that is the least
-// squares fit to the face's points S(c(t)) with its tangent in the face's tangent plane at
-// every joint (hard constraints, one sparse KKT system). The points fitted are those at which
-// the connection's gap is measured (quality.hpp), so the fit's own gap is the connection's G0
-// along that face. On the seed's test faces it holds the
-// face closer than the deformed curve did (2e-8 against 1.6e-7): a piece per third of a segment
-// follows S(c(t)) better than one cubic per segment.
+// be G1 to the face better than that. So the curve is replaced by the C1 piecewise cubic with
+// one piece per blend, joined at the G1 points, that is the least-squares fit to the face's
+// points S(c(t)) with its tangent in the face's tangent plane at every joint (two coordinates in
+// an orthonormal basis of that plane: the constraint holds by construction). The points fitted
+// are those at which the connection's gap is measured (quality.hpp), so the fit's own gap is the
+// connection's G0 along that face: connect_faces deforms a face only where it is above the
+// tolerance. On the example's faces as given it is 2.2e-8 (the tolerance 2.6e-7).
 
 #include "connect/connection_curves.hpp"
 #include "connect/quality.hpp"
