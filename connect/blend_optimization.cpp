@@ -177,10 +177,11 @@ BlendSystem::BlendSystem(int segments, int spans_v, const EnergyWeights& weights
   }
   std::tie(m.t, m.g) = blend_map(x);
   const Eigen::MatrixXd tt = m.t.transpose();
+  const Eigen::MatrixXd minimised = a_ff + held;
   m.from_start = tt * (w_ff + held);
   m.from_curves = tt * s_fc;
-  m.from_g1 = tt * (a_ff + held) * m.g;
-  const Eigen::MatrixXd k_local = tt * (a_ff + held) * m.t;
+  m.from_g1 = tt * minimised * m.g;
+  const Eigen::MatrixXd k_local = tt * minimised * m.t;
   // The ring's matrix: blend j adds k_local's blocks (a, b) at boundaries (j + a, j + b), so the
   // block between boundaries i and i + d is the sum of those with b - a = d, the same all round.
   const int own = x.own();

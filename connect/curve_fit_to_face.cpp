@@ -143,7 +143,7 @@ FittedCurve curve_fit_to_face(const CurveOnBase& curve, const geom::NurbsSurface
   // order (the same sums whatever the threads).
   std::vector<Eigen::Matrix<double, 3, 2>> plane(static_cast<std::size_t>(x.joints));
   tbb::parallel_for(0, x.joints, [&](int m) {
-    plane[static_cast<std::size_t>(m)] = tangent_plane(face, curve.domain_curve.evaluate(kPieceSpan * m), m);
+    plane[static_cast<std::size_t>(m)] = tangent_plane(face, domain.at(kPieceSpan * m), m);
   });
   std::vector<PieceShare> shares(static_cast<std::size_t>(x.joints));
   tbb::parallel_for(0, x.joints, [&](int piece) {

@@ -578,7 +578,7 @@ TEST(Connection, MeetsBothFacesG1AndIsC1Inside) {
 // The seed deforms both faces whatever their curves need (FaceDeformation::kAlways): they then
 // move a little and connect as well. By default a face is deformed only where its curve, fitted
 // to it as given, misses it by more than the tolerance: at a coarse eps (16 segments), one cubic
-// piece per blend cannot follow the more curved lower face closely enough, and can the upper.
+// piece per blend cannot follow the more curved lower face closely enough, but can the upper.
 TEST(Connection, AFaceIsDeformedOnlyWhereItsFittedCurveMissesIt) {
   const double target = 1e-7 * model_size();
   auto expect_connected = [&](const Connection& c, const std::string& what) {
@@ -679,62 +679,64 @@ TEST(BlendSystem, FindsTheGeneralSolversConstrainedMinimum) {
   const std::array<NurbsSurface, 2> bases{lower().surface, upper().surface};
   const EnergyWeights w;
   const Tension t{0.4, 0.7};
-  const int spans = 2;
-  const BlendNet initial = initial_blends(c, bases, t, spans);
-  const OptimizedBlends found = BlendSystem(c.segments, spans, w, EnergyTarget::kDisplacement, 0.0).optimize(initial, c, bases, t);
-  BlendNet start = initial;
-  set_boundary_tangents(start, blend_thirds(c, bases), t);
-  const int rows = initial.rows(), inner = rows - 2, columns = initial.columns();
-  auto unknown = [&](int col, int l) { return ((col % columns + columns) % columns) * inner + l - 1; };
-  const int n = columns * inner;
-  // The energy: every blend's own (the same basis), over the inner rows.
-  const Eigen::MatrixXd local = Eigen::MatrixXd(thin_plate_matrix(initial.piece(0), w));
-  std::vector<Eigen::Triplet<double>> energy;
-  for (int j = 0; j < initial.pieces(); ++j) {
-    for (int r = 0; r < 4 * rows; ++r) {
-      for (int q = 0; q < 4 * rows; ++q) {
-        if (r % rows == 0 || r % rows == rows - 1 || q % rows == 0 || q % rows == rows - 1) continue;
-        energy.emplace_back(unknown(3 * j + r / rows, r % rows), unknown(3 * j + q / rows, q % rows), local(r, q));
+  // One span across leaves no rows between the two held next to the curves.
+  for (const int spans : {1, 2, 4}) {
+    const BlendNet initial = initial_blends(c, bases, t, spans);
+    const OptimizedBlends found = BlendSystem(c.segments, spans, w, EnergyTarget::kDisplacement, 0.0).optimize(initial, c, bases, t);
+    BlendNet start = initial;
+    set_boundary_tangents(start, blend_thirds(c, bases), t);
+    const int rows = initial.rows(), inner = rows - 2, columns = initial.columns();
+    auto unknown = [&](int col, int l) { return ((col % columns + columns) % columns) * inner + l - 1; };
+    const int n = columns * inner;
+    // The energy: every blend's own (the same basis), over the inner rows.
+    const Eigen::MatrixXd local = Eigen::MatrixXd(thin_plate_matrix(initial.piece(0), w));
+    std::vector<Eigen::Triplet<double>> energy;
+    for (int j = 0; j < initial.pieces(); ++j) {
+      for (int r = 0; r < 4 * rows; ++r) {
+        for (int q = 0; q < 4 * rows; ++q) {
+          if (r % rows == 0 || r % rows == rows - 1 || q % rows == 0 || q % rows == rows - 1) continue;
+          energy.emplace_back(unknown(3 * j + r / rows, r % rows), unknown(3 * j + q / rows, q % rows), local(r, q));
+        }
       }
     }
-  }
-  Eigen::SparseMatrix<double> a(n, n);
-  a.setFromTriplets(energy.begin(), energy.end());
-  Eigen::MatrixXd x0(n, 3);
-  for (int col = 0; col < columns; ++col) {
-    for (int l = 1; l <= inner; ++l) x0.row(unknown(col, l)) = start.at(col, l).transpose();
-  }
-  // C1 across every blend boundary, row by row (eq. 13); G1 at every blend's first column (eq. 18-19).
-  std::vector<Eigen::Triplet<double>> rows_of_b;
-  std::vector<Eigen::RowVector3d> rhs;
-  for (int j = 0; j < initial.pieces(); ++j) {
-    for (int l = 1; l <= inner; ++l) {
-      const int r = static_cast<int>(rhs.size());
-      rows_of_b.emplace_back(r, unknown(3 * j - 1, l), 1.0);
-      rows_of_b.emplace_back(r, unknown(3 * j + 1, l), 1.0);
-      rows_of_b.emplace_back(r, unknown(3 * j, l), -2.0);
-      rhs.push_back(Eigen::RowVector3d::Zero());
+    Eigen::SparseMatrix<double> a(n, n);
+    a.setFromTriplets(energy.begin(), energy.end());
+    Eigen::MatrixXd x0(n, 3);
+    for (int col = 0; col < columns; ++col) {
+      for (int l = 1; l <= inner; ++l) x0.row(unknown(col, l)) = start.at(col, l).transpose();
     }
-    for (int side = 0; side < 2; ++side) {
-      const Vec3 v = outward_derivative(bases[static_cast<std::size_t>(side)], c.base[static_cast<std::size_t>(side)], j / 3.0);
-      const Vec3 g = initial.at(3 * j, side == 0 ? 0 : rows - 1) + (side == 0 ? t.w1 : t.w2) / (3.0 * spans) * v;
-      rows_of_b.emplace_back(static_cast<int>(rhs.size()), unknown(3 * j, side == 0 ? 1 : inner), 1.0);
-      rhs.push_back(g.transpose());
+    // C1 across every blend boundary, row by row (eq. 13); G1 at every blend's first column (eq. 18-19).
+    std::vector<Eigen::Triplet<double>> rows_of_b;
+    std::vector<Eigen::RowVector3d> rhs;
+    for (int j = 0; j < initial.pieces(); ++j) {
+      for (int l = 1; l <= inner; ++l) {
+        const int r = static_cast<int>(rhs.size());
+        rows_of_b.emplace_back(r, unknown(3 * j - 1, l), 1.0);
+        rows_of_b.emplace_back(r, unknown(3 * j + 1, l), 1.0);
+        rows_of_b.emplace_back(r, unknown(3 * j, l), -2.0);
+        rhs.push_back(Eigen::RowVector3d::Zero());
+      }
+      for (int side = 0; side < 2; ++side) {
+        const Vec3 v = outward_derivative(bases[static_cast<std::size_t>(side)], c.base[static_cast<std::size_t>(side)], j / 3.0);
+        const Vec3 g = initial.at(3 * j, side == 0 ? 0 : rows - 1) + (side == 0 ? t.w1 : t.w2) / (3.0 * spans) * v;
+        rows_of_b.emplace_back(static_cast<int>(rhs.size()), unknown(3 * j, side == 0 ? 1 : inner), 1.0);
+        rhs.push_back(g.transpose());
+      }
     }
+    Eigen::SparseMatrix<double> b(static_cast<int>(rhs.size()), n);
+    b.setFromTriplets(rows_of_b.begin(), rows_of_b.end());
+    Eigen::MatrixXd b_values(static_cast<int>(rhs.size()), 3);
+    for (std::size_t r = 0; r < rhs.size(); ++r) b_values.row(static_cast<Eigen::Index>(r)) = rhs[r];
+    const ConstrainedSolution general =
+        constrained_minimum(a, x0, b, b_values, {}, [](int r) { return "constraint " + std::to_string(r); });
+    double off = 0.0;
+    for (int col = 0; col < columns; ++col) {
+      for (int l = 1; l <= inner; ++l) off = std::max(off, (found.net.at(col, l) - general.x.row(unknown(col, l)).transpose()).norm());
+    }
+    EXPECT_LE(off, 1e-9) << "of " << n << " unknowns, " << spans << " spans";
+    EXPECT_EQ(general.dropped, 0) << spans << " spans";
+    EXPECT_NEAR(found.energy, thin_plate_energy(a, general.x - x0), 1e-9 * found.energy) << spans << " spans";
   }
-  Eigen::SparseMatrix<double> b(static_cast<int>(rhs.size()), n);
-  b.setFromTriplets(rows_of_b.begin(), rows_of_b.end());
-  Eigen::MatrixXd b_values(static_cast<int>(rhs.size()), 3);
-  for (std::size_t r = 0; r < rhs.size(); ++r) b_values.row(static_cast<Eigen::Index>(r)) = rhs[r];
-  const ConstrainedSolution general =
-      constrained_minimum(a, x0, b, b_values, {}, [](int r) { return "constraint " + std::to_string(r); });
-  double off = 0.0;
-  for (int col = 0; col < columns; ++col) {
-    for (int l = 1; l <= inner; ++l) off = std::max(off, (found.net.at(col, l) - general.x.row(unknown(col, l)).transpose()).norm());
-  }
-  EXPECT_LE(off, 1e-9) << "of " << n << " unknowns";
-  EXPECT_EQ(general.dropped, 0);
-  EXPECT_NEAR(found.energy, thin_plate_energy(a, general.x - x0), 1e-9 * found.energy);
 }
 
 TEST(Connection, TensionScalesTheCrossTangentsAndTheGuidelineWarns) {
