@@ -9,7 +9,7 @@
 #include <utility>
 #include <vector>
 
-#include <Eigen/SparseCholesky>
+#include <Eigen/SparseCore>
 #include <fmt/format.h>
 #include <tbb/parallel_for.h>
 
@@ -22,7 +22,6 @@ namespace brep::connect {
 namespace {
 
 using geom::Vec3;
-using Sparse = Eigen::SparseMatrix<double>;
 
 // The energies of one blend over its 4 x rows control points (column by column): every blend
 // has the same basis on [0, 1]^2. `full` is what is minimised; for the shape target the part
@@ -193,40 +192,27 @@ BlendSystem::BlendSystem(int segments, int spans_v, const EnergyWeights& weights
       if (a + d >= 0 && a + d < 2) b += k_local.block(a * own, (a + d) * own, own, own);
     }
   }
-  // Column block by column block in folded order, the lower triangle; on a ring of fewer than
-  // three boundaries some of the three neighbours are one and their blocks are summed.
-  const int n = m.pieces * own;
-  Sparse k(n, n);
-  k.reserve(static_cast<Eigen::Index>(n) * 3 * own);
+  // In folded order, two boundaries a block row (neighbours are then at most one block row
+  // apart); on a ring of fewer than three boundaries some of the three neighbours are one and
+  // their blocks are summed.
   std::vector<int> boundary_at(static_cast<std::size_t>(m.pieces));
   for (int j = 0; j < m.pieces; ++j) boundary_at[static_cast<std::size_t>(folded_position(j, m.pieces))] = j;
-  std::array<std::pair<int, int>, 3> rows_of;  // (folded position of the row block, d)
-  for (int p = 0; p < m.pieces; ++p) {
-    const int j = boundary_at[static_cast<std::size_t>(p)];
-    // Row block i = j + step holds K(i, j), the block of d = j - i = -step.
-    for (int step = -1; step <= 1; ++step) rows_of[static_cast<std::size_t>(step + 1)] = {m.unknown(j + step, 0) / own, -step};
-    std::sort(rows_of.begin(), rows_of.end());
-    for (int col = 0; col < own; ++col) {
-      k.startVec(p * own + col);
-      for (std::size_t r = 0; r < rows_of.size(); ++r) {
-        if (r > 0 && rows_of[r].first == rows_of[r - 1].first) continue;
-        if (rows_of[r].first < p) continue;  // the upper triangle
-        for (int row = 0; row < own; ++row) {
-          if (rows_of[r].first == p && row < col) continue;
-          double value = 0.0;
-          for (std::size_t q = r; q < rows_of.size() && rows_of[q].first == rows_of[r].first; ++q) {
-            value += band[static_cast<std::size_t>(rows_of[q].second + 1)](row, col);
-          }
-          if (value != 0.0) k.insertBack(rows_of[r].first * own + row, p * own + col) = value;
+  const std::vector<int> sizes = folded_pair_sizes(m.pieces, own);
+  auto fill = [&](int p, int q, Eigen::Ref<Eigen::MatrixXd> block) {
+    for (int a = 0; a < block.rows() / own; ++a) {
+      for (int b = 0; b < block.cols() / own; ++b) {
+        const int i = boundary_at[static_cast<std::size_t>(2 * p + a)], j = boundary_at[static_cast<std::size_t>(2 * q + b)];
+        for (int d = -1; d <= 1; ++d) {
+          if ((i + d + m.pieces) % m.pieces == j) block.block(a * own, b * own, own, own) += band[static_cast<std::size_t>(d + 1)];
         }
       }
     }
-  }
-  k.finalize();
-  m.factor.emplace(k, folded_pair_sizes(m.pieces, own));
+  };
+  m.factor.emplace(sizes, 1, fill);
   if (!m.factor->ok()) {
     throw Error(ErrorCode::kSingular,
-                fmt::format("blend optimisation: the energy is singular on the {} unknowns the constraints leave free", n));
+                fmt::format("blend optimisation: the energy is singular on the {} unknowns the constraints leave free",
+                            m.pieces * own));
   }
 }
 
@@ -271,45 +257,46 @@ OptimizedBlends BlendSystem::optimize(const BlendNet& initial, const BlendThirds
       g1[static_cast<std::size_t>(side)].row(j) = (initial.at(3 * j, side == 0 ? 0 : x.rows - 1) + w / across * v).transpose();
     }
   }
-  auto inner_points = [&](const BlendNet& net, int j) {
-    Eigen::MatrixXd q(4 * x.inner, 3);
-    for (int c = 0; c < 4; ++c) {
-      for (int l = 1; l <= x.inner; ++l) q.row(x.free_point(c, l)) = net.at(3 * j + c, l).transpose();
-    }
+  // Blend j's points as columns 3j .. 3j + 2 (a coordinate a column) of one matrix per kind:
+  // every blend's share of the right-hand side, its points from the unknowns and its energy are
+  // then single products with the blends' common matrices.
+  const int n = m.pieces;
+  auto gathered = [&](int points, auto&& point) {
+    Eigen::MatrixXd q(points, 3 * n);
+    tbb::parallel_for(0, n, [&](int j) {
+      for (int r = 0; r < points; ++r) q.block<1, 3>(r, 3 * j) = point(j, r).transpose();
+    });
     return q;
   };
-  auto g1_of = [&](int j) {
-    Eigen::MatrixXd g(4, 3);
-    for (int k = 0; k < 4; ++k) g.row(k) = g1[static_cast<std::size_t>(k % 2)].row((j + k / 2) % m.pieces);
-    return g;
+  auto inner_points = [&](const BlendNet& net) {
+    return gathered(4 * x.inner, [&](int j, int r) -> Vec3 { return net.at(3 * j + r / x.inner, r % x.inner + 1); });
   };
-  // The right-hand side: every blend's share in parallel, summed in order.
-  const int own = x.own();
-  std::vector<Eigen::MatrixXd> shares(static_cast<std::size_t>(m.pieces));
-  tbb::parallel_for(0, m.pieces, [&](int j) {
-    Eigen::MatrixXd curve(8, 3);
-    for (int c = 0; c < 4; ++c) {
-      for (int side = 0; side < 2; ++side) curve.row(x.curve_point(c, side)) = initial.at(3 * j + c, side == 0 ? 0 : x.rows - 1).transpose();
-    }
-    shares[static_cast<std::size_t>(j)] = m.from_start * inner_points(start, j) - m.from_curves * curve - m.from_g1 * g1_of(j);
+  const Eigen::MatrixXd start_points = inner_points(start);
+  const Eigen::MatrixXd g1_points = gathered(4, [&](int j, int k) -> Vec3 {
+    return g1[static_cast<std::size_t>(k % 2)].row((j + k / 2) % n).transpose();
   });
-  Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(m.pieces) * own, 3);
-  for (int j = 0; j < m.pieces; ++j) {
-    for (int a = 0; a < 2; ++a) rhs.middleRows(m.unknown(j + a, 0), own) += shares[static_cast<std::size_t>(j)].middleRows(a * own, own);
+  // curve_point(c, side) = 2c + side.
+  const Eigen::MatrixXd curve_points =
+      gathered(8, [&](int j, int r) -> Vec3 { return initial.at(3 * j + r / 2, r % 2 == 0 ? 0 : x.rows - 1); });
+  const Eigen::MatrixXd shares = m.from_start * start_points - m.from_curves * curve_points - m.from_g1 * g1_points;
+  const int own = x.own();
+  Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(n) * own, 3);
+  for (int j = 0; j < n; ++j) {
+    for (int a = 0; a < 2; ++a) rhs.middleRows(m.unknown(j + a, 0), own) += shares.block(a * own, 3 * j, own, 3);
   }
-  // The coordinates are independent: each solved on its own thread (the factor is only read).
-  Eigen::MatrixXd y(rhs.rows(), 3);
-  tbb::parallel_for(0, 3, [&](int c) { y.col(c) = m.factor->solve(rhs.col(c)); });
+  const Eigen::MatrixXd y = m.factor->solve(rhs);
   if (!y.allFinite()) throw Error(ErrorCode::kSingular, "blend optimisation: the solve on the free unknowns failed");
-  OptimizedBlends out{.net = initial, .energy = 0.0, .unknowns = 3 * m.pieces * x.inner,
-                      .constraints = m.pieces * (x.inner + 2), .residual = 0.0};
+  OptimizedBlends out{.net = initial, .energy = 0.0, .unknowns = 3 * n * x.inner,
+                      .constraints = n * (x.inner + 2), .residual = 0.0};
+  Eigen::MatrixXd around(2 * own, 3 * n);
+  for (int j = 0; j < n; ++j) {
+    for (int a = 0; a < 2; ++a) around.block(a * own, 3 * j, own, 3) = y.middleRows(m.unknown(j + a, 0), own);
+  }
+  const Eigen::MatrixXd solved = m.t * around + m.g * g1_points;
   // Each blend writes its first three columns.
-  tbb::parallel_for(0, m.pieces, [&](int j) {
-    Eigen::MatrixXd around(2 * own, 3);
-    for (int a = 0; a < 2; ++a) around.middleRows(a * own, own) = y.middleRows(m.unknown(j + a, 0), own);
-    const Eigen::MatrixXd q = m.t * around + m.g * g1_of(j);
+  tbb::parallel_for(0, n, [&](int j) {
     for (int c = 0; c < 3; ++c) {
-      for (int l = 1; l <= x.inner; ++l) out.net.at(3 * j + c, l) = q.row(x.free_point(c, l)).transpose();
+      for (int l = 1; l <= x.inner; ++l) out.net.at(3 * j + c, l) = solved.block<1, 3>(x.free_point(c, l), 3 * j).transpose();
     }
   });
   // Every constraint checked on the net itself.
@@ -333,13 +320,9 @@ OptimizedBlends BlendSystem::optimize(const BlendNet& initial, const BlendThirds
       check(off.cwiseAbs().maxCoeff(), {.c1 = false, .piece_or_side = side, .row = 0, .t = j / 3.0});
     }
   }
-  // The displacement's energy, each blend's in parallel, summed in order.
-  std::vector<double> energy(static_cast<std::size_t>(m.pieces));
-  tbb::parallel_for(0, m.pieces, [&](int j) {
-    const Eigen::MatrixXd d = inner_points(out.net, j) - inner_points(start, j);
-    energy[static_cast<std::size_t>(j)] = 0.5 * (d.transpose() * m.a_ff * d).trace();
-  });
-  out.energy = std::accumulate(energy.begin(), energy.end(), 0.0);
+  // The displacement's energy: 1/2 the sum over blends and coordinates of d^T A d.
+  const Eigen::MatrixXd moved = inner_points(out.net) - start_points;
+  out.energy = 0.5 * moved.cwiseProduct(m.a_ff * moved).sum();
   constexpr double kResidual = 1e-9;  // relative to max(1, |b|)
   if (worst && out.residual > kResidual * scale) {
     throw Error(ErrorCode::kSingular, fmt::format("blend optimisation: constraints are inconsistent: {} is off by {:.3g}",

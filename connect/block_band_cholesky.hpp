@@ -5,7 +5,14 @@
 // dense blocks go at the speed of Eigen's matrix products, several times a simplicial sparse
 // factorisation's on the same band (which also fills it). Rows may differ in size: a deformation
 // confined to the control points near a curve keeps only those of each net row.
+//
+// A band whose block rows repeat (the same blocks row after row, as a ring's energy where every
+// blend is alike) has a factor whose rows converge to a fixed row, fast where the energy decays
+// along the ring (to rounding in about a dozen rows on the blends' ring). Once a row of the
+// factor repeats the one before it within `repeat_tolerance` and its row of the matrix repeats
+// too, the rest of that run of repeating rows is copied, not computed.
 
+#include <functional>
 #include <vector>
 
 #include <Eigen/Core>
@@ -13,30 +20,52 @@
 
 namespace brep::connect {
 
+// Two factor rows closer than this (the largest entry difference relative to the largest entry)
+// are taken as the fixed row: a few units of rounding.
+constexpr double kFactorRowRepeat = 4e-16;
+
 class BlockBandCholesky {
  public:
+  // Writes block A(i, j), i - width <= j <= i, into `block` (sized and zeroed).
+  using BlockFill = std::function<void(int i, int j, Eigen::Ref<Eigen::MatrixXd> block)>;
+
   // `a`: n x n, unknowns numbered block row by block row, `sizes` the rows' sizes (summing to
   // n; a row may be empty); only the lower block band is read, its width taken from the entries.
-  BlockBandCholesky(const Eigen::SparseMatrix<double>& a, const std::vector<int>& sizes);
+  BlockBandCholesky(const Eigen::SparseMatrix<double>& a, const std::vector<int>& sizes,
+                    double repeat_tolerance = kFactorRowRepeat);
+  // The lower band given block by block, `width` blocks wide (rows of size 0 are not allowed).
+  BlockBandCholesky(const std::vector<int>& sizes, int width, const BlockFill& fill,
+                    double repeat_tolerance = kFactorRowRepeat);
+
+  // `repeat_tolerance` 0 leaves the rows uncompared (a band known not to repeat).
 
   // False when a pivot block is not positive definite (to rounding): nothing can be solved.
   bool ok() const { return ok_; }
   int bandwidth() const { return width_; }  // in blocks
+  int copied_rows() const { return copied_; }  // rows of the factor copied from the fixed row
 
   // A^-1 b, b with n rows and any number of columns.
   Eigen::MatrixXd solve(const Eigen::MatrixXd& b) const;
 
  private:
-  Eigen::MatrixXd& factor(int i, int j) { return blocks_[static_cast<std::size_t>(i * (width_ + 1) + (i - j))]; }
-  const Eigen::MatrixXd& factor(int i, int j) const {
-    return blocks_[static_cast<std::size_t>(i * (width_ + 1) + (i - j))];
-  }
-  void factorize();
+  using Block = Eigen::Map<Eigen::MatrixXd>;
+  using ConstBlock = Eigen::Map<const Eigen::MatrixXd>;
+  std::size_t index(int i, int j) const { return static_cast<std::size_t>(i * (width_ + 1) + (i - j)); }
+  int size(int i) const { return start_[static_cast<std::size_t>(i) + 1] - start_[static_cast<std::size_t>(i)]; }
+  Block factor(int i, int j) { return {storage_.data() + offset_[index(i, j)], size(i), size(j)}; }
+  ConstBlock factor(int i, int j) const { return {storage_.data() + offset_[index(i, j)], size(i), size(j)}; }
+  void set_sizes(const std::vector<int>& sizes);
+  void allocate();
+  bool repeats(int i, const std::vector<Eigen::MatrixXd>& previous_row) const;
+  void factorize(double repeat_tolerance);
 
-  int rows_ = 0, width_ = 0;
+  int rows_ = 0, width_ = 0, copied_ = 0;
   std::vector<int> start_;  // first unknown of each block row, and n at the end
   bool ok_ = false;
-  std::vector<Eigen::MatrixXd> blocks_;  // L(i, j) for i - width <= j <= i, row by row
+  // L(i, j) for i - width <= j <= i, row by row, each column-major at its offset in one array
+  // (blocks of a few dozen entries each: one allocation, not one per block).
+  std::vector<double> storage_;
+  std::vector<std::size_t> offset_;
 };
 
 }  // namespace brep::connect

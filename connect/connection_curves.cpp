@@ -2,9 +2,11 @@
 
 #include <cmath>
 #include <functional>
+#include <optional>
 
 #include <Eigen/Eigenvalues>
 #include <fmt/format.h>
+#include <tbb/parallel_invoke.h>
 
 #include "base/error.hpp"
 #include "geom/coordinate_crossings.hpp"
@@ -196,8 +198,10 @@ ConnectionCurves connection_curves(const BaseFace& a, const BaseFace& b, const C
   check_polygon(a, kPolygonTolerance, "face 0");
   check_polygon(b, kPolygonTolerance, "face 1");
   if (!(options.eps > 0.0) || !std::isfinite(options.eps)) fail(fmt::format("connection: eps {} must be positive", options.eps));
-  FirstCurves f0 = first_curves(a, false);
-  FirstCurves f1 = first_curves(b, false);
+  // The two faces' curves are independent: each on its own thread.
+  std::optional<FirstCurves> first0, first1;
+  tbb::parallel_invoke([&] { first0.emplace(first_curves(a, false)); }, [&] { first1.emplace(first_curves(b, false)); });
+  FirstCurves f0 = std::move(*first0), f1 = std::move(*first1);
   const Vec3 axis = f1.centroid - f0.centroid;
   const double gap = axis.norm();
   const double size = std::max(gap, (f0.curve.evaluate(f0.curve.first_param()) - f0.centroid).norm());
@@ -290,9 +294,23 @@ ConnectionCurves connection_curves(const BaseFace& a, const BaseFace& b, const C
                        .centroid = f.centroid,
                        .normal = normal};
   };
-  return ConnectionCurves{.base = {aligned(f0, a, 0, t0, false, n0), aligned(f1, b, 1, t1, reversed1, n1)},
+  std::optional<CurveOnBase> aligned0, aligned1;
+  tbb::parallel_invoke([&] { aligned0.emplace(aligned(f0, a, 0, t0, false, n0)); },
+                       [&] { aligned1.emplace(aligned(f1, b, 1, t1, reversed1, n1)); });
+  return ConnectionCurves{.base = {std::move(*aligned0), std::move(*aligned1)},
                           .centroid_line = centroid_line,
                           .segments = n};
+}
+
+geom::PieceSamples<2> domain_samples(const CurveOnBase& curve, int segments, std::vector<double> local) {
+  geom::PieceSamples<2> out(curve.domain_curve, std::move(local));
+  bool unit = out.pieces() == segments;
+  for (int i = 0; unit && i < segments; ++i) unit = out.first(i) == i && out.last(i) == i + 1;
+  if (!unit) {
+    fail(fmt::format("connection: the domain curve's {} pieces are not the {} segments [i, i + 1] of a connection curve",
+                     out.pieces(), segments));
+  }
+  return out;
 }
 
 double connection_size(const ConnectionCurves& curves) {

@@ -17,6 +17,7 @@
 
 #include "connect/base_face.hpp"
 #include "geom/nurbs_curve.hpp"
+#include "geom/piece_samples.hpp"
 
 namespace brep::connect {
 
@@ -50,6 +51,11 @@ struct CurveOptions {
 // faces cannot be connected (their centroids coincide, the mean normal vanishes, an end plane
 // meets its curve fewer than twice) or when eps asks for more than max_points points.
 ConnectionCurves connection_curves(const BaseFace& a, const BaseFace& b, const CurveOptions& options);
+
+// The domain curve sampled alike on every segment [i, i + 1] (piece i), at `local` parameters
+// of it in [0, 1]. Throws brep::Error when the curve's pieces are not the `segments` unit spans
+// that connection_curves makes.
+geom::PieceSamples<2> domain_samples(const CurveOnBase& curve, int segments, std::vector<double> local);
 
 // The connection's size, what its tolerances are relative to: the largest distance of the
 // aligned points from the first face's centroid.

@@ -2,10 +2,8 @@
 
 #include <algorithm>
 #include <array>
-#include <iterator>
 #include <vector>
 
-#include <Eigen/SparseCore>
 #include <fmt/format.h>
 #include <tbb/parallel_for.h>
 
@@ -13,8 +11,6 @@
 #include "connect/blend_net.hpp"
 #include "connect/block_band_cholesky.hpp"
 #include "connect/folded_ring.hpp"
-#include "geom/bezier_polygon.hpp"
-#include "geom/splitting.hpp"
 
 namespace brep::connect {
 
@@ -74,21 +70,18 @@ Samples hermite_samples() {
   return out;
 }
 
-// The domain curve taken apart into its Bezier pieces once: the fit samples it 16 times per
-// blend, and a piece's polygon evaluates without the knot search and basis functions a NURBS
-// evaluation repeats each time.
-class DomainPieces {
- public:
-  explicit DomainPieces(const geom::NurbsCurve2& c) : pieces_(geom::bezier_polygons(c)) {}
-  Vec2 at(double t) const {
-    const auto after = std::upper_bound(pieces_.begin(), pieces_.end(), t,
-                                        [](double value, const geom::BezierPolygon2& p) { return value < p.first; });
-    return (after == pieces_.begin() ? pieces_.front() : *std::prev(after)).evaluate(t);
+// The domain curve at every piece's samples: piece p is third p % 3 of segment p / 3.
+geom::PieceSamples<2> fit_samples(const CurveOnBase& curve, int segments) {
+  std::vector<double> local;
+  for (int h = 0; h < kBlendsPerSegment; ++h) {
+    for (int k = 0; k < kSamples; ++k) local.push_back(kPieceSpan * (h + static_cast<double>(k) / kSamples));
   }
+  return domain_samples(curve, segments, std::move(local));
+}
 
- private:
-  std::vector<geom::BezierPolygon2> pieces_;
-};
+Vec2 domain_at(const geom::PieceSamples<2>& domain, int piece, int k) {
+  return domain.point(piece / kBlendsPerSegment, (piece % kBlendsPerSegment) * kSamples + k);
+}
 
 // One piece's share of the normal equations over its 10 unknowns (J_m, t_m, J_m+1, t_m+1), and
 // the face's points it fits.
@@ -98,12 +91,12 @@ struct PieceShare {
   std::array<Vec3, kSamples> points;
 };
 
-PieceShare piece_share(const Samples& s, const DomainPieces& domain, const geom::NurbsSurface& face, int piece,
+PieceShare piece_share(const Samples& s, const geom::PieceSamples<2>& domain, const geom::NurbsSurface& face, int piece,
                        const Eigen::Matrix<double, 3, 2>& plane_a, const Eigen::Matrix<double, 3, 2>& plane_b) {
   PieceShare out;
   std::array<Vec3, 4> pulled{Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};  // sum_k h_k[i] p_k
   for (int k = 0; k < kSamples; ++k) {
-    const Vec2 uv = domain.at(kPieceSpan * (piece + static_cast<double>(k) / kSamples));
+    const Vec2 uv = domain_at(domain, piece, k);
     const Vec3& p = out.points[static_cast<std::size_t>(k)] = face.evaluate(uv.x(), uv.y());
     for (int i = 0; i < 4; ++i) pulled[static_cast<std::size_t>(i)] += s.h[static_cast<std::size_t>(k)][i] * p;
   }
@@ -138,38 +131,43 @@ FittedCurve curve_fit_to_face(const CurveOnBase& curve, const geom::NurbsSurface
   const Layout x{kBlendsPerSegment * segments};
   const int n = Layout::kPerJoint * x.joints;
   const Samples s = hermite_samples();
-  const DomainPieces domain(curve.domain_curve);
+  const geom::PieceSamples<2> domain = fit_samples(curve, segments);
   // The face's tangent planes and the pieces' shares, in parallel; then the shares summed in
   // order (the same sums whatever the threads).
   std::vector<Eigen::Matrix<double, 3, 2>> plane(static_cast<std::size_t>(x.joints));
   tbb::parallel_for(0, x.joints, [&](int m) {
-    plane[static_cast<std::size_t>(m)] = tangent_plane(face, domain.at(kPieceSpan * m), m);
+    plane[static_cast<std::size_t>(m)] = tangent_plane(face, domain_at(domain, m, 0), m);
   });
   std::vector<PieceShare> shares(static_cast<std::size_t>(x.joints));
   tbb::parallel_for(0, x.joints, [&](int piece) {
     shares[static_cast<std::size_t>(piece)] = piece_share(s, domain, face, piece, plane[static_cast<std::size_t>(piece)],
                                                           plane[static_cast<std::size_t>((piece + 1) % x.joints)]);
   });
-  std::vector<Eigen::Triplet<double>> equations;
-  equations.reserve(static_cast<std::size_t>(x.joints) * 55);
   Eigen::VectorXd f = Eigen::VectorXd::Zero(n);
   for (int piece = 0; piece < x.joints; ++piece) {
-    const PieceShare& share = shares[static_cast<std::size_t>(piece)];
-    std::array<int, 10> unknown{};
-    for (int r = 0; r < 10; ++r) unknown[static_cast<std::size_t>(r)] = x.first(piece + r / 5) + r % 5;
-    // The lower triangle (BlockBandCholesky reads no more).
-    for (int r = 0; r < 10; ++r) {
-      f[unknown[static_cast<std::size_t>(r)]] += share.pull[r];
-      for (int c = 0; c < 10; ++c) {
-        if (unknown[static_cast<std::size_t>(r)] >= unknown[static_cast<std::size_t>(c)]) {
-          equations.emplace_back(unknown[static_cast<std::size_t>(r)], unknown[static_cast<std::size_t>(c)], share.matrix(r, c));
+    for (int r = 0; r < 10; ++r) f[x.first(piece + r / 5) + r % 5] += shares[static_cast<std::size_t>(piece)].pull[r];
+  }
+  // The normal equations in folded order, two joints a block row: joints r and c are coupled by
+  // the pieces either side of r that end at c.
+  std::vector<int> joint_at(static_cast<std::size_t>(x.joints));
+  for (int m = 0; m < x.joints; ++m) joint_at[static_cast<std::size_t>(folded_position(m, x.joints))] = m;
+  auto fill = [&](int p, int q, Eigen::Ref<Eigen::MatrixXd> block) {
+    constexpr int k = Layout::kPerJoint;
+    for (int a = 0; a < block.rows() / k; ++a) {
+      for (int b = 0; b < block.cols() / k; ++b) {
+        const int r = joint_at[static_cast<std::size_t>(2 * p + a)], c = joint_at[static_cast<std::size_t>(2 * q + b)];
+        for (const int piece : {(r + x.joints - 1) % x.joints, r}) {
+          const int local_r = piece == r ? 0 : 1;
+          for (int local_c = 0; local_c < 2; ++local_c) {
+            if ((piece + local_c) % x.joints != c) continue;
+            block.block<k, k>(a * k, b * k) += shares[static_cast<std::size_t>(piece)].matrix.block<k, k>(local_r * k, local_c * k);
+          }
         }
       }
     }
-  }
-  Eigen::SparseMatrix<double> a(n, n);
-  a.setFromTriplets(equations.begin(), equations.end());
-  const BlockBandCholesky factor(a, folded_pair_sizes(x.joints, Layout::kPerJoint));
+  };
+  // The tangent planes differ from joint to joint: no two rows repeat.
+  const BlockBandCholesky factor(folded_pair_sizes(x.joints, Layout::kPerJoint), 1, fill, 0.0);
   if (!factor.ok()) throw Error(ErrorCode::kSingular, "curve fit: the least-squares system is singular");
   const Eigen::VectorXd q = factor.solve(f);
   if (!q.allFinite()) throw Error(ErrorCode::kSingular, "curve fit: the least-squares solve failed");

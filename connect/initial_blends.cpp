@@ -125,26 +125,39 @@ class SegmentToPieces {
   std::vector<double> weights_;  // per piece, column and row of it: the 16 weights of the patch's points
 };
 
-// outward_derivative at t = j / per_segment, j = 0 .. segments x per_segment.
+// outward_derivative given the domain curve's point and derivative there.
+Vec3 outward_derivative_at(const NurbsSurface& s, bool reversed, const Vec2& uv, const Vec2& d) {
+  // In the domain scaled to the unit square, as the seed has it: the tension then means the
+  // same whatever the parameter ranges.
+  const double width = s.last_u() - s.first_u(), height = s.last_v() - s.first_v();
+  const Vec2 tau = Vec2(d.x() / width, d.y() / height).normalized();
+  // The trimmed region is left of the curve's direction, or right of it when reversed.
+  const Vec2 out = reversed ? Vec2(-tau.y(), tau.x()) : Vec2(tau.y(), -tau.x());
+  const geom::SurfaceD1 e = s.evaluate_d1(uv.x(), uv.y());
+  return e.du * (width * out.x()) + e.dv * (height * out.y());
+}
+
+// outward_derivative at t = j / per_segment, j = 0 .. segments x per_segment: the domain curve
+// sampled alike on every segment, the last point at the end of the last.
 std::vector<Vec3> outward_derivatives(const NurbsSurface& s, const CurveOnBase& c, int segments, int per_segment) {
+  std::vector<double> local;
+  for (int k = 0; k <= per_segment; ++k) local.push_back(static_cast<double>(k) / per_segment);
+  const geom::PieceSamples<2> domain = domain_samples(c, segments, std::move(local));
   std::vector<Vec3> out(static_cast<std::size_t>(segments * per_segment) + 1);
-  for (std::size_t j = 0; j < out.size(); ++j) out[j] = outward_derivative(s, c, static_cast<double>(j) / per_segment);
+  for (std::size_t j = 0; j < out.size(); ++j) {
+    const int piece = std::min(static_cast<int>(j) / per_segment, segments - 1);
+    const int k = static_cast<int>(j) - piece * per_segment;
+    out[j] = outward_derivative_at(s, c.reversed, domain.point(piece, k), domain.derivative(piece, k));
+  }
   return out;
 }
 
 }  // namespace
 
 Vec3 outward_derivative(const NurbsSurface& s, const CurveOnBase& c, double t) {
-  // In the domain scaled to the unit square, as the seed has it: the tension then means the
-  // same whatever the parameter ranges.
-  const double width = s.last_u() - s.first_u(), height = s.last_v() - s.first_v();
-  const Vec2 uv = c.domain_curve.evaluate(t);
-  const Vec2 d = c.domain_curve.derivative(t, 1);
-  const Vec2 tau = Vec2(d.x() / width, d.y() / height).normalized();
-  // The trimmed region is left of the curve's direction, or right of it when reversed.
-  const Vec2 out = c.reversed ? Vec2(-tau.y(), tau.x()) : Vec2(tau.y(), -tau.x());
-  const geom::SurfaceD1 e = s.evaluate_d1(uv.x(), uv.y());
-  return e.du * (width * out.x()) + e.dv * (height * out.y());
+  Vec2 point_and_tangent[2];
+  c.domain_curve.derivatives(t, 1, point_and_tangent);
+  return outward_derivative_at(s, c.reversed, point_and_tangent[0], point_and_tangent[1]);
 }
 
 BlendNet initial_blends(const ConnectionCurves& curves, const std::array<NurbsSurface, 2>& bases,

@@ -26,6 +26,7 @@ brep_add_library(brep_geom geom
     knot_vector.cpp
     nurbs_curve.cpp
     nurbs_surface.cpp
+    piece_samples.cpp
     reparametrization.cpp
     revolution.cpp
     splitting.cpp

@@ -272,6 +272,43 @@ TEST(BlockBandCholesky, SolvesLikeADenseCholeskyAndRefusesAnIndefiniteMatrix) {
   EXPECT_THROW(BlockBandCholesky(sparse, std::vector<int>(11, 4)), Error);  // 44 unknowns for a matrix of 45
 }
 
+// A ring's energy where every blend is alike: the same block row after row (block tridiagonal
+// Toeplitz, a different last row), given block by block. The factor's rows converge; once they
+// repeat, the rest are copied, and the solve is still the dense Cholesky's. With the
+// comparison off (tolerance 0) nothing is copied; a last row that differs is computed.
+TEST(BlockBandCholesky, RepeatingRowsAreCopiedOnceTheFactorSettlesAndSolveAlike) {
+  const int block = 4, rows = 60, n = block * rows;
+  std::srand(5);
+  const Eigen::MatrixXd coupling = Eigen::MatrixXd::Random(block, block);
+  Eigen::MatrixXd diagonal = Eigen::MatrixXd::Random(block, block);
+  diagonal = (diagonal * diagonal.transpose()).eval();
+  diagonal.diagonal().array() += 2.0 * block + 1.0;  // dominant over the two couplings either side
+  Eigen::MatrixXd last = diagonal;
+  last(0, 0) += 3.0;
+  auto fill = [&](int i, int j, Eigen::Ref<Eigen::MatrixXd> b) { b = i == j ? (i == rows - 1 ? last : diagonal) : coupling; };
+  Eigen::MatrixXd dense = Eigen::MatrixXd::Zero(n, n);
+  for (int i = 0; i < rows; ++i) {
+    dense.block(i * block, i * block, block, block) = i == rows - 1 ? last : diagonal;
+    if (i > 0) {
+      dense.block(i * block, (i - 1) * block, block, block) = coupling;
+      dense.block((i - 1) * block, i * block, block, block) = coupling.transpose();
+    }
+  }
+  const std::vector<int> sizes(static_cast<std::size_t>(rows), block);
+  const BlockBandCholesky copying(sizes, 1, fill);
+  const BlockBandCholesky computing(sizes, 1, fill, 0.0);
+  ASSERT_TRUE(copying.ok());
+  ASSERT_TRUE(computing.ok());
+  EXPECT_GT(copying.copied_rows(), rows / 2);
+  EXPECT_LT(copying.copied_rows(), rows - 2);  // the first rows and the last are computed
+  EXPECT_EQ(computing.copied_rows(), 0);
+  const Eigen::MatrixXd b = Eigen::MatrixXd::Random(n, 3);
+  const Eigen::MatrixXd expected = dense.llt().solve(b);
+  EXPECT_LE((copying.solve(b) - expected).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_LE((computing.solve(b) - expected).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_THROW(BlockBandCholesky(std::vector<int>{4, 0, 4}, 1, fill), Error);  // no empty rows given block by block
+}
+
 TEST(BlockBandCholesky, RowsOfDifferentSizesAndEmptyOnesSolveLikeADenseCholesky) {
   // A deformation confined near a curve keeps a different number of each net row's control
   // points, none of some rows: blocks of those sizes, coupled two rows apart.
@@ -387,6 +424,23 @@ TEST(CurveFitToFace, TheTruedCurveHoldsItsFaceAndLiesInItsTangentPlaneAtTheG1Poi
       EXPECT_LE((in - out).norm(), 1e-12) << "joint " << j;
     }
   }
+}
+
+// The fit and the derivatives at the thirds sample each segment [i, i + 1] of the domain curve
+// alike; a curve whose pieces are not those segments is refused, naming what it has.
+TEST(CurveFitToFace, RefusesADomainCurveWhosePiecesAreNotTheSegments) {
+  const ConnectionCurves c = connection_curves(lower(), upper(), {.eps = 0.4});
+  CurveOnBase b = c.base[0];
+  std::vector<double> knots = b.domain_curve.knots();
+  for (double& t : knots) t *= 0.5;  // pieces [i/2, (i + 1)/2]
+  b.domain_curve = geom::NurbsCurve2(b.domain_curve.degree(), knots, b.domain_curve.control_points());
+  try {
+    (void)curve_fit_to_face(b, lower().surface, c.segments);
+    ADD_FAILURE() << "a domain curve on half spans was fitted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("are not the"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW((void)derivatives_at_thirds(lower().surface, b, c.segments), Error);
 }
 
 TEST(ConnectionCurves, BadPolygonsAreRefused) {

@@ -7,6 +7,7 @@
 
 #include "base/error.hpp"
 #include "geom/circle.hpp"
+#include "geom/piece_samples.hpp"
 #include "tests/support/random_nurbs.hpp"
 
 namespace brep::geom {
@@ -91,6 +92,35 @@ TEST(NurbsCurve, DerivativesMatchFiniteDifferences) {
       EXPECT_NEAR((c.derivative(u, 2) - d[2]).norm(), 0.0, 1e-9 * (1 + d[2].norm()));
     }
   }
+}
+
+// Every piece sampled at the same local parameters by Bernstein weights gives the curve's own
+// points and first derivatives, rational or not, with multiple knots (pieces of unequal span).
+TEST(PieceSamples, MatchTheCurvesPointsAndDerivativesOnEveryPiece) {
+  test::Rng rng(17);
+  const std::vector<double> local{0.0, 0.125, 1.0 / 3.0, 0.5, 0.9, 1.0};
+  for (int degree = 1; degree <= 5; ++degree) {
+    for (bool rational : {false, true}) {
+      const auto c = test::random_curve<2>(rng, degree, degree + 7, rational);
+      const PieceSamples<2> samples(c, local);
+      ASSERT_GE(samples.pieces(), 1);
+      EXPECT_EQ(samples.first(0), c.first_param());
+      EXPECT_EQ(samples.last(samples.pieces() - 1), c.last_param());
+      for (int i = 0; i < samples.pieces(); ++i) {
+        for (std::size_t k = 0; k < local.size(); ++k) {
+          const double t = samples.first(i) + local[k] * (samples.last(i) - samples.first(i));
+          Vec2 d[2];
+          c.derivatives(t, 1, d);
+          EXPECT_NEAR((samples.point(i, static_cast<int>(k)) - d[0]).norm(), 0.0, 1e-12) << degree << " " << rational << " piece " << i;
+          // At an inner knot the curve's derivative is the next piece's (it may have a corner).
+          if (local[k] == 1.0 && i + 1 < samples.pieces()) continue;
+          EXPECT_NEAR((samples.derivative(i, static_cast<int>(k)) - d[1]).norm(), 0.0, 1e-10 * (1 + d[1].norm()))
+              << degree << " " << rational << " piece " << i;
+        }
+      }
+    }
+  }
+  EXPECT_THROW(PieceSamples<2>(test::random_curve<2>(rng, 3, 6, false), {0.5, 1.5}), Error);
 }
 
 TEST(NurbsCurve, PolynomialDerivativesAboveTheDegreeVanish) {
