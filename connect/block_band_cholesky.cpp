@@ -1,6 +1,7 @@
 #include "connect/block_band_cholesky.hpp"
 
 #include <algorithm>
+#include <cstring>
 
 #include <Eigen/Cholesky>
 #include <fmt/format.h>
@@ -85,7 +86,7 @@ bool BlockBandCholesky::repeats(int i, const std::vector<Eigen::MatrixXd>& previ
     const ConstBlock now = factor(i, i - d);
     const Eigen::MatrixXd& before = previous_row[static_cast<std::size_t>(d)];
     if (now.rows() != before.rows() || now.cols() != before.cols() ||
-        !std::equal(now.data(), now.data() + now.size(), before.data())) {
+        std::memcmp(now.data(), before.data(), static_cast<std::size_t>(now.size()) * sizeof(double)) != 0) {
       return false;
     }
   }

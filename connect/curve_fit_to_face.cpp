@@ -9,8 +9,7 @@
 
 #include "base/error.hpp"
 #include "connect/blend_net.hpp"
-#include "connect/block_band_cholesky.hpp"
-#include "connect/folded_ring.hpp"
+#include "connect/ring_block_cholesky.hpp"
 
 namespace brep::connect {
 
@@ -27,14 +26,13 @@ std::array<double, 4> hermite(double s) {
   return {2 * s * s * s - 3 * s * s + 1, s * s * s - 2 * s * s + s, -2 * s * s * s + 3 * s * s, s * s * s - s * s};
 }
 
-// Unknowns, joint by joint in folded order (folded_ring.hpp: neighbouring joints at most two
-// places apart): the point J_m (3) and the tangent's coordinates t_m (2) in the face's tangent
-// plane there, dC/dt = E_m t_m; the tangent is in the plane by construction, which is the
-// constraint normal . dC/dt = 0 solved (the null-space method).
+// Unknowns, joint by joint around the ring: the point J_m (3) and the tangent's coordinates t_m
+// (2) in the face's tangent plane there, dC/dt = E_m t_m; the tangent is in the plane by
+// construction, which is the constraint normal . dC/dt = 0 solved (the null-space method).
 struct Layout {
   int joints = 0;
   static constexpr int kPerJoint = 5;
-  int first(int m) const { return kPerJoint * folded_position(((m % joints) + joints) % joints, joints); }
+  int first(int m) const { return kPerJoint * (((m % joints) + joints) % joints); }
 };
 
 // An orthonormal basis of the face's tangent plane at `uv`; throws brep::Error where the face
@@ -86,6 +84,7 @@ Vec2 domain_at(const geom::PieceSamples<2>& domain, int piece, int k) {
 // One piece's share of the normal equations over its 10 unknowns (J_m, t_m, J_m+1, t_m+1), and
 // the face's points it fits.
 struct PieceShare {
+  PieceShare() {}  // uninitialised (not zeroed): piece_share writes every field
   Eigen::Matrix<double, 10, 10> matrix;
   Eigen::Matrix<double, 10, 1> pull;
   std::array<Vec3, kSamples> points;
@@ -147,27 +146,18 @@ FittedCurve curve_fit_to_face(const CurveOnBase& curve, const geom::NurbsSurface
   for (int piece = 0; piece < x.joints; ++piece) {
     for (int r = 0; r < 10; ++r) f[x.first(piece + r / 5) + r % 5] += shares[static_cast<std::size_t>(piece)].pull[r];
   }
-  // The normal equations in folded order, two joints a block row: joints r and c are coupled by
-  // the pieces either side of r that end at c.
-  std::vector<int> joint_at(static_cast<std::size_t>(x.joints));
-  for (int m = 0; m < x.joints; ++m) joint_at[static_cast<std::size_t>(folded_position(m, x.joints))] = m;
-  auto fill = [&](int p, int q, Eigen::Ref<Eigen::MatrixXd> block) {
-    constexpr int k = Layout::kPerJoint;
-    for (int a = 0; a < block.rows() / k; ++a) {
-      for (int b = 0; b < block.cols() / k; ++b) {
-        const int r = joint_at[static_cast<std::size_t>(2 * p + a)], c = joint_at[static_cast<std::size_t>(2 * q + b)];
-        for (const int piece : {(r + x.joints - 1) % x.joints, r}) {
-          const int local_r = piece == r ? 0 : 1;
-          for (int local_c = 0; local_c < 2; ++local_c) {
-            if ((piece + local_c) % x.joints != c) continue;
-            block.block<k, k>(a * k, b * k) += shares[static_cast<std::size_t>(piece)].matrix.block<k, k>(local_r * k, local_c * k);
-          }
-        }
-      }
-    }
-  };
-  // The tangent planes differ from joint to joint: no two rows repeat.
-  const BlockBandCholesky factor(folded_pair_sizes(x.joints, Layout::kPerJoint), 1, fill, 0.0);
+  // The normal equations: joint m's block gathers piece m's share at its start and piece m - 1's
+  // at its end; piece m couples joints m and m + 1.
+  constexpr int kPerJoint = Layout::kPerJoint;
+  using Block = RingBlockCholesky<kPerJoint>::Block;
+  std::vector<Block> diagonal(static_cast<std::size_t>(x.joints)), coupling(static_cast<std::size_t>(x.joints));
+  for (int m = 0; m < x.joints; ++m) {
+    const auto& here = shares[static_cast<std::size_t>(m)].matrix;
+    const auto& before = shares[static_cast<std::size_t>((m + x.joints - 1) % x.joints)].matrix;
+    diagonal[static_cast<std::size_t>(m)] = here.block<kPerJoint, kPerJoint>(0, 0) + before.block<kPerJoint, kPerJoint>(kPerJoint, kPerJoint);
+    coupling[static_cast<std::size_t>(m)] = here.block<kPerJoint, kPerJoint>(kPerJoint, 0);
+  }
+  const RingBlockCholesky<kPerJoint> factor(diagonal, coupling);
   if (!factor.ok()) throw Error(ErrorCode::kSingular, "curve fit: the least-squares system is singular");
   const Eigen::VectorXd q = factor.solve(f);
   if (!q.allFinite()) throw Error(ErrorCode::kSingular, "curve fit: the least-squares solve failed");

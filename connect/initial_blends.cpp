@@ -48,52 +48,34 @@ std::vector<Bezier> unit_beziers(const geom::NurbsCurve3& c, int segments) {
   return out;
 }
 
-// The 4 x 4 Bezier patch of a segment, split into thirds along u and refined across: the
-// control nets of its kBlendsPerSegment pieces, each 4 x rows ([piece][column][row]).
-std::vector<std::vector<std::vector<Vec3>>> pieces_of(const Patch& q, int spans_v) {
-  std::vector<Vec3> points;
-  for (int c = 0; c < 4; ++c) {
-    for (int l = 0; l < 4; ++l) points.push_back(q[static_cast<std::size_t>(c)][static_cast<std::size_t>(l)]);
-  }
-  const NurbsSurface patch(3, 3, {0, 0, 0, 0, 1, 1, 1, 1}, {0, 0, 0, 0, 1, 1, 1, 1}, 4, 4, points);
-  std::vector<double> across;
-  for (int s = 1; s < spans_v; ++s) across.push_back(static_cast<double>(s) / spans_v);
-  std::vector<std::vector<std::vector<Vec3>>> out;
-  NurbsSurface rest = patch;
-  for (int h = 0; h < kBlendsPerSegment; ++h) {
-    NurbsSurface piece = rest;
-    if (h + 1 < kBlendsPerSegment) {
-      auto [first, second] = geom::split(rest, geom::Direction::kU, static_cast<double>(h + 1) / kBlendsPerSegment);
-      piece = std::move(first);
-      rest = std::move(second);
-    }
-    if (!across.empty()) piece = geom::refine_knots(piece, geom::Direction::kV, across);
-    out.emplace_back(4, std::vector<Vec3>(static_cast<std::size_t>(piece.count_v())));
-    for (int c = 0; c < 4; ++c) {
-      for (int l = 0; l < piece.count_v(); ++l) out.back()[static_cast<std::size_t>(c)][static_cast<std::size_t>(l)] = piece.control_point(c, l);
-    }
-  }
-  return out;
-}
-
-// Segment patches into the net's pieces 3i, 3i + 1, 3i + 2. Splitting and refining are linear in
-// the control points, the same for every segment: the map is taken once from the unit patches
-// (pieces_of on each), and each segment is then a sum of products, not a patch split and
-// refined (that was most of the initial blends' time).
+// Segment patches into the net's pieces 3i, 3i + 1, 3i + 2: each 4 x 4 Bezier patch split into
+// thirds along u and refined into spans_v spans across. Both are linear in the control points
+// and act on each direction alone, the same for every segment: the weights of a cubic's points
+// after the split (along) and after the refinement (across) are taken once from the unit
+// cubics, and each segment is then two small sums of products (refined across, then split
+// along), not a patch split and refined.
 class SegmentToPieces {
  public:
-  explicit SegmentToPieces(int spans_v) : rows_(3 + spans_v) {
-    weights_.assign(static_cast<std::size_t>(kBlendsPerSegment * 4 * rows_ * 16), 0.0);
-    for (int k = 0; k < 16; ++k) {
-      Patch unit{};
-      for (auto& column : unit) column.fill(Vec3::Zero());
-      unit[static_cast<std::size_t>(k / 4)][static_cast<std::size_t>(k % 4)] = Vec3(1, 0, 0);
-      const auto pieces = pieces_of(unit, spans_v);
+  explicit SegmentToPieces(int spans_v)
+      : rows_(3 + spans_v), along_(static_cast<std::size_t>(kBlendsPerSegment * 16)), across_(static_cast<std::size_t>(rows_ * 4)) {
+    std::vector<double> knots_across;
+    for (int s = 1; s < spans_v; ++s) knots_across.push_back(static_cast<double>(s) / spans_v);
+    for (int k = 0; k < 4; ++k) {
+      std::vector<Vec2> unit(4, Vec2::Zero());
+      unit[static_cast<std::size_t>(k)] = Vec2(1, 0);
+      const geom::NurbsCurve2 cubic(3, {0, 0, 0, 0, 1, 1, 1, 1}, unit);
+      geom::NurbsCurve2 rest = cubic;
       for (int h = 0; h < kBlendsPerSegment; ++h) {
-        for (int c = 0; c < 4; ++c) {
-          for (int l = 0; l < rows_; ++l) weights_[index(h, c, l) + static_cast<std::size_t>(k)] = pieces[static_cast<std::size_t>(h)][static_cast<std::size_t>(c)][static_cast<std::size_t>(l)].x();
+        geom::NurbsCurve2 piece = rest;
+        if (h + 1 < kBlendsPerSegment) {
+          auto [first, second] = geom::split(rest, static_cast<double>(h + 1) / kBlendsPerSegment);
+          piece = std::move(first);
+          rest = std::move(second);
         }
+        for (int c = 0; c < 4; ++c) along_[static_cast<std::size_t>((h * 4 + c) * 4 + k)] = piece.control_point(c).x();
       }
+      const geom::NurbsCurve2 refined = knots_across.empty() ? cubic : geom::refine_knots(cubic, knots_across);
+      for (int l = 0; l < rows_; ++l) across_[static_cast<std::size_t>(l * 4 + k)] = refined.control_point(l).x();
     }
   }
 
@@ -102,16 +84,22 @@ class SegmentToPieces {
   // one writer and segments can be stored in parallel.
   void store(BlendNet& net, int i, const Patch& q) const {
     const int segments = net.pieces() / kBlendsPerSegment;
+    std::vector<Vec3> refined(static_cast<std::size_t>(4 * rows_));  // [column of q][row of the net]
+    for (int cu = 0; cu < 4; ++cu) {
+      for (int l = 0; l < rows_; ++l) {
+        Vec3 p = Vec3::Zero();
+        for (int cv = 0; cv < 4; ++cv) p += across_[static_cast<std::size_t>(l * 4 + cv)] * q[static_cast<std::size_t>(cu)][static_cast<std::size_t>(cv)];
+        refined[static_cast<std::size_t>(cu * rows_ + l)] = p;
+      }
+    }
     for (int h = 0; h < kBlendsPerSegment; ++h) {
       for (int c = 0; c < 4; ++c) {
         if (h == 0 && c == 0 && i == 0 && segments > 1) continue;
         if (h == kBlendsPerSegment - 1 && c == 3 && i + 1 < segments) continue;
+        const double* w = &along_[static_cast<std::size_t>((h * 4 + c) * 4)];
         for (int l = 0; l < rows_; ++l) {
-          const double* w = &weights_[index(h, c, l)];
           Vec3 p = Vec3::Zero();
-          for (int k = 0; k < 16; ++k) {
-            if (w[k] != 0.0) p += w[k] * q[static_cast<std::size_t>(k / 4)][static_cast<std::size_t>(k % 4)];
-          }
+          for (int cu = 0; cu < 4; ++cu) p += w[cu] * refined[static_cast<std::size_t>(cu * rows_ + l)];
           net.at(3 * (kBlendsPerSegment * i + h) + c, l) = p;
         }
       }
@@ -119,10 +107,9 @@ class SegmentToPieces {
   }
 
  private:
-  std::size_t index(int h, int c, int l) const { return static_cast<std::size_t>(((h * 4 + c) * rows_ + l) * 16); }
-
   int rows_;
-  std::vector<double> weights_;  // per piece, column and row of it: the 16 weights of the patch's points
+  std::vector<double> along_;   // [piece][its column][the cubic's point]
+  std::vector<double> across_;  // [row][the cubic's point]
 };
 
 // outward_derivative given the domain curve's point and derivative there.

@@ -20,6 +20,7 @@
 #include "connect/constrained_minimum.hpp"
 #include "connect/cuthill_mckee_ordering.hpp"
 #include "connect/curve_fit_to_face.hpp"
+#include "connect/ring_block_cholesky.hpp"
 #include "connect/thin_plate.hpp"
 #include "geom/bounding_box.hpp"
 #include "geom/circle.hpp"
@@ -307,6 +308,38 @@ TEST(BlockBandCholesky, RepeatingRowsAreCopiedOnceTheFactorSettlesAndSolveAlike)
   EXPECT_LE((copying.solve(b) - expected).cwiseAbs().maxCoeff(), 1e-12);
   EXPECT_LE((computing.solve(b) - expected).cwiseAbs().maxCoeff(), 1e-12);
   EXPECT_THROW(BlockBandCholesky(std::vector<int>{4, 0, 4}, 1, fill), Error);  // no empty rows given block by block
+}
+
+// A closed ring of 5 x 5 blocks, each row coupled with both neighbours (the last with the
+// first): the arrow factorisation solves as the dense Cholesky does, on rings as short as 3,
+// and refuses an indefinite ring and a ring too short.
+TEST(RingBlockCholesky, SolvesAClosedRingLikeADenseCholeskyAndRefusesAnIndefiniteOne) {
+  using Ring = RingBlockCholesky<5>;
+  std::srand(13);
+  for (int n : {3, 4, 7, 40}) {
+    std::vector<Ring::Block> diagonal(static_cast<std::size_t>(n)), coupling(static_cast<std::size_t>(n));
+    Eigen::MatrixXd dense = Eigen::MatrixXd::Zero(5 * n, 5 * n);
+    for (int m = 0; m < n; ++m) {
+      const Ring::Block r = Ring::Block::Random();
+      diagonal[static_cast<std::size_t>(m)] = r * r.transpose() + 12.0 * Ring::Block::Identity();
+      coupling[static_cast<std::size_t>(m)] = Ring::Block::Random();
+    }
+    for (int m = 0; m < n; ++m) {
+      const int next = (m + 1) % n;
+      dense.block<5, 5>(5 * m, 5 * m) = diagonal[static_cast<std::size_t>(m)];
+      dense.block<5, 5>(5 * next, 5 * m) = coupling[static_cast<std::size_t>(m)];
+      dense.block<5, 5>(5 * m, 5 * next) = coupling[static_cast<std::size_t>(m)].transpose();
+    }
+    const Ring ring(diagonal, coupling);
+    ASSERT_TRUE(ring.ok()) << n;
+    const Eigen::VectorXd b = Eigen::VectorXd::Random(5 * n);
+    EXPECT_LE((ring.solve(b) - dense.llt().solve(b)).cwiseAbs().maxCoeff(), 1e-12) << n;
+    diagonal.back()(2, 2) = -50.0;
+    const Ring indefinite(diagonal, coupling);
+    EXPECT_FALSE(indefinite.ok()) << n;
+    EXPECT_THROW(indefinite.solve(b), Error);
+  }
+  EXPECT_THROW(Ring(std::vector<Ring::Block>(2, Ring::Block::Identity()), std::vector<Ring::Block>(2, Ring::Block::Zero())), Error);
 }
 
 TEST(BlockBandCholesky, RowsOfDifferentSizesAndEmptyOnesSolveLikeADenseCholesky) {
