@@ -13,14 +13,6 @@ BlendNet::BlendNet(int pieces, int spans_v) : pieces_(pieces), spans_v_(spans_v)
   points_.assign(static_cast<std::size_t>(columns() * rows()), geom::Vec3::Zero());
 }
 
-int BlendNet::index(int column, int row) const {
-  const int c = ((column % columns()) + columns()) % columns();
-  return c * rows() + row;
-}
-
-geom::Vec3& BlendNet::at(int column, int row) { return points_[static_cast<std::size_t>(index(column, row))]; }
-const geom::Vec3& BlendNet::at(int column, int row) const { return points_[static_cast<std::size_t>(index(column, row))]; }
-
 std::vector<double> BlendNet::knots_v() const {
   std::vector<double> k{0, 0, 0, 0};
   for (int s = 1; s < spans_v_; ++s) k.push_back(static_cast<double>(s) / spans_v_);

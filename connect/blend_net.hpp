@@ -25,8 +25,9 @@ class BlendNet {
   int spans_v() const { return spans_v_; }
   int rows() const { return spans_v_ + 3; }
   int columns() const { return 3 * pieces_; }  // column 3 x pieces is column 0 again
-  geom::Vec3& at(int column, int row);
-  const geom::Vec3& at(int column, int row) const;
+  // Columns wrap around the ring (-1 is the last); read in every blend's inner loops, so inline.
+  geom::Vec3& at(int column, int row) { return points_[index(column, row)]; }
+  const geom::Vec3& at(int column, int row) const { return points_[index(column, row)]; }
 
   // Blend i on [0, 1]^2 (4 x rows control points).
   geom::NurbsSurface piece(int i) const;
@@ -37,7 +38,11 @@ class BlendNet {
   std::vector<double> knots_v() const;
 
  private:
-  int index(int column, int row) const;
+  std::size_t index(int column, int row) const {
+    const int n = columns();
+    const int c = column >= 0 && column < n ? column : ((column % n) + n) % n;
+    return static_cast<std::size_t>(c * rows() + row);
+  }
   int pieces_ = 0;
   int spans_v_ = 0;
   std::vector<geom::Vec3> points_;

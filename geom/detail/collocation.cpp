@@ -1,8 +1,10 @@
 #include "geom/detail/collocation.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 
+#include <Eigen/LU>
 #include <Eigen/SparseCore>
 #include <Eigen/SparseLU>
 #include <fmt/format.h>
@@ -46,6 +48,84 @@ std::optional<Eigen::MatrixXd> solve_banded(const std::vector<Eigen::Triplet<dou
   return x;
 }
 
+// The periodic case: the band plus a few entries in the corners (the columns that wrap), a
+// matrix B + U S of low rank 2p at most beyond the band (U the corners' entries by column, S the
+// rows of x at those columns). By Woodbury, x = y - Z (I + S Z)^-1 S y with B y = b and B Z = U,
+// both through the band. Nothing when B cannot be eliminated on its band or the result does not
+// satisfy the whole system (the caller falls back to SparseLU).
+std::optional<Eigen::MatrixXd> solve_cyclic_banded(const std::vector<Eigen::Triplet<double>>& given, int n, int degree,
+                                                   const Eigen::MatrixXd& values) {
+  // A periodic collocation's rows peak off the diagonal (row i at column i + p / 2 or so, as
+  // the knots fall): the columns turned round the ring so that each row's largest entry is on
+  // the diagonal, where elimination without pivoting is then stable (the largest entry of a
+  // B-spline row, 2/3 of it at uniform knots, dominates).
+  std::vector<double> largest(static_cast<std::size_t>(n), 0.0);
+  std::vector<int> peak(static_cast<std::size_t>(n), 0);
+  for (const Eigen::Triplet<double>& e : given) {
+    if (std::abs(e.value()) > largest[static_cast<std::size_t>(e.row())]) {
+      largest[static_cast<std::size_t>(e.row())] = std::abs(e.value());
+      peak[static_cast<std::size_t>(e.row())] = ((e.col() - e.row()) % n + n) % n;
+    }
+  }
+  const int shift = peak[static_cast<std::size_t>(n / 2)];
+  std::vector<Eigen::Triplet<double>> entries;
+  entries.reserve(given.size());
+  for (const Eigen::Triplet<double>& e : given) entries.emplace_back(e.row(), ((e.col() - shift) % n + n) % n, e.value());
+  std::vector<Eigen::Triplet<double>> band;
+  std::vector<int> wrapped;  // the corner entries' distinct columns
+  std::vector<std::size_t> corner;
+  for (std::size_t e = 0; e < entries.size(); ++e) {
+    if (std::abs(entries[e].col() - entries[e].row()) <= degree) {
+      band.push_back(entries[e]);
+      continue;
+    }
+    corner.push_back(e);
+    if (std::find(wrapped.begin(), wrapped.end(), entries[e].col()) == wrapped.end()) wrapped.push_back(entries[e].col());
+  }
+  const int k = static_cast<int>(wrapped.size());
+  if (k > 2 * degree || n <= 2 * degree + 1) return std::nullopt;  // not a band closed into a ring
+  auto woodbury = [&](const Eigen::MatrixXd& b) -> std::optional<Eigen::MatrixXd> {
+    const Eigen::Index m = b.cols();
+    Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(n, m + k);
+    rhs.leftCols(m) = b;
+    for (std::size_t e : corner) {
+      const int c = static_cast<int>(std::find(wrapped.begin(), wrapped.end(), entries[e].col()) - wrapped.begin());
+      rhs(entries[e].row(), m + c) += entries[e].value();
+    }
+    const std::optional<Eigen::MatrixXd> solved = solve_banded(band, n, degree, rhs);
+    if (!solved) return std::nullopt;
+    Eigen::MatrixXd inner = Eigen::MatrixXd::Identity(k, k), at_wrapped(k, m);
+    for (int r = 0; r < k; ++r) {
+      inner.row(r) += solved->row(wrapped[static_cast<std::size_t>(r)]).tail(k);
+      at_wrapped.row(r) = solved->row(wrapped[static_cast<std::size_t>(r)]).head(m);
+    }
+    return Eigen::MatrixXd(solved->leftCols(m) - solved->rightCols(k) * inner.fullPivLu().solve(at_wrapped));
+  };
+  auto residual_of = [&](const Eigen::MatrixXd& x) {
+    Eigen::MatrixXd r = values;
+    for (const Eigen::Triplet<double>& e : entries) r.row(e.row()) -= e.value() * x.row(e.col());
+    return r;
+  };
+  std::optional<Eigen::MatrixXd> x = woodbury(values);
+  if (!x) return std::nullopt;
+  // Woodbury's correction loses a few digits where SparseLU leaves rounding: refined until the
+  // residual is rounding.
+  constexpr int kRefinements = 3;
+  constexpr double kResidual = 1e-14;  // against the values' size
+  const double size = 1.0 + values.cwiseAbs().maxCoeff();
+  Eigen::MatrixXd r = residual_of(*x);
+  for (int round = 0; round < kRefinements && r.cwiseAbs().maxCoeff() > kResidual * size; ++round) {
+    const std::optional<Eigen::MatrixXd> dx = woodbury(r);
+    if (!dx) return std::nullopt;
+    *x += *dx;
+    r = residual_of(*x);
+  }
+  if (!x->allFinite() || r.cwiseAbs().maxCoeff() > kResidual * size) return std::nullopt;
+  Eigen::MatrixXd out(n, values.cols());
+  for (int j = 0; j < n; ++j) out.row((j + shift) % n) = x->row(j);
+  return out;
+}
+
 }  // namespace
 
 Eigen::MatrixXd solve_collocation(int degree, const std::vector<double>& knots, const std::vector<double>& params,
@@ -68,8 +148,9 @@ Eigen::MatrixXd solve_collocation(int degree, const std::vector<double>& knots, 
       if (basis[j] != 0.0) entries.emplace_back(i, column, basis[j]);
     }
   }
-  if (wrap == 0) {
-    if (std::optional<Eigen::MatrixXd> x = solve_banded(entries, unknowns, degree, values)) return *x;
+  if (std::optional<Eigen::MatrixXd> x = wrap == 0 ? solve_banded(entries, unknowns, degree, values)
+                                                    : solve_cyclic_banded(entries, unknowns, degree, values)) {
+    return *x;
   }
   Eigen::SparseMatrix<double> a(unknowns, unknowns);
   a.setFromTriplets(entries.begin(), entries.end());
