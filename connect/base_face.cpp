@@ -1,7 +1,11 @@
 #include "connect/base_face.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
+#include <utility>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -33,6 +37,33 @@ bool segments_meet(const Vec2& p, const Vec2& q, const Vec2& r, const Vec2& s, d
   }
   auto near_segment = [tol](const Vec2& x, const Vec2& a, const Vec2& b) { return geom::distance_to_segment(x, a, b) <= tol; };
   return near_segment(r, p, q) || near_segment(s, p, q) || near_segment(p, r, s) || near_segment(q, r, s);
+}
+
+// The first pair of sides (i, j), in that order, of the closed polygon `p` (its last vertex its
+// first again) that meet other than at the vertex neighbours share. The sides are swept in the
+// order of their boxes' least x, each tested against the later ones whose boxes reach it
+// (within tol): not every pair, as a polygon of many vertices would need.
+std::optional<std::pair<std::size_t, std::size_t>> first_crossing(const std::vector<Vec2>& p, double tol) {
+  const std::size_t n = p.size() - 1;
+  std::vector<std::size_t> order(n);
+  for (std::size_t i = 0; i < n; ++i) order[i] = i;
+  auto low_x = [&](std::size_t i) { return std::min(p[i].x(), p[i + 1].x()); };
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return low_x(a) < low_x(b); });
+  std::optional<std::pair<std::size_t, std::size_t>> first;
+  for (std::size_t a = 0; a < n; ++a) {
+    const std::size_t i = order[a];
+    const double high_x = std::max(p[i].x(), p[i + 1].x()) + tol;
+    const double low_y = std::min(p[i].y(), p[i + 1].y()) - tol, high_y = std::max(p[i].y(), p[i + 1].y()) + tol;
+    for (std::size_t b = a + 1; b < n && low_x(order[b]) <= high_x; ++b) {
+      const std::size_t j = order[b];
+      if (std::max(p[j].y(), p[j + 1].y()) < low_y || std::min(p[j].y(), p[j + 1].y()) > high_y) continue;
+      const std::size_t lo = std::min(i, j), hi = std::max(i, j);
+      if (hi - lo < 2 || (lo == 0 && hi == n - 1)) continue;  // neighbours, also through the closing side
+      if (first && std::pair{lo, hi} >= *first) continue;
+      if (segments_meet(p[lo], p[lo + 1], p[hi], p[hi + 1], tol)) first = std::pair{lo, hi};
+    }
+  }
+  return first;
 }
 
 // The curves of every loop of the patch but `loop`.
@@ -187,14 +218,9 @@ void check_polygon(const BaseFace& face, double tol, const std::string& what) {
     }
     area += cross(v, p[i + 1]);
   }
-  for (std::size_t i = 0; i < n; ++i) {
-    for (std::size_t j = i + 2; j < n; ++j) {
-      if (i == 0 && j == n - 1) continue;  // neighbours through the closing side
-      if (segments_meet(p[i], p[i + 1], p[j], p[j + 1], tol)) {
-        throw Error(ErrorCode::kInvalidArgument,
-                    fmt::format("{}: the trimming polygon crosses itself (sides {} and {})", what, i, j));
-      }
-    }
+  if (const std::optional<std::pair<std::size_t, std::size_t>> c = first_crossing(p, tol)) {
+    throw Error(ErrorCode::kInvalidArgument,
+                fmt::format("{}: the trimming polygon crosses itself (sides {} and {})", what, c->first, c->second));
   }
   if (around == 0 && std::abs(area) <= tol * tol) {
     throw Error(ErrorCode::kInvalidArgument, fmt::format("{}: the trimming polygon encloses no area", what));

@@ -259,13 +259,14 @@ OptimizedBlends BlendSystem::optimize(const BlendNet& initial, const BlendThirds
   }
   // Blend j's points as columns 3j .. 3j + 2 (a coordinate a column) of one matrix per kind:
   // every blend's share of the right-hand side, its points from the unknowns and its energy are
-  // then single products with the blends' common matrices.
+  // then single products with the blends' common matrices. (Gathering and scattering are copies:
+  // on one thread, faster than shared between two.)
   const int n = m.pieces;
   auto gathered = [&](int points, auto&& point) {
     Eigen::MatrixXd q(points, 3 * n);
-    tbb::parallel_for(0, n, [&](int j) {
+    for (int j = 0; j < n; ++j) {
       for (int r = 0; r < points; ++r) q.block<1, 3>(r, 3 * j) = point(j, r).transpose();
-    });
+    }
     return q;
   };
   auto inner_points = [&](const BlendNet& net) {
@@ -294,11 +295,11 @@ OptimizedBlends BlendSystem::optimize(const BlendNet& initial, const BlendThirds
   }
   const Eigen::MatrixXd solved = m.t * around + m.g * g1_points;
   // Each blend writes its first three columns.
-  tbb::parallel_for(0, n, [&](int j) {
+  for (int j = 0; j < n; ++j) {
     for (int c = 0; c < 3; ++c) {
       for (int l = 1; l <= x.inner; ++l) out.net.at(3 * j + c, l) = solved.block<1, 3>(x.free_point(c, l), 3 * j).transpose();
     }
-  });
+  }
   // Every constraint checked on the net itself.
   double scale = 1.0;
   for (const Eigen::MatrixXd& g : g1) scale = std::max(scale, g.cwiseAbs().maxCoeff());

@@ -161,13 +161,20 @@ FittedCurve curve_fit_to_face(const CurveOnBase& curve, const geom::NurbsSurface
   if (!factor.ok()) throw Error(ErrorCode::kSingular, "curve fit: the least-squares system is singular");
   const Eigen::VectorXd q = factor.solve(f);
   if (!q.allFinite()) throw Error(ErrorCode::kSingular, "curve fit: the least-squares solve failed");
-  auto joint = [&](int j) { return Vec3(q.segment<3>(x.first(j))); };
-  auto tangent = [&](int j) { return Vec3(plane[static_cast<std::size_t>(j % x.joints)] * q.segment<2>(x.first(j) + 3)); };
+  // Each joint's point and tangent once (the pieces either side share them).
+  std::vector<Vec3> joints(static_cast<std::size_t>(x.joints)), tangents(static_cast<std::size_t>(x.joints));
+  for (int j = 0; j < x.joints; ++j) {
+    joints[static_cast<std::size_t>(j)] = q.segment<3>(x.first(j));
+    tangents[static_cast<std::size_t>(j)] = plane[static_cast<std::size_t>(j)] * q.segment<2>(x.first(j) + 3);
+  }
+  auto joint = [&](int j) -> const Vec3& { return joints[static_cast<std::size_t>(j % x.joints)]; };
+  auto tangent = [&](int j) -> const Vec3& { return tangents[static_cast<std::size_t>(j % x.joints)]; };
   double gap = 0.0;
   for (int j = 0; j < x.joints; ++j) {
+    const Vec3 &ja = joint(j), &ta = tangent(j), &jb = joint(j + 1), &tb = tangent(j + 1);
     for (int k = 0; k < kSamples; ++k) {
       const Eigen::Vector4d& w = s.h[static_cast<std::size_t>(k)];
-      const Vec3 c = w[0] * joint(j) + w[1] * tangent(j) + w[2] * joint(j + 1) + w[3] * tangent(j + 1);
+      const Vec3 c = w[0] * ja + w[1] * ta + w[2] * jb + w[3] * tb;
       gap = std::max(gap, (c - shares[static_cast<std::size_t>(j)].points[static_cast<std::size_t>(k)]).norm());
     }
   }

@@ -49,6 +49,7 @@ typename PieceSamples<Dim>::HPoint PieceSamples<Dim>::sum(const std::vector<doub
   const std::size_t n = static_cast<std::size_t>(degree_) + 1;
   const HPoint* p = &points_[static_cast<std::size_t>(i) * n];
   const double* b = &w[static_cast<std::size_t>(k) * n];
+  if (n == 4) return b[0] * p[0] + b[1] * p[1] + b[2] * p[2] + b[3] * p[3];  // cubics, unrolled
   HPoint h = HPoint::Zero();
   for (std::size_t j = 0; j < n; ++j) h += b[j] * p[j];
   return h;

@@ -491,6 +491,14 @@ TEST(ConnectionCurves, BadPolygonsAreRefused) {
   BaseFace bowtie = lower();
   bowtie.polygon = {{-0.5, -0.5}, {0.5, 0.5}, {0.5, -0.5}, {-0.5, 0.5}, {-0.5, -0.5}};
   refused(bowtie, "crosses itself");
+  // A circle of 64 sides whose vertex 20 is pulled across the hole to beyond vertex 52: sides
+  // 19 and 20 (into and out of it) cross the far side there, and the first pair in order is
+  // named, (19, 52), as checking every pair finds it (session 28's code said the same).
+  BaseFace pulled = lower();
+  pulled.polygon = lake(Vec2(0, 0), 0.8, 64);
+  const Vec2 far_side = pulled.polygon[52];
+  pulled.polygon[20] = 1.1 * far_side;
+  refused(pulled, "crosses itself (sides 19 and 52)");
   BaseFace outside = lower();
   outside.polygon = lake(Vec2(1.5, 0), 1.0, 12);
   refused(outside, "outside the surface's domain");
