@@ -40,6 +40,10 @@ namespace {
 
 double seconds_of(const std::function<void()>& work, int repeats) { return bench::median_ns(work, repeats) * 1e-9; }
 
+// Runs of each millisecond construction whose median is taken (this VM's speed drifts by 1.5 to
+// 2 times between minutes: the runs of a row are close together, and rows alternate).
+constexpr int kRepeats = 21;
+
 geom::NurbsSurface as_nurbs(const TopoDS_Face& f) {
   Handle(Geom_BSplineSurface) b = GeomConvert::SurfaceToBSplineSurface(BRep_Tool::Surface(f));
   return io::from_occt(*b);
@@ -148,7 +152,7 @@ double shape_energy_of(const std::vector<geom::NurbsSurface>& surfaces) {
 }
 
 void row(const std::string& name, double seconds, const connect::Contact& q, double energy) {
-  fmt::print("{:<44} {:>10.3f} {:>12.3g} {:>12.3g} {:>12.3g} {:>12.3g} {:>14}\n", name, seconds, q.g0_max, q.g0_rms,
+  fmt::print("{:<44} {:>10.2f} {:>12.3g} {:>12.3g} {:>12.3g} {:>12.3g} {:>14}\n", name, 1e3 * seconds, q.g0_max, q.g0_rms,
              q.g1_max_degrees, q.g1_median_degrees, energy > 0 ? fmt::format("{:.6g}", energy) : std::string("-"));
 }
 
@@ -176,7 +180,7 @@ int main(int argc, char** argv) {
   auto timed = [&](const connect::ConnectOptions& options, int threads) {
     const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
     std::vector<connect::StepTimes> steps;
-    const double total = seconds_of([&] { steps.push_back(connect::connect_faces(ba, bb, options).times); }, 5);
+    const double total = seconds_of([&] { steps.push_back(connect::connect_faces(ba, bb, options).times); }, kRepeats);
     // The run of median construction time.
     std::sort(steps.begin(), steps.end(), [&](const auto& x, const auto& y) { return construction(x) < construction(y); });
     return std::pair{total, steps[steps.size() / 2]};
@@ -193,17 +197,17 @@ int main(int argc, char** argv) {
   const std::array<geom::NurbsSurface, 2> bases{method.bases[0].surface, method.bases[1].surface};
 
   std::vector<geom::NurbsSurface> lofted;
-  const double t_loft = seconds_of([&] { lofted = loft(method.curves); }, 5);
+  const double t_loft = seconds_of([&] { lofted = loft(method.curves); }, kRepeats);
   // The loft from the method's own input, the faces as given: the curves of step 1, no
   // deformation (it is what makes the faces hold the curves).
   const connect::CurveOptions curve_options{.eps = connect::default_alignment_distance(ba, bb)};
   const connect::ConnectionCurves raw = connect::connection_curves(ba, bb, curve_options);
-  const double t_raw_curves = seconds_of([&] { (void)connect::connection_curves(ba, bb, curve_options); }, 5);
+  const double t_raw_curves = seconds_of([&] { (void)connect::connection_curves(ba, bb, curve_options); }, kRepeats);
   std::vector<geom::NurbsSurface> lofted_raw;
-  const double t_loft_raw = seconds_of([&] { lofted_raw = loft(raw); }, 5);
+  const double t_loft_raw = seconds_of([&] { lofted_raw = loft(raw); }, kRepeats);
   const std::array<const TrimmedPatch*, 2> faces{&a, &b};
   std::vector<geom::NurbsSurface> lofted_trims;
-  const double t_loft_trims = seconds_of([&] { lofted_trims = loft_of_trims(faces, kConnectedLoop, 1e-7); }, 5);
+  const double t_loft_trims = seconds_of([&] { lofted_trims = loft_of_trims(faces, kConnectedLoop, 1e-7); }, kRepeats);
   int failed = 0;
   std::vector<geom::NurbsSurface> filled;
   const double t_fill = seconds_of([&] { filled = fillings(method, &failed); }, 1);
@@ -212,7 +216,7 @@ int main(int argc, char** argv) {
   fmt::print("{} aligned segments; engine times include building, aligning and fitting the curves to the faces; "
              "model size {:.3g}, G0 target {:.2g}\n",
              method.curves.segments, size, 1e-7 * size);
-  fmt::print("{:<44} {:>10} {:>12} {:>12} {:>12} {:>12} {:>14}\n", "construction", "seconds", "G0 max", "G0 rms",
+  fmt::print("{:<44} {:>10} {:>12} {:>12} {:>12} {:>12} {:>14}\n", "construction", "ms", "G0 max", "G0 rms",
              "G1 max deg", "G1 median", "energy");
   const connect::Contact method_contact = connect::measure_contact({method.surface}, method.curves, bases);
   const connect::Contact hermite_contact = connect::measure_contact({hermite.surface}, hermite.curves, bases);
@@ -245,16 +249,16 @@ int main(int argc, char** argv) {
   // The target: better G1 than either OCCT construction, in less time (the method
   // unmeasured on two threads, as OCCT's rows are timed).
   const double t = construction(steps);
-  fmt::print("\ntarget: G1 better than the loft's and the filling's: {}; time against the loft {:.1f}x (the loft of the "
-             "faces' own trims {:.1f}x), against the filling {:.3f}x (below 1 is faster)\n",
+  fmt::print("\ntarget: G1 better than the loft's and the filling's: {}; time against the loft {:.2f}x (the loft of the "
+             "faces' own trims {:.2f}x), against the filling {:.4f}x (below 1 is faster)\n",
              method_contact.g1_max_degrees < std::min(loft_contact.g1_max_degrees, fill_contact.g1_max_degrees) ? "yes" : "no",
              t / t_loft, t / t_loft_trims, t / t_fill);
   fmt::print("\nthe method's steps (ms), median run:  curves      fitting  blends  optimisation  quality\n");
   for (const auto& [name, s] : {std::pair{"1 thread", steps_1}, std::pair{"2 threads", steps}}) {
-    fmt::print("{:<36} {:>7.1f} {:>12.1f} {:>7.1f} {:>13.1f} {:>8.1f}\n", name, 1e3 * s.curves, 1e3 * s.fitting,
+    fmt::print("{:<36} {:>7.2f} {:>12.2f} {:>7.2f} {:>13.2f} {:>8.2f}\n", name, 1e3 * s.curves, 1e3 * s.fitting,
                1e3 * s.blends, 1e3 * s.optimisation, 1e3 * s.quality);
   }
-  fmt::print("{:<36} {:>7.1f} {:>12.1f} {:>7.1f} {:>13.1f} {:>8.1f}\n", "Hermite, 1 thread", 1e3 * hermite_steps_1.curves,
+  fmt::print("{:<36} {:>7.2f} {:>12.2f} {:>7.2f} {:>13.2f} {:>8.2f}\n", "Hermite, 1 thread", 1e3 * hermite_steps_1.curves,
              1e3 * hermite_steps_1.fitting, 1e3 * hermite_steps_1.blends, 1e3 * hermite_steps_1.optimisation,
              1e3 * hermite_steps_1.quality);
   return 0;

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <array>
-#include <numeric>
 #include <optional>
 #include <string>
 #include <tuple>
@@ -11,7 +10,6 @@
 
 #include <Eigen/SparseCore>
 #include <fmt/format.h>
-#include <tbb/parallel_for.h>
 
 #include "base/error.hpp"
 #include "connect/block_band_cholesky.hpp"
@@ -109,17 +107,17 @@ std::vector<double> g1_constraint_parameters(int segments) {
 
 double shape_energy(const BlendNet& net, const EnergyWeights& weights) {
   const Eigen::SparseMatrix<double> a = thin_plate_matrix(net.piece(0), weights.of_shape());
-  // Each blend's in parallel, summed in order (the same sum whatever the threads).
-  std::vector<double> e(static_cast<std::size_t>(net.pieces()));
-  tbb::parallel_for(0, net.pieces(), [&](int i) {
-    const geom::NurbsSurface p = net.piece(i);
-    Eigen::MatrixXd q(4 * net.rows(), 3);
+  // Every blend's points as three columns of one matrix (column by column, as the matrix
+  // numbers them): one product for the whole net.
+  const int rows = net.rows();
+  Eigen::MatrixXd q(4 * rows, 3 * net.pieces());
+  for (int i = 0; i < net.pieces(); ++i) {
     for (int c = 0; c < 4; ++c) {
-      for (int l = 0; l < net.rows(); ++l) q.row(c * net.rows() + l) = p.control_point(c, l).transpose();
+      for (int l = 0; l < rows; ++l) q.block<1, 3>(c * rows + l, 3 * i) = net.at(3 * i + c, l).transpose();
     }
-    e[static_cast<std::size_t>(i)] = thin_plate_energy(a, q);
-  });
-  return std::accumulate(e.begin(), e.end(), 0.0);
+  }
+  const Eigen::MatrixXd aq = a * q;
+  return 0.5 * q.cwiseProduct(aq).sum();
 }
 
 struct BlendSystem::Impl {

@@ -100,12 +100,21 @@ void BlockBandCholesky::factorize(double repeat_tolerance) {
   // Row i depends on the matrix's row i and the factor's width rows above it: once width rows
   // in a run of repeating ones have each matched the one before, so does every row after.
   int settled = 0;
+  inverse_of_.assign(static_cast<std::size_t>(rows_), -1);
   for (int i = 0; i < rows_; ++i) {
     const bool repeating = repeat_tolerance > 0.0 && repeats(i, previous_row);
     if (!repeating) settled = 0;
     if (settled >= std::max(1, width_)) {
       for (int d = 0; d <= width_; ++d) factor(i, i - d) = factor(i - 1, i - 1 - d);
       ++copied_;
+      // The run's pivot inverted once: its rows then solve by products, not triangular solves.
+      if (inverse_of_[static_cast<std::size_t>(i) - 1] < 0) {
+        Eigen::MatrixXd inverse = Eigen::MatrixXd::Identity(size(i), size(i));
+        factor(i, i).triangularView<Eigen::Lower>().solveInPlace(inverse);
+        inverses_.push_back(std::move(inverse));
+        inverse_of_[static_cast<std::size_t>(i) - 1] = static_cast<int>(inverses_.size()) - 1;
+      }
+      inverse_of_[static_cast<std::size_t>(i)] = inverse_of_[static_cast<std::size_t>(i) - 1];
       continue;
     }
     const int first = std::max(0, i - width_);
@@ -143,13 +152,35 @@ Eigen::MatrixXd BlockBandCholesky::solve(const Eigen::MatrixXd& b) const {
   auto rows = [&](int i) {
     return x.middleRows(start_[static_cast<std::size_t>(i)], start_[static_cast<std::size_t>(i) + 1] - start_[static_cast<std::size_t>(i)]);
   };
+  // A few columns (a net's coordinates): coefficient-based products, without the blocked
+  // product's set-up, which outweighs the arithmetic at these sizes.
+  constexpr Eigen::Index kFewColumns = 4;
+  const bool few = b.cols() <= kFewColumns;
+  auto subtract = [&](auto&& target, const auto& l, const auto& by) {
+    if (few) {
+      target.noalias() -= l.lazyProduct(by);
+    } else {
+      target.noalias() -= l * by;
+    }
+  };
+  Eigen::MatrixXd scratch;
   for (int i = 0; i < rows_; ++i) {
-    for (int k = std::max(0, i - width_); k < i; ++k) rows(i).noalias() -= factor(i, k) * rows(k);
-    factor(i, i).triangularView<Eigen::Lower>().solveInPlace(rows(i));
+    for (int k = std::max(0, i - width_); k < i; ++k) subtract(rows(i), factor(i, k), rows(k));
+    if (const int inverse = inverse_of_[static_cast<std::size_t>(i)]; inverse >= 0) {
+      scratch = inverses_[static_cast<std::size_t>(inverse)].lazyProduct(rows(i));
+      rows(i) = scratch;
+    } else {
+      factor(i, i).triangularView<Eigen::Lower>().solveInPlace(rows(i));
+    }
   }
   for (int i = rows_ - 1; i >= 0; --i) {
-    for (int j = i + 1; j <= std::min(rows_ - 1, i + width_); ++j) rows(i).noalias() -= factor(j, i).transpose() * rows(j);
-    factor(i, i).transpose().triangularView<Eigen::Upper>().solveInPlace(rows(i));
+    for (int j = i + 1; j <= std::min(rows_ - 1, i + width_); ++j) subtract(rows(i), factor(j, i).transpose(), rows(j));
+    if (const int inverse = inverse_of_[static_cast<std::size_t>(i)]; inverse >= 0) {
+      scratch = inverses_[static_cast<std::size_t>(inverse)].transpose().lazyProduct(rows(i));
+      rows(i) = scratch;
+    } else {
+      factor(i, i).transpose().triangularView<Eigen::Upper>().solveInPlace(rows(i));
+    }
   }
   return x;
 }

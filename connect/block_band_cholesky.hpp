@@ -66,6 +66,10 @@ class BlockBandCholesky {
   // (blocks of a few dozen entries each: one allocation, not one per block).
   std::vector<double> storage_;
   std::vector<std::size_t> offset_;
+  // For each row copied from a run's fixed row (and that row), its pivot's inverse in
+  // `inverses_`; -1 for rows computed.
+  std::vector<int> inverse_of_;
+  std::vector<Eigen::MatrixXd> inverses_;
 };
 
 }  // namespace brep::connect

@@ -1,10 +1,14 @@
 #include "connect/quality.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 
+#include <fmt/format.h>
 #include <tbb/parallel_for.h>
+
+#include "base/error.hpp"
 
 #include "connect/blend_optimization.hpp"
 #include "geom/closest_point.hpp"
@@ -37,16 +41,29 @@ ConnectionQuality measure_connection(const BlendNet& net, const ConnectionCurves
   struct Blend {
     double g0_max = 0.0, sum2 = 0.0, g1_max = 0.0, c1 = 0.0, g1_inside = 0.0;
   };
+  if (samples < 1) throw Error(ErrorCode::kInvalidArgument, fmt::format("connection quality: {} samples per blend", samples));
+  // Each blend as a surface once (the boundary measures take two neighbours each), and the
+  // domain curves at blend i's samples: third i % 3 of segment i / 3, at k / samples of it.
+  std::vector<geom::NurbsSurface> pieces;
+  pieces.reserve(static_cast<std::size_t>(net.pieces()));
+  for (int i = 0; i < net.pieces(); ++i) pieces.push_back(net.piece(i));
+  std::vector<double> local;
+  for (int h = 0; h < kBlendsPerSegment; ++h) {
+    for (int k = 0; k < samples; ++k) local.push_back((h + static_cast<double>(k) / samples) / kBlendsPerSegment);
+  }
+  const std::array<geom::PieceSamples<2>, 2> domain{domain_samples(curves.base[0], curves.segments, local),
+                                                    domain_samples(curves.base[1], curves.segments, local)};
+  auto domain_at = [&](int side, int i, int k) {
+    return domain[static_cast<std::size_t>(side)].point(i / kBlendsPerSegment, (i % kBlendsPerSegment) * samples + k);
+  };
   std::vector<Blend> blends(static_cast<std::size_t>(net.pieces()));
   tbb::parallel_for(0, net.pieces(), [&](int i) {
     Blend& b = blends[static_cast<std::size_t>(i)];
-    const geom::NurbsSurface piece = net.piece(i);
+    const geom::NurbsSurface& piece = pieces[static_cast<std::size_t>(i)];
     for (int k = 0; k < samples; ++k) {
       const double u = static_cast<double>(k) / samples;
-      const double t = (i + u) / kBlendsPerSegment;  // blend i's share of the curves
       for (int side = 0; side < 2; ++side) {
-        const CurveOnBase& c = curves.base[static_cast<std::size_t>(side)];
-        const Vec2 uv = c.domain_curve.evaluate(t);
+        const Vec2 uv = domain_at(side, i, k);
         const geom::NurbsSurface& s = bases[static_cast<std::size_t>(side)];
         const geom::SurfaceD1 blend = piece.evaluate_d1(u, side);
         const geom::SurfacePointNormal base = s.point_and_normal(uv.x(), uv.y());
@@ -57,7 +74,7 @@ ConnectionQuality measure_connection(const BlendNet& net, const ConnectionCurves
       }
     }
     // Across the boundary with the next blend.
-    const geom::NurbsSurface next = net.piece((i + 1) % net.pieces());
+    const geom::NurbsSurface& next = pieces[static_cast<std::size_t>((i + 1) % net.pieces())];
     for (int l = 0; l < net.rows(); ++l) {
       const Vec3 jump = (net.at(3 * i + 3, l) - net.at(3 * i + 2, l)) - (net.at(3 * i + 4, l) - net.at(3 * i + 3, l));
       b.c1 = std::max(b.c1, jump.norm());
@@ -76,13 +93,12 @@ ConnectionQuality measure_connection(const BlendNet& net, const ConnectionCurves
     q.interior_c1 = std::max(q.interior_c1, b.c1);
     q.interior_g1_degrees = std::max(q.interior_g1_degrees, b.g1_inside);
   }
-  // The G1 constraint points: the blends' first columns (blend_optimization.hpp).
-  const std::vector<double> g1_at = g1_constraint_parameters(curves.segments);
-  for (std::size_t k = 0; k < g1_at.size(); ++k) {
-    const geom::NurbsSurface piece = net.piece(static_cast<int>(k));
+  // The G1 constraint points: the blends' first columns, t = i / 3 (blend_optimization.hpp).
+  for (int i = 0; i < net.pieces(); ++i) {
     for (int side = 0; side < 2; ++side) {
-      const Vec2 uv = curves.base[static_cast<std::size_t>(side)].domain_curve.evaluate(g1_at[k]);
-      const double angle = angle_degrees(normal_of(piece, 0.0, side), bases[static_cast<std::size_t>(side)].normal(uv.x(), uv.y()));
+      const Vec2 uv = domain_at(side, i, 0);
+      const double angle = angle_degrees(normal_of(pieces[static_cast<std::size_t>(i)], 0.0, side),
+                                         bases[static_cast<std::size_t>(side)].normal(uv.x(), uv.y()));
       q.g1_constraint_degrees = std::max(q.g1_constraint_degrees, angle);
     }
   }
