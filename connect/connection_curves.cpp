@@ -248,25 +248,39 @@ ConnectionCurves connection_curves(const BaseFace& a, const BaseFace& b, const C
   if (b0 < a0) b0 += period0;
   if (b1 < a1) b1 += period1;
 
-  // Concurrent subdivision: a failing piece on either curve splits both.
-  std::vector<double> t0, t1;
-  const std::function<void(double, double, double, double, int)> subdivide = [&](double s0, double e0, double s1,
-                                                                                 double e1, int depth) {
-    if (static_cast<int>(t0.size()) >= options.max_points) {
-      fail(fmt::format("connection: eps {} needs more than {} points per connection curve", options.eps,
-                       options.max_points));
-    }
-    if (depth >= 2 && fine(f0.curve, s0, e0, options.eps) && fine(f1.curve, s1, e1, options.eps)) {
-      t0.push_back(s0);
-      t1.push_back(s1);
-      return;
-    }
-    const double m0 = 0.5 * (s0 + e0), m1 = 0.5 * (s1 + e1);
-    subdivide(s0, m0, s1, m1, depth + 1);
-    subdivide(m0, e0, m1, e1, depth + 1);
+  // Concurrent subdivision: a failing piece on either curve splits both. The two halves of the
+  // loops (between the end planes' crossings) are independent: each on its own thread, each
+  // bounded by max_points, the whole checked after.
+  struct Aligned {
+    std::vector<double> t0, t1;
   };
-  subdivide(a0, b0, a1, b1, 0);
-  subdivide(b0, a0 + period0, b1, a1 + period1, 0);
+  auto too_many = [&] {
+    fail(fmt::format("connection: eps {} needs more than {} points per connection curve", options.eps, options.max_points));
+  };
+  auto subdivided = [&](double from0, double to0, double from1, double to1) {
+    Aligned out;
+    const std::function<void(double, double, double, double, int)> subdivide = [&](double s0, double e0, double s1,
+                                                                                   double e1, int depth) {
+      if (static_cast<int>(out.t0.size()) >= options.max_points) too_many();
+      if (depth >= 2 && fine(f0.curve, s0, e0, options.eps) && fine(f1.curve, s1, e1, options.eps)) {
+        out.t0.push_back(s0);
+        out.t1.push_back(s1);
+        return;
+      }
+      const double m0 = 0.5 * (s0 + e0), m1 = 0.5 * (s1 + e1);
+      subdivide(s0, m0, s1, m1, depth + 1);
+      subdivide(m0, e0, m1, e1, depth + 1);
+    };
+    subdivide(from0, to0, from1, to1, 0);
+    return out;
+  };
+  Aligned first_half, second_half;
+  tbb::parallel_invoke([&] { first_half = subdivided(a0, b0, a1, b1); },
+                       [&] { second_half = subdivided(b0, a0 + period0, b1, a1 + period1); });
+  std::vector<double> t0 = std::move(first_half.t0), t1 = std::move(first_half.t1);
+  t0.insert(t0.end(), second_half.t0.begin(), second_half.t0.end());
+  t1.insert(t1.end(), second_half.t1.begin(), second_half.t1.end());
+  if (static_cast<int>(t0.size()) > options.max_points) too_many();
 
   const int n = static_cast<int>(t0.size());
   std::vector<double> uniform(static_cast<std::size_t>(n) + 1);

@@ -503,6 +503,14 @@ TEST(ConnectionCurves, BadPolygonsAreRefused) {
   outside.polygon = lake(Vec2(1.5, 0), 1.0, 12);
   refused(outside, "outside the surface's domain");
   EXPECT_THROW(connection_curves(lower(), upper(), {.eps = 0.0}), Error);
+  // An eps that asks for more aligned points than allowed stops the subdivision, saying so.
+  try {
+    (void)connection_curves(lower(), upper(), {.eps = 1e-3, .max_points = 64});
+    ADD_FAILURE() << "eps 1e-3 aligned within 64 points";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("needs more than 64 points"), std::string::npos) << e.what();
+  }
+  EXPECT_NO_THROW((void)connection_curves(lower(), upper(), {.eps = 0.2, .max_points = 64}));
   EXPECT_THROW(connection_curves(lower(), lower(), {.eps = 0.2}), Error);  // the centroids coincide
 }
 
