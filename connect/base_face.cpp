@@ -195,6 +195,9 @@ void check_polygon(const BaseFace& face, double tol, const std::string& what) {
                 fmt::format("{}: the trimming polygon has {} vertices; at least 3 and the first again at the end", what,
                             p.size()));
   }
+  if (!p.back().allFinite()) {
+    throw Error(ErrorCode::kInvalidArgument, fmt::format("{}: the trimming polygon's closing vertex is not finite", what));
+  }
   const int around = winding(face, tol);
   if (around == 0 && (p.back() - p.front()).norm() > tol) {
     throw Error(ErrorCode::kInvalidArgument,

@@ -116,8 +116,7 @@ double shape_energy(const BlendNet& net, const EnergyWeights& weights) {
       for (int l = 0; l < rows; ++l) q.block<1, 3>(c * rows + l, 3 * i) = net.at(3 * i + c, l).transpose();
     }
   }
-  const Eigen::MatrixXd aq = a * q;
-  return 0.5 * q.cwiseProduct(aq).sum();
+  return thin_plate_energy(a, q);
 }
 
 struct BlendSystem::Impl {
@@ -190,9 +189,11 @@ BlendSystem::BlendSystem(int segments, int spans_v, const EnergyWeights& weights
       if (a + d >= 0 && a + d < 2) b += k_local.block(a * own, (a + d) * own, own, own);
     }
   }
-  // In folded order, two boundaries a block row (neighbours are then at most one block row
-  // apart); on a ring of fewer than three boundaries some of the three neighbours are one and
-  // their blocks are summed.
+  // In folded order, two boundaries a block row: neighbours are then at most one block row
+  // apart (folded_ring.hpp), so a band one block wide holds every coupling. On a ring of fewer
+  // than three boundaries some of the three neighbours are one and their blocks are summed. (The
+  // curve fit's ring, whose rows differ, is factored in ring order instead: ring_block_cholesky.hpp;
+  // this one's rows repeat, and the band copies them once its factor settles.)
   std::vector<int> boundary_at(static_cast<std::size_t>(m.pieces));
   for (int j = 0; j < m.pieces; ++j) boundary_at[static_cast<std::size_t>(folded_position(j, m.pieces))] = j;
   const std::vector<int> sizes = folded_pair_sizes(m.pieces, own);
@@ -260,23 +261,29 @@ OptimizedBlends BlendSystem::optimize(const BlendNet& initial, const BlendThirds
   // then single products with the blends' common matrices. (Gathering and scattering are copies:
   // on one thread, faster than shared between two.)
   const int n = m.pieces;
-  auto gathered = [&](int points, auto&& point) {
-    Eigen::MatrixXd q(points, 3 * n);
+  auto inner_points = [&](const BlendNet& net) {
+    Eigen::MatrixXd q(4 * x.inner, 3 * n);
     for (int j = 0; j < n; ++j) {
-      for (int r = 0; r < points; ++r) q.block<1, 3>(r, 3 * j) = point(j, r).transpose();
+      for (int c = 0; c < 4; ++c) {
+        for (int l = 1; l <= x.inner; ++l) q.block<1, 3>(x.free_point(c, l), 3 * j) = net.at(3 * j + c, l).transpose();
+      }
     }
     return q;
   };
-  auto inner_points = [&](const BlendNet& net) {
-    return gathered(4 * x.inner, [&](int j, int r) -> Vec3 { return net.at(3 * j + r / x.inner, r % x.inner + 1); });
-  };
   const Eigen::MatrixXd start_points = inner_points(start);
-  const Eigen::MatrixXd g1_points = gathered(4, [&](int j, int k) -> Vec3 {
-    return g1[static_cast<std::size_t>(k % 2)].row((j + k / 2) % n).transpose();
-  });
-  // curve_point(c, side) = 2c + side.
-  const Eigen::MatrixXd curve_points =
-      gathered(8, [&](int j, int r) -> Vec3 { return initial.at(3 * j + r / 2, r % 2 == 0 ? 0 : x.rows - 1); });
+  // g = (g_j side 0, side 1, g_j+1 side 0, side 1), as blend_map takes them.
+  Eigen::MatrixXd g1_points(4, 3 * n);
+  for (int j = 0; j < n; ++j) {
+    for (int k = 0; k < 4; ++k) g1_points.block<1, 3>(k, 3 * j) = g1[static_cast<std::size_t>(k % 2)].row((j + k / 2) % n);
+  }
+  Eigen::MatrixXd curve_points(8, 3 * n);
+  for (int j = 0; j < n; ++j) {
+    for (int c = 0; c < 4; ++c) {
+      for (int side = 0; side < 2; ++side) {
+        curve_points.block<1, 3>(x.curve_point(c, side), 3 * j) = initial.at(3 * j + c, side == 0 ? 0 : x.rows - 1).transpose();
+      }
+    }
+  }
   const Eigen::MatrixXd shares = m.from_start * start_points - m.from_curves * curve_points - m.from_g1 * g1_points;
   const int own = x.own();
   Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(n) * own, 3);
@@ -321,7 +328,7 @@ OptimizedBlends BlendSystem::optimize(const BlendNet& initial, const BlendThirds
   }
   // The displacement's energy: 1/2 the sum over blends and coordinates of d^T A d.
   const Eigen::MatrixXd moved = inner_points(out.net) - start_points;
-  out.energy = 0.5 * moved.cwiseProduct(m.a_ff * moved).sum();
+  out.energy = thin_plate_energy(m.a_ff, moved);
   constexpr double kResidual = 1e-9;  // relative to max(1, |b|)
   if (worst && out.residual > kResidual * scale) {
     throw Error(ErrorCode::kSingular, fmt::format("blend optimisation: constraints are inconsistent: {} is off by {:.3g}",

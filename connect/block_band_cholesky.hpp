@@ -8,9 +8,14 @@
 //
 // A band whose block rows repeat (the same blocks row after row, as a ring's energy where every
 // blend is alike) has a factor whose rows converge to a fixed row, fast where the energy decays
-// along the ring (to rounding in about a dozen rows on the blends' ring). Once a row of the
-// factor repeats the one before it within `repeat_tolerance` and its row of the matrix repeats
-// too, the rest of that run of repeating rows is copied, not computed.
+// along the ring (to rounding in about a dozen rows on the blends' ring). A row of the factor
+// depends only on its row of the matrix and the width rows of the factor above it: once width
+// consecutive rows (at least one), each of a repeating row of the matrix, have each matched the
+// row before them within `repeat_tolerance`, the rest of that run of repeating rows is copied,
+// not computed, and those rows solve by products with their pivot block's inverse. Consecutive
+// rows are compared, not rows and the fixed row: on a band whose factor converges slowly (by a
+// factor rho a row) the copies can be tolerance / (1 - rho) off it, which the blends' ring
+// (rho about 0.05) keeps at rounding.
 
 #include <functional>
 #include <vector>

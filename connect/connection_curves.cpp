@@ -1,6 +1,7 @@
 #include "connect/connection_curves.hpp"
 
 #include <cmath>
+#include <exception>
 #include <functional>
 #include <optional>
 
@@ -26,6 +27,31 @@ using geom::Vec3;
 constexpr double kPolygonTolerance = 1e-12;
 
 [[noreturn]] void fail(const std::string& message) { throw Error(ErrorCode::kInvalidArgument, message); }
+
+// The two faces' (or halves') work on two threads; when both fail, the first's error is the
+// one reported, whichever thread failed first.
+template <class First, class Second>
+void both(First&& first, Second&& second) {
+  std::exception_ptr failed[2];
+  tbb::parallel_invoke(
+      [&] {
+        try {
+          first();
+        } catch (...) {
+          failed[0] = std::current_exception();
+        }
+      },
+      [&] {
+        try {
+          second();
+        } catch (...) {
+          failed[1] = std::current_exception();
+        }
+      });
+  for (const std::exception_ptr& e : failed) {
+    if (e) std::rethrow_exception(e);
+  }
+}
 
 // The first curves through a face's polygon (in the given order), before alignment.
 struct FirstCurves {
@@ -200,7 +226,7 @@ ConnectionCurves connection_curves(const BaseFace& a, const BaseFace& b, const C
   if (!(options.eps > 0.0) || !std::isfinite(options.eps)) fail(fmt::format("connection: eps {} must be positive", options.eps));
   // The two faces' curves are independent: each on its own thread.
   std::optional<FirstCurves> first0, first1;
-  tbb::parallel_invoke([&] { first0.emplace(first_curves(a, false)); }, [&] { first1.emplace(first_curves(b, false)); });
+  both([&] { first0.emplace(first_curves(a, false)); }, [&] { first1.emplace(first_curves(b, false)); });
   FirstCurves f0 = std::move(*first0), f1 = std::move(*first1);
   const Vec3 axis = f1.centroid - f0.centroid;
   const double gap = axis.norm();
@@ -251,14 +277,14 @@ ConnectionCurves connection_curves(const BaseFace& a, const BaseFace& b, const C
   // Concurrent subdivision: a failing piece on either curve splits both. The two halves of the
   // loops (between the end planes' crossings) are independent: each on its own thread, each
   // bounded by max_points, the whole checked after.
-  struct Aligned {
+  struct AlignedParameters {
     std::vector<double> t0, t1;
   };
   auto too_many = [&] {
     fail(fmt::format("connection: eps {} needs more than {} points per connection curve", options.eps, options.max_points));
   };
   auto subdivided = [&](double from0, double to0, double from1, double to1) {
-    Aligned out;
+    AlignedParameters out;
     const std::function<void(double, double, double, double, int)> subdivide = [&](double s0, double e0, double s1,
                                                                                    double e1, int depth) {
       if (static_cast<int>(out.t0.size()) >= options.max_points) too_many();
@@ -274,9 +300,8 @@ ConnectionCurves connection_curves(const BaseFace& a, const BaseFace& b, const C
     subdivide(from0, to0, from1, to1, 0);
     return out;
   };
-  Aligned first_half, second_half;
-  tbb::parallel_invoke([&] { first_half = subdivided(a0, b0, a1, b1); },
-                       [&] { second_half = subdivided(b0, a0 + period0, b1, a1 + period1); });
+  AlignedParameters first_half, second_half;
+  both([&] { first_half = subdivided(a0, b0, a1, b1); }, [&] { second_half = subdivided(b0, a0 + period0, b1, a1 + period1); });
   std::vector<double> t0 = std::move(first_half.t0), t1 = std::move(first_half.t1);
   t0.insert(t0.end(), second_half.t0.begin(), second_half.t0.end());
   t1.insert(t1.end(), second_half.t1.begin(), second_half.t1.end());
@@ -309,8 +334,7 @@ ConnectionCurves connection_curves(const BaseFace& a, const BaseFace& b, const C
                        .normal = normal};
   };
   std::optional<CurveOnBase> aligned0, aligned1;
-  tbb::parallel_invoke([&] { aligned0.emplace(aligned(f0, a, 0, t0, false, n0)); },
-                       [&] { aligned1.emplace(aligned(f1, b, 1, t1, reversed1, n1)); });
+  both([&] { aligned0.emplace(aligned(f0, a, 0, t0, false, n0)); }, [&] { aligned1.emplace(aligned(f1, b, 1, t1, reversed1, n1)); });
   return ConnectionCurves{.base = {std::move(*aligned0), std::move(*aligned1)},
                           .centroid_line = centroid_line,
                           .segments = n};

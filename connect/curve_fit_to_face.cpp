@@ -68,19 +68,6 @@ Samples hermite_samples() {
   return out;
 }
 
-// The domain curve at every piece's samples: piece p is third p % 3 of segment p / 3.
-geom::PieceSamples<2> fit_samples(const CurveOnBase& curve, int segments) {
-  std::vector<double> local;
-  for (int h = 0; h < kBlendsPerSegment; ++h) {
-    for (int k = 0; k < kSamples; ++k) local.push_back(kPieceSpan * (h + static_cast<double>(k) / kSamples));
-  }
-  return domain_samples(curve, segments, std::move(local));
-}
-
-Vec2 domain_at(const geom::PieceSamples<2>& domain, int piece, int k) {
-  return domain.point(piece / kBlendsPerSegment, (piece % kBlendsPerSegment) * kSamples + k);
-}
-
 // One piece's share of the normal equations over its 10 unknowns (J_m, t_m, J_m+1, t_m+1), and
 // the face's points it fits.
 struct PieceShare {
@@ -90,12 +77,12 @@ struct PieceShare {
   std::array<Vec3, kSamples> points;
 };
 
-PieceShare piece_share(const Samples& s, const geom::PieceSamples<2>& domain, const geom::NurbsSurface& face, int piece,
+PieceShare piece_share(const Samples& s, const BlendSamples& domain, const geom::NurbsSurface& face, int piece,
                        const Eigen::Matrix<double, 3, 2>& plane_a, const Eigen::Matrix<double, 3, 2>& plane_b) {
   PieceShare out;
   std::array<Vec3, 4> pulled{Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};  // sum_k h_k[i] p_k
   for (int k = 0; k < kSamples; ++k) {
-    const Vec2 uv = domain_at(domain, piece, k);
+    const Vec2 uv = domain.at(piece, k);
     const Vec3& p = out.points[static_cast<std::size_t>(k)] = face.evaluate(uv.x(), uv.y());
     for (int i = 0; i < 4; ++i) pulled[static_cast<std::size_t>(i)] += s.h[static_cast<std::size_t>(k)][i] * p;
   }
@@ -130,12 +117,12 @@ FittedCurve curve_fit_to_face(const CurveOnBase& curve, const geom::NurbsSurface
   const Layout x{kBlendsPerSegment * segments};
   const int n = Layout::kPerJoint * x.joints;
   const Samples s = hermite_samples();
-  const geom::PieceSamples<2> domain = fit_samples(curve, segments);
+  const BlendSamples domain(curve, segments, kSamples);
   // The face's tangent planes and the pieces' shares, in parallel; then the shares summed in
   // order (the same sums whatever the threads).
   std::vector<Eigen::Matrix<double, 3, 2>> plane(static_cast<std::size_t>(x.joints));
   tbb::parallel_for(0, x.joints, [&](int m) {
-    plane[static_cast<std::size_t>(m)] = tangent_plane(face, domain_at(domain, m, 0), m);
+    plane[static_cast<std::size_t>(m)] = tangent_plane(face, domain.at(m, 0), m);
   });
   std::vector<PieceShare> shares(static_cast<std::size_t>(x.joints));
   tbb::parallel_for(0, x.joints, [&](int piece) {

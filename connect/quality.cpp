@@ -33,6 +33,18 @@ Vec3 normal_of(const geom::NurbsSurface& s, double u, double v) {
 
 }  // namespace
 
+std::vector<double> BlendSamples::local_parameters(int samples) {
+  if (samples < 1) throw Error(ErrorCode::kInvalidArgument, fmt::format("blend samples: {} samples per blend", samples));
+  std::vector<double> local;
+  for (int h = 0; h < kBlendsPerSegment; ++h) {
+    for (int k = 0; k < samples; ++k) local.push_back((h + static_cast<double>(k) / samples) / kBlendsPerSegment);
+  }
+  return local;
+}
+
+BlendSamples::BlendSamples(const CurveOnBase& curve, int segments, int samples)
+    : samples_(samples), domain_(domain_samples(curve, segments, local_parameters(samples))) {}
+
 ConnectionQuality measure_connection(const BlendNet& net, const ConnectionCurves& curves,
                                      const std::array<geom::NurbsSurface, 2>& bases, const EnergyWeights& weights,
                                      int samples) {
@@ -41,21 +53,17 @@ ConnectionQuality measure_connection(const BlendNet& net, const ConnectionCurves
   struct Blend {
     double g0_max = 0.0, sum2 = 0.0, g1_max = 0.0, c1 = 0.0, g1_inside = 0.0;
   };
-  if (samples < 1) throw Error(ErrorCode::kInvalidArgument, fmt::format("connection quality: {} samples per blend", samples));
-  // Each blend as a surface once (the boundary measures take two neighbours each), and the
-  // domain curves at blend i's samples: third i % 3 of segment i / 3, at k / samples of it.
+  if (net.pieces() != kBlendsPerSegment * curves.segments) {
+    throw Error(ErrorCode::kInvalidArgument, fmt::format("connection quality: {} blends for curves of {} segments ({} a segment)",
+                                                         net.pieces(), curves.segments, kBlendsPerSegment));
+  }
+  // Each blend as a surface once (the boundary measures take two neighbours each).
   std::vector<geom::NurbsSurface> pieces;
   pieces.reserve(static_cast<std::size_t>(net.pieces()));
   for (int i = 0; i < net.pieces(); ++i) pieces.push_back(net.piece(i));
-  std::vector<double> local;
-  for (int h = 0; h < kBlendsPerSegment; ++h) {
-    for (int k = 0; k < samples; ++k) local.push_back((h + static_cast<double>(k) / samples) / kBlendsPerSegment);
-  }
-  const std::array<geom::PieceSamples<2>, 2> domain{domain_samples(curves.base[0], curves.segments, local),
-                                                    domain_samples(curves.base[1], curves.segments, local)};
-  auto domain_at = [&](int side, int i, int k) {
-    return domain[static_cast<std::size_t>(side)].point(i / kBlendsPerSegment, (i % kBlendsPerSegment) * samples + k);
-  };
+  const std::array<BlendSamples, 2> domain{BlendSamples(curves.base[0], curves.segments, samples),
+                                           BlendSamples(curves.base[1], curves.segments, samples)};
+  auto domain_at = [&](int side, int i, int k) { return domain[static_cast<std::size_t>(side)].at(i, k); };
   std::vector<Blend> blends(static_cast<std::size_t>(net.pieces()));
   tbb::parallel_for(0, net.pieces(), [&](int i) {
     Blend& b = blends[static_cast<std::size_t>(i)];
@@ -93,7 +101,8 @@ ConnectionQuality measure_connection(const BlendNet& net, const ConnectionCurves
     q.interior_c1 = std::max(q.interior_c1, b.c1);
     q.interior_g1_degrees = std::max(q.interior_g1_degrees, b.g1_inside);
   }
-  // The G1 constraint points: the blends' first columns, t = i / 3 (blend_optimization.hpp).
+  // The G1 constraint points: the blends' first columns, t = i / 3, each blend's first sample
+  // (g1_constraint_parameters, blend_optimization.hpp).
   for (int i = 0; i < net.pieces(); ++i) {
     for (int side = 0; side < 2; ++side) {
       const Vec2 uv = domain_at(side, i, 0);

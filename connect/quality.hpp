@@ -27,7 +27,26 @@ struct ConnectionQuality {
 // curves (curve_fit_to_face fits the curves to the faces at the same points).
 constexpr int kSamplesPerBlend = 16;
 
-// `bases`: the (deformed) base surfaces the curves lie on.
+// A connection curve's domain points at `samples` points of every blend, where the quality
+// takes the contact and curve_fit_to_face fits the curve: blend i is third i % 3 of segment
+// i / 3, point k at k / samples of it (k = 0 the blend's start, a G1 point). Throws brep::Error
+// when samples < 1 or the domain curve's pieces are not the segments (domain_samples).
+class BlendSamples {
+ public:
+  BlendSamples(const CurveOnBase& curve, int segments, int samples);
+  int samples() const { return samples_; }
+  geom::Vec2 at(int blend, int k) const {
+    return domain_.point(blend / kBlendsPerSegment, (blend % kBlendsPerSegment) * samples_ + k);
+  }
+
+ private:
+  static std::vector<double> local_parameters(int samples);
+  int samples_;
+  geom::PieceSamples<2> domain_;
+};
+
+// `bases`: the (deformed) base surfaces the curves lie on. Throws brep::Error when the net does
+// not have kBlendsPerSegment blends a segment of the curves.
 ConnectionQuality measure_connection(const BlendNet& net, const ConnectionCurves& curves,
                                      const std::array<geom::NurbsSurface, 2>& bases, const EnergyWeights& weights,
                                      int samples = kSamplesPerBlend);

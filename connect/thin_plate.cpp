@@ -174,10 +174,4 @@ Eigen::SparseMatrix<double> thin_plate_matrix(const geom::NurbsSurface& s, const
   return out;
 }
 
-double thin_plate_energy(const Eigen::SparseMatrix<double>& a, const Eigen::MatrixXd& displacement) {
-  double e = 0.0;
-  for (Eigen::Index c = 0; c < displacement.cols(); ++c) e += displacement.col(c).dot(a * displacement.col(c));
-  return 0.5 * e;
-}
-
 }  // namespace brep::connect

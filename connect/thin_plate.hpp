@@ -31,7 +31,12 @@ struct EnergyWeights {
 Eigen::SparseMatrix<double> thin_plate_matrix(const geom::NurbsSurface& s, const EnergyWeights& weights,
                                               const std::vector<char>* columns = nullptr);
 
-// 1/2 sum over the columns d of displacement (one per coordinate) of d^T A d.
-double thin_plate_energy(const Eigen::SparseMatrix<double>& a, const Eigen::MatrixXd& displacement);
+// 1/2 sum over the columns d of displacement (one per coordinate, or per coordinate of every
+// blend side by side) of d^T A d, for A sparse or dense.
+template <class Matrix>
+double thin_plate_energy(const Matrix& a, const Eigen::MatrixXd& displacement) {
+  const Eigen::MatrixXd pulled = a * displacement;
+  return 0.5 * displacement.cwiseProduct(pulled).sum();
+}
 
 }  // namespace brep::connect

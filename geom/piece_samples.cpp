@@ -1,43 +1,32 @@
 #include "geom/piece_samples.hpp"
 
+#include <algorithm>
+
 #include <fmt/format.h>
 
 #include "base/error.hpp"
+#include "geom/knot_vector.hpp"
 #include "geom/splitting.hpp"
 
 namespace brep::geom {
 
-namespace {
-
-// The Bernstein polynomials of degree p at s and their derivatives.
-void bernstein(int p, double s, double* value, double* slope) {
-  std::vector<double> lower(static_cast<std::size_t>(p) + 1, 0.0);  // degree p - 1
-  lower[0] = 1.0;
-  for (int d = 1; d < p; ++d) {
-    for (int i = d; i >= 0; --i) lower[static_cast<std::size_t>(i)] = (1 - s) * lower[static_cast<std::size_t>(i)] + (i > 0 ? s * lower[static_cast<std::size_t>(i) - 1] : 0.0);
-  }
-  for (int i = 0; i <= p; ++i) {
-    const double below = i > 0 ? lower[static_cast<std::size_t>(i) - 1] : 0.0;
-    const double here = i < p ? lower[static_cast<std::size_t>(i)] : 0.0;
-    value[i] = p == 0 ? 1.0 : (1 - s) * here + s * below;
-    slope[i] = p * (below - here);
-  }
-}
-
-}  // namespace
-
 template <int Dim>
-PieceSamples<Dim>::PieceSamples(const NurbsCurve<Dim>& curve, std::vector<double> local)
-    : degree_(curve.degree()), local_(std::move(local)) {
-  for (double s : local_) {
-    if (!(s >= 0.0 && s <= 1.0)) {
-      throw Error(ErrorCode::kInvalidArgument, fmt::format("piece samples: local parameter {} outside [0, 1]", s));
-    }
-  }
+PieceSamples<Dim>::PieceSamples(const NurbsCurve<Dim>& curve, const std::vector<double>& local) : degree_(curve.degree()) {
   const std::size_t n = static_cast<std::size_t>(degree_) + 1;
-  weights_.resize(local_.size() * n);
-  slopes_.resize(local_.size() * n);
-  for (std::size_t k = 0; k < local_.size(); ++k) bernstein(degree_, local_[k], &weights_[k * n], &slopes_[k * n]);
+  // The Bernstein polynomials are the B-spline basis on the Bezier knots 0^(p+1) 1^(p+1).
+  std::vector<double> bezier_knots(n, 0.0);
+  bezier_knots.resize(2 * n, 1.0);
+  std::vector<double> values(2 * n);  // the basis and its derivative
+  weights_.resize(local.size() * n);
+  slopes_.resize(local.size() * n);
+  for (std::size_t k = 0; k < local.size(); ++k) {
+    if (!(local[k] >= 0.0 && local[k] <= 1.0)) {
+      throw Error(ErrorCode::kInvalidArgument, fmt::format("piece samples: local parameter {} outside [0, 1]", local[k]));
+    }
+    basis_derivatives(bezier_knots, degree_, degree_, local[k], 1, values.data());
+    std::copy(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(n), weights_.begin() + static_cast<std::ptrdiff_t>(k * n));
+    std::copy(values.begin() + static_cast<std::ptrdiff_t>(n), values.end(), slopes_.begin() + static_cast<std::ptrdiff_t>(k * n));
+  }
   for (const BezierPolygon<Dim>& piece : bezier_polygons(curve)) {
     points_.insert(points_.end(), piece.points.begin(), piece.points.end());
     spans_.emplace_back(piece.first, piece.last);
@@ -49,7 +38,8 @@ typename PieceSamples<Dim>::HPoint PieceSamples<Dim>::sum(const std::vector<doub
   const std::size_t n = static_cast<std::size_t>(degree_) + 1;
   const HPoint* p = &points_[static_cast<std::size_t>(i) * n];
   const double* b = &w[static_cast<std::size_t>(k) * n];
-  if (n == 4) return b[0] * p[0] + b[1] * p[1] + b[2] * p[2] + b[3] * p[3];  // cubics, unrolled
+  // Cubics, nearly every curve sampled, unrolled: the loop costs them half again.
+  if (n == 4) return b[0] * p[0] + b[1] * p[1] + b[2] * p[2] + b[3] * p[3];
   HPoint h = HPoint::Zero();
   for (std::size_t j = 0; j < n; ++j) h += b[j] * p[j];
   return h;

@@ -17,7 +17,7 @@ class PieceSamples {
   using Point = typename NurbsCurve<Dim>::Point;
 
   // `local`: the parameters in [0, 1] of a piece's span at which every piece is sampled.
-  PieceSamples(const NurbsCurve<Dim>& curve, std::vector<double> local);
+  PieceSamples(const NurbsCurve<Dim>& curve, const std::vector<double>& local);
 
   int pieces() const { return static_cast<int>(spans_.size()); }
   // The span of piece `i` in the curve's parameter.
@@ -30,7 +30,6 @@ class PieceSamples {
  private:
   using HPoint = typename NurbsCurve<Dim>::HPoint;
   int degree_ = 0;
-  std::vector<double> local_;
   std::vector<double> weights_, slopes_;  // per sample, the degree + 1 Bernstein values and d/ds
   std::vector<HPoint> points_;            // per piece, degree + 1 homogeneous control points
   std::vector<std::pair<double, double>> spans_;

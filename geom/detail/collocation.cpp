@@ -16,6 +16,11 @@ namespace brep::geom::detail {
 
 namespace {
 
+// Pivots below this (basis values are at most 1) end the elimination without pivoting: a band
+// that is not totally positive (the periodic one, whose rows need not peak on its diagonal)
+// can meet one, and SparseLU, which pivots, takes over.
+constexpr double kSmallestPivot = 1e-14;
+
 // Gaussian elimination without pivoting on the band |i - j| <= degree: a collocation matrix
 // whose parameters meet Schoenberg-Whitney is totally positive, for which that is stable (de
 // Boor), and it is O(n p^2) instead of a general sparse factorisation. Nothing when an entry
@@ -32,7 +37,7 @@ std::optional<Eigen::MatrixXd> solve_banded(const std::vector<Eigen::Triplet<dou
   Eigen::MatrixXd x = values;
   for (int k = 0; k < n; ++k) {
     const double pivot = band(k, degree);
-    if (!(std::abs(pivot) > 1e-14)) return std::nullopt;
+    if (!(std::abs(pivot) > kSmallestPivot)) return std::nullopt;
     for (int i = k + 1; i <= std::min(n - 1, k + degree); ++i) {
       const double factor = band(i, k - i + degree) / pivot;
       if (factor == 0.0) continue;
@@ -82,24 +87,24 @@ std::optional<Eigen::MatrixXd> solve_cyclic_banded(const std::vector<Eigen::Trip
     corner.push_back(e);
     if (std::find(wrapped.begin(), wrapped.end(), entries[e].col()) == wrapped.end()) wrapped.push_back(entries[e].col());
   }
-  const int k = static_cast<int>(wrapped.size());
-  if (k > 2 * degree || n <= 2 * degree + 1) return std::nullopt;  // not a band closed into a ring
+  const int corners = static_cast<int>(wrapped.size());
+  if (corners > 2 * degree || n <= 2 * degree + 1) return std::nullopt;  // not a band closed into a ring
   auto woodbury = [&](const Eigen::MatrixXd& b) -> std::optional<Eigen::MatrixXd> {
-    const Eigen::Index m = b.cols();
-    Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(n, m + k);
-    rhs.leftCols(m) = b;
+    const Eigen::Index columns = b.cols();
+    Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(n, columns + corners);
+    rhs.leftCols(columns) = b;
     for (std::size_t e : corner) {
       const int c = static_cast<int>(std::find(wrapped.begin(), wrapped.end(), entries[e].col()) - wrapped.begin());
-      rhs(entries[e].row(), m + c) += entries[e].value();
+      rhs(entries[e].row(), columns + c) += entries[e].value();
     }
     const std::optional<Eigen::MatrixXd> solved = solve_banded(band, n, degree, rhs);
     if (!solved) return std::nullopt;
-    Eigen::MatrixXd inner = Eigen::MatrixXd::Identity(k, k), at_wrapped(k, m);
-    for (int r = 0; r < k; ++r) {
-      inner.row(r) += solved->row(wrapped[static_cast<std::size_t>(r)]).tail(k);
-      at_wrapped.row(r) = solved->row(wrapped[static_cast<std::size_t>(r)]).head(m);
+    Eigen::MatrixXd inner = Eigen::MatrixXd::Identity(corners, corners), at_wrapped(corners, columns);
+    for (int r = 0; r < corners; ++r) {
+      inner.row(r) += solved->row(wrapped[static_cast<std::size_t>(r)]).tail(corners);
+      at_wrapped.row(r) = solved->row(wrapped[static_cast<std::size_t>(r)]).head(columns);
     }
-    return Eigen::MatrixXd(solved->leftCols(m) - solved->rightCols(k) * inner.fullPivLu().solve(at_wrapped));
+    return Eigen::MatrixXd(solved->leftCols(columns) - solved->rightCols(corners) * inner.fullPivLu().solve(at_wrapped));
   };
   auto residual_of = [&](const Eigen::MatrixXd& x) {
     Eigen::MatrixXd r = values;
@@ -111,8 +116,8 @@ std::optional<Eigen::MatrixXd> solve_cyclic_banded(const std::vector<Eigen::Trip
   // Woodbury's correction loses a few digits where SparseLU leaves rounding: refined until the
   // residual is rounding.
   constexpr int kRefinements = 3;
-  constexpr double kResidual = 1e-14;  // against the values' size
-  const double size = 1.0 + values.cwiseAbs().maxCoeff();
+  constexpr double kResidual = 1e-14;  // relative to the largest value
+  const double size = values.cwiseAbs().maxCoeff();
   Eigen::MatrixXd r = residual_of(*x);
   for (int round = 0; round < kRefinements && r.cwiseAbs().maxCoeff() > kResidual * size; ++round) {
     const std::optional<Eigen::MatrixXd> dx = woodbury(r);

@@ -308,6 +308,30 @@ TEST(BlockBandCholesky, RepeatingRowsAreCopiedOnceTheFactorSettlesAndSolveAlike)
   EXPECT_LE((copying.solve(b) - expected).cwiseAbs().maxCoeff(), 1e-12);
   EXPECT_LE((computing.solve(b) - expected).cwiseAbs().maxCoeff(), 1e-12);
   EXPECT_THROW(BlockBandCholesky(std::vector<int>{4, 0, 4}, 1, fill), Error);  // no empty rows given block by block
+
+  // Two blocks wide, and a row in the middle that differs: two runs, each copied only once two
+  // consecutive rows (the band's width) have settled.
+  const Eigen::MatrixXd far = 0.3 * Eigen::MatrixXd::Random(block, block);
+  Eigen::MatrixXd odd = diagonal;
+  odd(1, 1) += 2.0;
+  const int breaks = rows / 2;
+  auto wide = [&](int i, int j, Eigen::Ref<Eigen::MatrixXd> out) {
+    out = i == j ? (i == breaks ? odd : diagonal) : (i - j == 1 ? coupling : far);
+  };
+  Eigen::MatrixXd wide_dense = Eigen::MatrixXd::Zero(n, n);
+  for (int i = 0; i < rows; ++i) {
+    for (int j = std::max(0, i - 2); j <= i; ++j) {
+      Eigen::MatrixXd entry(block, block);
+      wide(i, j, entry);
+      wide_dense.block(i * block, j * block, block, block) = entry;
+      if (j < i) wide_dense.block(j * block, i * block, block, block) = entry.transpose();
+    }
+  }
+  const BlockBandCholesky two_runs(sizes, 2, wide);
+  ASSERT_TRUE(two_runs.ok());
+  EXPECT_GT(two_runs.copied_rows(), rows / 2);
+  EXPECT_LT(two_runs.copied_rows(), rows - 6);  // each run's first rows, and the odd row's neighbourhood
+  EXPECT_LE((two_runs.solve(b) - wide_dense.llt().solve(b)).cwiseAbs().maxCoeff(), 1e-12);
 }
 
 // A closed ring of 5 x 5 blocks, each row coupled with both neighbours (the last with the
@@ -510,7 +534,10 @@ TEST(ConnectionCurves, BadPolygonsAreRefused) {
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("needs more than 64 points"), std::string::npos) << e.what();
   }
-  EXPECT_NO_THROW((void)connection_curves(lower(), upper(), {.eps = 0.2, .max_points = 64}));
+  // The limit holds for the whole loop, not only for each half of it (they are aligned apart).
+  const int aligned = connection_curves(lower(), upper(), {.eps = 0.2}).segments;
+  EXPECT_NO_THROW((void)connection_curves(lower(), upper(), {.eps = 0.2, .max_points = aligned}));
+  EXPECT_THROW((void)connection_curves(lower(), upper(), {.eps = 0.2, .max_points = aligned - 1}), Error);
   EXPECT_THROW(connection_curves(lower(), lower(), {.eps = 0.2}), Error);  // the centroids coincide
 }
 
@@ -676,6 +703,16 @@ TEST(Connection, MeetsBothFacesG1AndIsC1Inside) {
   const Connection h = connect_faces(lower(), upper(), hermite);
   EXPECT_LT(q.energy, h.quality.energy);
   EXPECT_GT(h.quality.interior_c1, 1e-8);
+  // The measure itself, again, with the same figures; refused for a net of other curves' blends
+  // and for no samples.
+  const std::array<NurbsSurface, 2> bases{c.bases[0].surface, c.bases[1].surface};
+  const ConnectionQuality again = measure_connection(c.net, c.curves, bases, ConnectOptions{}.weights);
+  EXPECT_EQ(again.g0_max, q.g0_max);
+  EXPECT_EQ(again.g1_max_degrees, q.g1_max_degrees);
+  EXPECT_EQ(again.energy, q.energy);
+  const BlendNet other(c.net.pieces() + kBlendsPerSegment, c.net.spans_v());
+  EXPECT_THROW((void)measure_connection(other, c.curves, bases, ConnectOptions{}.weights), Error);
+  EXPECT_THROW((void)measure_connection(c.net, c.curves, bases, ConnectOptions{}.weights, 0), Error);
 }
 
 // The seed deforms both faces whatever their curves need (FaceDeformation::kAlways): they then

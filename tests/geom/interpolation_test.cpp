@@ -57,6 +57,31 @@ TEST(Interpolation, ClosedCubicIsC2AcrossItsJoint) {
   for (std::size_t i = 1; i + 1 < t.size(); ++i) EXPECT_GE(multiplicity(c.knots(), t[i]), 1);
 }
 
+// Closed curves solve their collocation on the band closed into a ring (geom's collocation):
+// 8 and 300 points with parameter steps that change by a factor of 50 round the loop; 5 and 6,
+// too few for a ring of a band 7 wide, by the general sparse LU. Each passes through its points
+// to rounding and closes C2.
+TEST(Interpolation, ClosedCubicsOnUnevenParametersAndShortRingsPassThroughThePoints) {
+  for (int n : {5, 6, 8, 300}) {
+    std::vector<Vec3> pts;
+    for (int i = 0; i < n; ++i) {
+      const double s = static_cast<double>(i) / n, angle = 2 * std::numbers::pi * s + 0.3 * std::sin(2 * std::numbers::pi * s);
+      pts.emplace_back(std::cos(angle) * (1 + 0.2 * std::sin(3 * angle)), std::sin(angle), 0.1 * std::cos(5 * angle));
+    }
+    // Parameters stepping 0.02 over the first half of the loop and 1 over the rest.
+    std::vector<double> t{0.0};
+    for (int i = 1; i <= n; ++i) t.push_back(t.back() + (i < n / 2 ? 0.02 : 1.0));
+    const NurbsCurve3 c = interpolate_cubic<3>(pts, true, t);
+    for (int i = 0; i < n; ++i) {
+      EXPECT_LE((c.evaluate(t[static_cast<std::size_t>(i)]) - pts[static_cast<std::size_t>(i)]).norm(), 1e-12) << n << " points, " << i;
+    }
+    Vec3 a[3], b[3];
+    c.derivatives(c.first_param(), 2, a);
+    c.derivatives(c.last_param(), 2, b);
+    for (int k = 0; k < 3; ++k) EXPECT_LE((a[k] - b[k]).norm(), 1e-8 * (1 + a[k].norm())) << n << " points, derivative " << k;
+  }
+}
+
 TEST(Interpolation, FewPointsLowerTheDegreeAndBadInputIsRefused) {
   const std::vector<Vec2> two{Vec2(0, 0), Vec2(1, 1)};
   const NurbsCurve2 line = interpolate_cubic<2>(two, false);
