@@ -55,7 +55,9 @@ class RingBlockCholesky {
     ok_ = true;
   }
 
-  // False when the matrix is not positive definite (to rounding): nothing can be solved.
+  // False when the matrix is not positive definite (to rounding): nothing can be solved. A
+  // matrix with NaNs in it can pass (Eigen's LLT does not look for them); its solution is then
+  // not finite, which the caller checks.
   bool ok() const { return ok_; }
 
   // A^-1 b, b with B n rows.
