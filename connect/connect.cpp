@@ -7,11 +7,11 @@
 #include <optional>
 
 #include <fmt/format.h>
-#include <tbb/parallel_invoke.h>
 
 #include "base/error.hpp"
 #include "brep/validity.hpp"
 #include "connect/curve_fit_to_face.hpp"
+#include "connect/parallel_tasks.hpp"
 #include "connect/unrolled_face.hpp"
 #include "geom/arc_length.hpp"
 #include "geom/coordinate_crossings.hpp"
@@ -220,7 +220,7 @@ Connection connect_faces(const BaseFace& a, const BaseFace& b, const ConnectOpti
     if (options.method == BlendMethod::kOptimized) thirds.derivatives[k] = derivatives_at_thirds(out->surface, curves.base[k], curves.segments);
   };
   // The system first: it takes longest, and on two threads the faces take turns beside it.
-  tbb::parallel_invoke(
+  run_in_parallel(
       [&] {
         if (options.method == BlendMethod::kOptimized) system.emplace(curves.segments, options.spans_v, options.weights, options.target);
       },

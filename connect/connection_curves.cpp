@@ -1,15 +1,14 @@
 #include "connect/connection_curves.hpp"
 
 #include <cmath>
-#include <exception>
 #include <functional>
 #include <optional>
 
 #include <Eigen/Eigenvalues>
 #include <fmt/format.h>
-#include <tbb/parallel_invoke.h>
 
 #include "base/error.hpp"
+#include "connect/parallel_tasks.hpp"
 #include "geom/coordinate_crossings.hpp"
 #include "geom/interpolation.hpp"
 #include "geom/segment_distance.hpp"
@@ -27,31 +26,6 @@ using geom::Vec3;
 constexpr double kPolygonTolerance = 1e-12;
 
 [[noreturn]] void fail(const std::string& message) { throw Error(ErrorCode::kInvalidArgument, message); }
-
-// The two faces' (or halves') work on two threads; when both fail, the first's error is the
-// one reported, whichever thread failed first.
-template <class First, class Second>
-void both(First&& first, Second&& second) {
-  std::exception_ptr failed[2];
-  tbb::parallel_invoke(
-      [&] {
-        try {
-          first();
-        } catch (...) {
-          failed[0] = std::current_exception();
-        }
-      },
-      [&] {
-        try {
-          second();
-        } catch (...) {
-          failed[1] = std::current_exception();
-        }
-      });
-  for (const std::exception_ptr& e : failed) {
-    if (e) std::rethrow_exception(e);
-  }
-}
 
 // The first curves through a face's polygon (in the given order), before alignment.
 struct FirstCurves {
@@ -226,7 +200,7 @@ ConnectionCurves connection_curves(const BaseFace& a, const BaseFace& b, const C
   if (!(options.eps > 0.0) || !std::isfinite(options.eps)) fail(fmt::format("connection: eps {} must be positive", options.eps));
   // The two faces' curves are independent: each on its own thread.
   std::optional<FirstCurves> first0, first1;
-  both([&] { first0.emplace(first_curves(a, false)); }, [&] { first1.emplace(first_curves(b, false)); });
+  run_in_parallel([&] { first0.emplace(first_curves(a, false)); }, [&] { first1.emplace(first_curves(b, false)); });
   FirstCurves f0 = std::move(*first0), f1 = std::move(*first1);
   const Vec3 axis = f1.centroid - f0.centroid;
   const double gap = axis.norm();
@@ -301,7 +275,7 @@ ConnectionCurves connection_curves(const BaseFace& a, const BaseFace& b, const C
     return out;
   };
   AlignedParameters first_half, second_half;
-  both([&] { first_half = subdivided(a0, b0, a1, b1); }, [&] { second_half = subdivided(b0, a0 + period0, b1, a1 + period1); });
+  run_in_parallel([&] { first_half = subdivided(a0, b0, a1, b1); }, [&] { second_half = subdivided(b0, a0 + period0, b1, a1 + period1); });
   std::vector<double> t0 = std::move(first_half.t0), t1 = std::move(first_half.t1);
   t0.insert(t0.end(), second_half.t0.begin(), second_half.t0.end());
   t1.insert(t1.end(), second_half.t1.begin(), second_half.t1.end());
@@ -334,7 +308,7 @@ ConnectionCurves connection_curves(const BaseFace& a, const BaseFace& b, const C
                        .normal = normal};
   };
   std::optional<CurveOnBase> aligned0, aligned1;
-  both([&] { aligned0.emplace(aligned(f0, a, 0, t0, false, n0)); }, [&] { aligned1.emplace(aligned(f1, b, 1, t1, reversed1, n1)); });
+  run_in_parallel([&] { aligned0.emplace(aligned(f0, a, 0, t0, false, n0)); }, [&] { aligned1.emplace(aligned(f1, b, 1, t1, reversed1, n1)); });
   return ConnectionCurves{.base = {std::move(*aligned0), std::move(*aligned1)},
                           .centroid_line = centroid_line,
                           .segments = n};

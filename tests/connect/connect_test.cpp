@@ -20,6 +20,7 @@
 #include "connect/constrained_minimum.hpp"
 #include "connect/cuthill_mckee_ordering.hpp"
 #include "connect/curve_fit_to_face.hpp"
+#include "connect/parallel_tasks.hpp"
 #include "connect/ring_block_cholesky.hpp"
 #include "connect/thin_plate.hpp"
 #include "geom/bounding_box.hpp"
@@ -364,6 +365,28 @@ TEST(RingBlockCholesky, SolvesAClosedRingLikeADenseCholeskyAndRefusesAnIndefinit
     EXPECT_THROW(indefinite.solve(b), Error);
   }
   EXPECT_THROW(Ring(std::vector<Ring::Block>(2, Ring::Block::Identity()), std::vector<Ring::Block>(2, Ring::Block::Zero())), Error);
+}
+
+// Both tasks fail: the first one's error is reported every time, whichever thread failed
+// first (the second fails at once, the first after a while); one failing is reported alone.
+TEST(ParallelTasks, TheFirstTasksErrorIsReportedWhenSeveralFail) {
+  for (int round = 0; round < 20; ++round) {
+    try {
+      run_in_parallel(
+          [] {
+            volatile double spin = 0.0;
+            for (int i = 0; i < 200000; ++i) spin = spin + 1.0;
+            throw Error(ErrorCode::kInvalidArgument, "first");
+          },
+          [] { throw Error(ErrorCode::kSingular, "second"); });
+      ADD_FAILURE() << "no error";
+    } catch (const Error& e) {
+      EXPECT_EQ(std::string(e.what()).find("first"), 0u) << e.what();
+    }
+  }
+  int ran = 0;
+  EXPECT_THROW(run_in_parallel([&] { ++ran; }, [] { throw Error(ErrorCode::kSingular, "second"); }, [] {}), Error);
+  EXPECT_EQ(ran, 1);
 }
 
 TEST(BlockBandCholesky, RowsOfDifferentSizesAndEmptyOnesSolveLikeADenseCholesky) {
